@@ -1,0 +1,44 @@
+# walker — the README's two commands:
+#   make demo   set everything up, then run the main job (walker reproduce)
+#   make test   set everything up, then run every test
+# Both are idempotent; set-up takes seconds when everything is present.
+SHELL := /bin/bash
+JOBS ?= 2
+VENV := .venv
+PY := $(VENV)/bin/python
+BUILD := build/cpp
+BUILD_SAN := build/sanitize
+# Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
+export OPENBLAS_NUM_THREADS ?= 1
+
+.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip bench clean
+
+setup:
+	@bash scripts/setup.sh
+
+demo: setup
+	$(VENV)/bin/walker reproduce
+
+test: setup
+	@bash scripts/run_tests.sh
+
+test-cpp: setup
+	@bash scripts/run_tests.sh cpp
+
+test-example: setup
+	@bash scripts/run_tests.sh example
+
+test-sanitize: setup
+	@bash scripts/run_tests.sh sanitize
+
+test-python: setup
+	@bash scripts/run_tests.sh python
+
+test-pip: setup
+	@bash scripts/run_tests.sh pip
+
+bench: setup
+	@bash scripts/run_benchmarks.sh
+
+clean:
+	rm -rf build

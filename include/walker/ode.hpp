@@ -1,0 +1,5 @@
+// walker/ode.hpp — time-domain integration on SUNDIALS CVODE.
+#pragma once
+
+#include "walker/ode/linear.hpp"
+#include "walker/ode/sundials.hpp"

@@ -1,0 +1,171 @@
+// walker/poly/batch.hpp — roots of many polynomials of one degree, in parallel.
+//
+// COEFFICIENT ORDER HERE IS DESCENDING (the Python/numpy-facing layout): row i of
+// descending_coeffs is  d[i,0] z^n + d[i,1] z^(n-1) + ... + d[i,n].
+// (Polynomial and RootSolver use ASCENDING order.)
+// ROOT ORDER per row: as roots() — real part descending, ties |imag| ascending, conjugate
+// pairs adjacent with positive imaginary part first (see roots.hpp).
+//
+// Parallelism: std::thread over static contiguous row chunks, one RootSolver per thread (no
+// allocation inside the loop). Every row is computed by the same deterministic code, so the
+// result is bit-identical for any thread count. A worker's exception is captured
+// (std::exception_ptr) and rethrown in the caller — the one with the smallest row index.
+// No global state, no pool: threads live for one call.
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/poly/polynomial.hpp>
+#include <walker/poly/roots.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <complex>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace walker::poly {
+
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMatrixXcd =
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+namespace detail {
+
+/// Number of worker threads for `rows` rows: threads = 0 -> hardware_concurrency().
+inline int resolve_threads(int threads, Eigen::Index rows, const char* where) {
+  if (threads < 0)
+    fail<InvalidArgument>(arg_context(where, "threads"), "must be >= 0 (0 = all cores), got ",
+                          threads);
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(threads, rows)));
+}
+
+/// Run body(begin, end) over `threads` static contiguous chunks of [0, rows); chunk 0 runs in
+/// the calling thread. body must catch its own exceptions per row and report them through
+/// the returned (row, exception) it stores; here we just rethrow the first by chunk order.
+template <class Body>
+void parallel_chunks(Eigen::Index rows, int threads, Body body) {
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+  const Eigen::Index chunk = (rows + threads - 1) / threads;
+  auto run = [&](int t) {
+    const Eigen::Index b = std::min<Eigen::Index>(rows, t * chunk);
+    const Eigen::Index e = std::min<Eigen::Index>(rows, b + chunk);
+    try {
+      body(b, e);
+    } catch (...) {
+      errors[static_cast<std::size_t>(t)] = std::current_exception();
+    }
+  };
+  if (threads == 1) {
+    run(0);
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(threads - 1));
+    try {
+      for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    } catch (...) {
+      for (auto& th : pool) th.join();
+      throw;
+    }
+    run(0);
+    for (auto& th : pool) th.join();
+  }
+  // chunks are contiguous and each stops at its first bad row: the first error by chunk is
+  // the first error by row index.
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
+}
+
+/// Re-raise e (a walker::Error or other std::exception) with a row/entry prefix, same type.
+template <class Prefix>
+[[noreturn]] inline void rethrow_with(const std::exception& e, const Prefix& prefix) {
+  if (dynamic_cast<const DimensionError*>(&e)) fail<DimensionError>(prefix, e.what());
+  if (dynamic_cast<const InvalidArgument*>(&e)) fail<InvalidArgument>(prefix, e.what());
+  if (dynamic_cast<const NumericalError*>(&e)) fail<NumericalError>(prefix, e.what());
+  fail<Error>(prefix, e.what());
+}
+
+}  // namespace detail
+
+/// Roots of each ROW of descending_coeffs (DESCENDING coefficients, one polynomial per row,
+/// all of degree cols-1, every leading coefficient nonzero). Result row i holds the roots of
+/// row i in the documented order. threads: 0 = hardware_concurrency(), 1 = serial in the
+/// calling thread. Throws InvalidArgument naming the first bad row.
+inline RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
+                                int threads = 0) {
+  constexpr const char* where = "roots_batch";
+  const Eigen::Index rows = descending_coeffs.rows(), cols = descending_coeffs.cols();
+  if (cols < 2)
+    fail<DimensionError>(arg_context(where, "descending_coeffs"), "has ", cols,
+                         " columns: need degree >= 1 (at least 2 coefficients per row)");
+  if (cols - 1 > kMaxDegree)
+    fail<InvalidArgument>(arg_context(where, "descending_coeffs"), "degree ", cols - 1,
+                          " exceeds kMaxDegree = ", kMaxDegree);
+  const int nt = detail::resolve_threads(threads, rows, where);
+  RowMatrixXcd out(rows, cols - 1);
+  if (rows == 0) return out;
+  detail::parallel_chunks(rows, nt, [&](Eigen::Index b, Eigen::Index e) {
+    RootSolver<double> solver(cols - 1);
+    std::vector<double> bound(static_cast<std::size_t>(cols - 1));
+    for (Eigen::Index i = b; i < e; ++i) {
+      const double* row = descending_coeffs.data() + i * descending_coeffs.outerStride();
+      if (row[0] == 0.0)
+        fail<InvalidArgument>(arg_context(where, "descending_coeffs"), "row ", i,
+                              ": leading coefficient is zero (all rows must have degree ",
+                              cols - 1, ")");
+      try {
+        // stride -1 from the last entry reads the DESCENDING row as ASCENDING, in place
+        solver.solve_strided(row + (cols - 1), -1, cols, out.data() + i * out.outerStride(),
+                             bound.data(), where, "descending_coeffs");
+      } catch (const std::exception& ex) {
+        detail::rethrow_with(ex, std::string("row ") + std::to_string(i) + ": ");
+      }
+    }
+  });
+  return out;
+}
+
+/// Roots of p0 + k p1 for each k in ks (row j = roots at ks[j], documented order); degree =
+/// max(trimmed degrees of p0, p1). No branch tracking. Throws InvalidArgument naming the k at
+/// which the leading coefficient vanishes (degree drop) or if ks has a non-finite entry.
+inline RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<double>& p1,
+                                const Eigen::Ref<const Eigen::VectorXd>& ks, int threads = 0) {
+  constexpr const char* where = "roots_sweep";
+  require_finite(ks, where, "ks");
+  const Polynomial<double> q0 = p0.trimmed(), q1 = p1.trimmed();
+  const Eigen::Index n = std::max(q0.degree(), q1.degree());
+  if (n < 1)
+    fail<InvalidArgument>(arg_context(where, "p0"),
+                          "p0 and p1 are both constant: p0 + k p1 has no roots");
+  Eigen::VectorXd c0 = Eigen::VectorXd::Zero(n + 1), c1 = Eigen::VectorXd::Zero(n + 1);
+  c0.head(q0.degree() + 1) = q0.coefficients();
+  c1.head(q1.degree() + 1) = q1.coefficients();
+  const Eigen::Index rows = ks.size();
+  const int nt = detail::resolve_threads(threads, rows, where);
+  RowMatrixXcd out(rows, n);
+  if (rows == 0) return out;
+  detail::parallel_chunks(rows, nt, [&](Eigen::Index b, Eigen::Index e) {
+    RootSolver<double> solver(n);
+    std::vector<double> bound(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n + 1));
+    for (Eigen::Index j = b; j < e; ++j) {
+      const double k = ks[j];
+      for (Eigen::Index i = 0; i <= n; ++i) c[i] = c0[i] + k * c1[i];
+      if (c[n] == 0.0)
+        fail<InvalidArgument>(arg_context(where, "ks"), "entry ", j, " (k = ", k,
+                              "): the leading coefficient of p0 + k*p1 vanishes (degree drop)");
+      try {
+        solver.solve_strided(c.data(), 1, n + 1, out.data() + j * out.outerStride(),
+                             bound.data(), where, "p0 + k*p1");
+      } catch (const std::exception& ex) {
+        detail::rethrow_with(ex, std::string("entry ") + std::to_string(j) + " (k = " +
+                                     std::to_string(k) + "): ");
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace walker::poly

@@ -1,0 +1,13 @@
+// walker/walker.hpp — umbrella header: everything walker offers.
+//
+// Domains (one folder each, one idea per header):
+//   walker/poly     characteristic polynomials: roots, Hurwitz tests, stable gain intervals
+//   walker/ode      SUNDIALS CVODE integration (6.x and 7.x)
+//   walker/hexapod  small motions of a walking machine with force feedback
+// Errors: walker/error.hpp (one walker::Error hierarchy, thrown everywhere).
+#pragma once
+
+#include "walker/error.hpp"
+#include "walker/hexapod.hpp"
+#include "walker/ode.hpp"
+#include "walker/poly.hpp"

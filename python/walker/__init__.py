@@ -1,0 +1,33 @@
+"""walker — dynamics and stability analysis of walking machines.
+
+Submodules mirror the C++ namespaces:
+
+* :mod:`walker.poly`    characteristic polynomials: roots, Hurwitz tests, stable gain intervals
+* :mod:`walker.ode`     time-domain integration on SUNDIALS CVODE
+* :mod:`walker.hexapod` small motions of a walking machine with force feedback
+
+Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
+:class:`walker.InvalidArgumentError` (a :class:`ValueError`), numerical failures
+:class:`walker.NumericalError` (a :class:`RuntimeError`).
+"""
+from ._core import (  # noqa: F401
+    DimensionError,
+    Error,
+    InvalidArgumentError,
+    NumericalError,
+    SolverError,
+    __version__,
+)
+from . import hexapod, ode, poly  # noqa: F401,E402
+
+__all__ = [
+    "Error",
+    "InvalidArgumentError",
+    "DimensionError",
+    "NumericalError",
+    "SolverError",
+    "poly",
+    "ode",
+    "hexapod",
+    "__version__",
+]

@@ -1,0 +1,35 @@
+"""Type stubs of the walker package."""
+from . import hexapod as hexapod
+from . import ode as ode
+from . import poly as poly
+
+__all__ = [
+    "Error",
+    "InvalidArgumentError",
+    "DimensionError",
+    "NumericalError",
+    "SolverError",
+    "poly",
+    "ode",
+    "hexapod",
+    "__version__",
+]
+__version__: str
+
+class Error(Exception):
+    """Base class of every exception walker raises."""
+
+class InvalidArgumentError(Error, ValueError):
+    """An argument is unusable (wrong size, NaN/Inf, not SPD, out of range)."""
+
+class DimensionError(InvalidArgumentError):
+    """An argument has the wrong dimensions."""
+
+class NumericalError(Error, RuntimeError):
+    """A computation on valid input could not deliver a trustworthy result."""
+
+class SolverError(NumericalError):
+    """An external solver (SUNDIALS CVODE) failed."""
+
+    flag: int
+    flag_name: str

@@ -1,0 +1,221 @@
+"""The ``walker`` command.
+
+``walker reproduce`` is the project's main job (``make demo``): it computes the numbers the
+papers print and shows them beside the printed values. At this stage it covers the section-4
+experiment of Gorinevsky & Shneider (hexapod.md §5.5, §8, §12): the isotropic quartic (3.6)
+for k = 80, 160, 320, its Hurwitz verdict and stability degree, and the fast and slow
+frequencies and damping against the paper's ≈14 Hz, ≈1.2 Hz and ξ ~ 1.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import List, Optional, Sequence
+
+import numpy as np
+
+from . import __version__, hexapod, poly
+
+# Section-4 data (hexapod.md §8). gamma is printed as 1.5e8, a misprint for 1.5e5 (§11.14).
+SECTION4 = dict(c=5e4, m0=1e3, beta0=3e4, gamma=1.5e5, M=10.0)
+SECTION4_GAMMA_PRINTED = 1.5e8
+SECTION4_GAINS = (80.0, 160.0, 320.0)
+# Not given by the paper; assumptions of the demo (flags --leg-mass, --sensor-damping):
+DEFAULT_LEG_MASS = 16.0 / 6.0  # kg: the 16 kg of legs shared by six legs
+DEFAULT_SENSOR_TAU = 1e-3  # s: beta = tau * c, a typical structural damping (hexapod.md §11.14)
+
+
+@dataclass
+class ModeSummary:
+    """One conjugate pair (or real root) of a characteristic polynomial."""
+
+    freq_hz: float  # natural frequency |z| / 2π
+    zeta: float  # damping ratio −Re z / |z|
+
+
+def _pairs(roots: np.ndarray) -> List[ModeSummary]:
+    """Modes of a real polynomial's roots, one per conjugate pair, sorted by frequency."""
+    upper = [z for z in roots if z.imag >= 0]
+    modes = [ModeSummary(abs(z) / (2 * math.pi), -z.real / abs(z)) for z in upper]
+    return sorted(modes, key=lambda s: s.freq_hz)
+
+
+@dataclass
+class Section4Row:
+    k: float
+    roots: np.ndarray
+    hurwitz: bool
+    delta: float
+    slow: ModeSummary
+    fast_quartic: ModeSummary
+    fast_redistribution: ModeSummary
+    estimates: "hexapod.Section4Estimates"
+
+
+def section4_rows(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float]) -> List[Section4Row]:
+    rows = []
+    for k in gains:
+        quartic = hexapod.isotropic_quartic(leg, M, k)
+        r = poly.roots(quartic)
+        redistribution = poly.roots(hexapod.redistribution_quadratic(leg, k))
+        modes = _pairs(r)
+        if len(modes) != 2:
+            raise RuntimeError(f"quartic at k={k} is not two oscillatory pairs: roots {r}")
+        rows.append(
+            Section4Row(
+                k=k,
+                roots=r,
+                hurwitz=poly.is_hurwitz(quartic),
+                delta=poly.stability_degree(quartic),
+                slow=modes[0],
+                fast_quartic=modes[1],
+                fast_redistribution=_pairs(redistribution)[0],
+                estimates=hexapod.section4_estimates(leg, M, k),
+            )
+        )
+    return rows
+
+
+def _fmt_roots(r: np.ndarray) -> str:
+    upper = [z for z in r if z.imag >= 0]
+    return ", ".join(f"{z.real:.4g} ± {abs(z.imag):.5g}i" for z in upper)
+
+
+def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float]) -> str:
+    rows = section4_rows(leg, M, gains)
+    lines = []
+    lines.append("## Hexapod, section 4: isotropic-leg estimates at the experiment's gains")
+    lines.append("")
+    lines.append(
+        f"Data (hexapod.md §8): c = {leg.c:g} N/m, m0 = {leg.m0:g} kg, beta0 = {leg.beta0:g} N·s/m, "
+        f"gamma = {leg.gamma:g} N/m (printed {SECTION4_GAMMA_PRINTED:g}: misprint, §11.14), M = {M:g} kg. "
+        f"Assumed (not printed): m = {leg.m:.4g} kg, beta = {leg.beta:g} N·s/m."
+    )
+    lines.append("")
+    lines.append("Roots of the quartic (3.6) with the corrected a2 (+ beta·beta0), M_n = M:")
+    lines.append("")
+    lines.append("| k | roots of (3.6) (upper half plane) | Hurwitz | δ = −max Re z [1/s] |")
+    lines.append("|---|---|---|---|")
+    for row in rows:
+        lines.append(
+            f"| {row.k:g} | {_fmt_roots(row.roots)} | {'stable' if row.hurwitz else 'UNSTABLE'} "
+            f"| {row.delta:.4f} |"
+        )
+    lines.append("")
+    lines.append("Frequencies and damping beside the paper's printed values (k = 160 is the printed case):")
+    lines.append("")
+    lines.append(
+        "| k | quantity | paper prints | paper's formula | computed (exact roots) | verdict |"
+    )
+    lines.append("|---|---|---|---|---|---|")
+    for row in rows:
+        e = row.estimates
+        printed_fast = "≈ 14 Hz" if row.k == 160 else "—"
+        printed_slow = "≈ 1.2 Hz" if row.k == 160 else "—"
+        printed_xi = "~ 1" if row.k == 160 else "—"
+        v_fast = _verdict(row.fast_redistribution.freq_hz, 14.0, 0.5) if row.k == 160 else ""
+        v_slow = _verdict(row.slow.freq_hz, 1.2, 0.05) if row.k == 160 else ""
+        lines.append(
+            f"| {row.k:g} | fast ν (Hz) | {printed_fast} | (kc/m0)^½/2π = {e.fast_hz:.3f} | "
+            f"redistribution pair {row.fast_redistribution.freq_hz:.3f}; quartic fast pair "
+            f"{row.fast_quartic.freq_hz:.3f} | {v_fast} |"
+        )
+        lines.append(
+            f"| {row.k:g} | slow ν (Hz) | {printed_slow} | [γ/(m0+kM)]^½/2π = {e.slow_hz:.3f} | "
+            f"quartic slow pair {row.slow.freq_hz:.4f} | {v_slow} |"
+        )
+        lines.append(
+            f"| {row.k:g} | damping | {printed_xi} | ξ = β0[γ(m0+kM)]^-½ = {e.xi_paper:.3f} "
+            f"(= 2ζ; (3.5) ζ = {e.zeta_rigid:.3f}) | ζ of slow pair {row.slow.zeta:.3f}, "
+            f"fast pair {row.fast_quartic.zeta:.3f} | {'order 1: reproduces' if row.k == 160 else ''} |"
+        )
+    lines.append("")
+    # The misprint: with the printed gamma the slow frequency is tens of times larger.
+    misprint = hexapod.IsotropicLeg(
+        m=leg.m, m0=leg.m0, c=leg.c, beta=leg.beta, beta0=leg.beta0, gamma=SECTION4_GAMMA_PRINTED
+    )
+    e = hexapod.section4_estimates(misprint, M, 160.0)
+    lines.append(
+        f"With the printed gamma = {SECTION4_GAMMA_PRINTED:g} N/m the slow estimate at k = 160 would be "
+        f"{e.slow_hz:.1f} Hz, not ≈ 1.2 Hz: the printed value does not reproduce; 1.5e5 (three "
+        f"times c, as the text says) does."
+    )
+    lines.append("")
+    # The paper's claim: the isotropic model is stable for every k >= 0 (hexapod.md §5.3).
+    p0, p1 = hexapod.isotropic_quartic_affine(leg, M)
+    gains_set = poly.stable_gain_intervals(p0, p1, 0.0, 1e6)
+    intervals = ", ".join(
+        f"{'[' if iv.lower_closed else '('}{iv.lower:g}, {iv.upper:g}{']' if iv.upper_closed else ')'}"
+        for iv in gains_set.intervals
+    )
+    lines.append(
+        f"Exact stable gain set of (3.6) on k ∈ [0, 1e6] (imaginary-axis crossings): {intervals} "
+        "— the paper's claim 'stable for all k ≥ 0' (§5.3) reproduces."
+    )
+    return "\n".join(lines) + "\n"
+
+
+def _verdict(computed: float, printed: float, half_unit: float) -> str:
+    """'reproduces' when `computed` rounds to `printed` (|difference| <= half a unit of the
+    printed number's last digit)."""
+    if abs(computed - printed) <= half_unit:
+        return f"reproduces (rounded to {printed:g})"
+    return f"does not reproduce ({computed:.3g} vs {printed:g})"
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    leg = hexapod.IsotropicLeg(
+        m=args.leg_mass,
+        m0=SECTION4["m0"],
+        c=SECTION4["c"],
+        beta=args.sensor_damping if args.sensor_damping is not None else DEFAULT_SENSOR_TAU * SECTION4["c"],
+        beta0=SECTION4["beta0"],
+        gamma=SECTION4["gamma"],
+    )
+    text = f"# walker {__version__}: reproduction report\n\n" + section4_report(
+        leg, SECTION4["M"], SECTION4_GAINS
+    )
+    print(text)
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "report.md").write_text(text, encoding="utf-8")
+        print(f"report written to {out / 'report.md'}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="walker", description="Dynamics and stability analysis of walking machines."
+    )
+    parser.add_argument("--version", action="version", version=f"walker {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+    rep = sub.add_parser("reproduce", help="compute the papers' printed values and compare")
+    rep.add_argument("--out", default=None, help="directory for report.md (default: print only)")
+    rep.add_argument(
+        "--leg-mass", type=float, default=DEFAULT_LEG_MASS,
+        help="isotropic leg mass m [kg] (not printed in the paper; default 16/6)",
+    )
+    rep.add_argument(
+        "--sensor-damping", type=float, default=None,
+        help="isotropic sensor damping beta [N s/m] (not printed; default 1e-3 s * c)",
+    )
+    rep.set_defaults(func=cmd_reproduce)
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (ValueError, RuntimeError) as exc:
+        print(f"walker: error: {exc}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Every test of walker, in stages (all by default, or the ones named):
+#   cpp       Release build of the Catch2 tests, run by ctest
+#   example   install walker into a temporary prefix; build and run examples/controller
+#             against it with find_package(walker)
+#   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer
+#   sundials7 the Catch2 tests compiled, linked and run against SUNDIALS 7.9 (the static
+#             libraries, headers and CMake package inside the PyPI wheel sundials4py)
+#   python    pytest on the package installed in .venv
+#   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
+#             pybind11 and scikit-build-core from PyPI); import walker.poly works
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS="${JOBS:-2}"
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(cpp example sanitize sundials7 python pip)
+
+t_all=$SECONDS
+section() { printf '\n==== %s ====\n' "$*"; }
+
+for stage in "${stages[@]}"; do
+  t0=$SECONDS
+  case "$stage" in
+  cpp)
+    section "C++ tests (Release)"
+    cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
+          -DWALKER_BUILD_BENCHMARKS=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
+    cmake --build build/cpp -j "$JOBS"
+    ctest --test-dir build/cpp -j "$JOBS" --output-on-failure
+    ;;
+  example)
+    section "installed package: examples/controller against find_package(walker)"
+    prefix=$(mktemp -d /tmp/walker-prefix.XXXXXX)
+    cmake -S . -B build/install -G Ninja -DWALKER_BUILD_TESTS=OFF >/dev/null
+    cmake --install build/install --prefix "$prefix" >/dev/null
+    rm -rf build/example
+    cmake -S examples/controller -B build/example -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+    cmake --build build/example -j "$JOBS"
+    ./build/example/controller
+    rm -rf "$prefix"
+    ;;
+  sanitize)
+    section "C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+    cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+          -DWALKER_BUILD_TESTS=ON -DWALKER_SANITIZE=ON >/dev/null
+    cmake --build build/sanitize -j "$JOBS"
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir build/sanitize -j "$JOBS" --output-on-failure
+    ;;
+  sundials7)
+    section "C++ tests against SUNDIALS 7.9 (CVODES from the sundials4py wheel)"
+    s7=build/sundials7
+    if [ ! -f "$s7/prefix/lib64/cmake/sundials/SUNDIALSConfig.cmake" ]; then
+      rm -rf "$s7" && mkdir -p "$s7/wheel"
+      .venv/bin/python -m pip --disable-pip-version-check -q download --no-deps \
+        --only-binary=:all: --python-version 3.12 --platform manylinux_2_28_x86_64 \
+        -d "$s7/wheel" "sundials4py==7.9.0"
+      .venv/bin/python -c "import sys, zipfile, glob; zipfile.ZipFile(glob.glob(sys.argv[1] + '/*.whl')[0]).extractall(sys.argv[2])" \
+        "$s7/wheel" "$s7/prefix"
+    fi
+    cmake -S . -B "$s7/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
+          -DSUNDIALS_DIR="$PWD/$s7/prefix/lib64/cmake/sundials" -DWALKER_SUNDIALS_SOLVER=cvodes \
+          -DWALKER_TEST_SUNDIALS4PY_SHIM=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
+    grep -q '"7\.' "$s7/prefix/include/sundials/sundials_config.h"
+    cmake --build "$s7/build" -j "$JOBS"
+    ctest --test-dir "$s7/build" -j "$JOBS" --output-on-failure
+    ;;
+  python)
+    section "Python tests (pytest)"
+    .venv/bin/python -m pytest -q tests/python
+    ;;
+  pip)
+    section "pip install . from a clean copy into a fresh venv"
+    tmp=$(mktemp -d /tmp/walker-pip.XXXXXX)
+    git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
+    # include uncommitted new files of a developer's tree as well
+    git ls-files -z -o --exclude-standard | xargs -0 -r -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
+    base_py=$(.venv/bin/python -c "import sys; print(sys._base_executable)")
+    "$base_py" -m venv "$tmp/venv"
+    "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$tmp"
+    (cd "$tmp" && "$tmp/venv/bin/python" -c "
+import walker, walker.poly, walker.ode
+r = walker.poly.roots([1.0, -3.0, 2.0])
+assert sorted(r.real.round(12)) == [1.0, 2.0], r
+print('fresh venv: walker', walker.__version__, 'imports; roots(z^2-3z+2) =', sorted(r.real))
+")
+    rm -rf "$tmp"
+    ;;
+  *) echo "unknown stage: $stage" >&2; exit 2 ;;
+  esac
+  printf '[%s: %ds]\n' "$stage" $((SECONDS - t0))
+done
+printf '\nall stages passed in %ds\n' $((SECONDS - t_all))

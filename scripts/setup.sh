@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Idempotent set-up for walker on Debian 12 (as root, or with sudo):
+#   1. the Debian packages the C++ build needs (installed only when missing),
+#   2. a Python with venv support and headers,
+#   3. .venv with the walker package and its test/plot extras (rebuilt only when the
+#      sources changed since the last install).
+# Takes seconds when everything is present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+log() { printf '[setup] %s\n' "$*"; }
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "[setup] not root and no sudo: cannot install Debian packages" >&2; exit 1; fi
+fi
+
+DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git
+              libeigen3-dev libsundials-dev catch2 libbenchmark-dev)
+
+PYTHON="${PYTHON:-python3}"
+python_ok() {
+  command -v "$PYTHON" >/dev/null 2>&1 &&
+  "$PYTHON" - <<'PY' 2>/dev/null
+import os, sys, sysconfig, ensurepip, venv  # noqa: F401  (ensurepip: venv can bootstrap pip)
+assert sys.version_info >= (3, 9)
+assert os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h"))
+PY
+}
+if ! python_ok; then
+  # Debian's own python3 needs venv and headers; a pyenv/conda Python normally has both.
+  DEB_PACKAGES+=(python3 python3-dev python3-venv python3-pip)
+fi
+
+missing=()
+for p in "${DEB_PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  log "installing Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  log "Debian packages present"
+fi
+if ! python_ok; then PYTHON=/usr/bin/python3; fi
+
+VENV=.venv
+if [ ! -x "$VENV/bin/python" ]; then
+  log "creating $VENV with $($PYTHON --version)"
+  "$PYTHON" -m venv "$VENV"
+fi
+PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
+
+# Tools the project installs from PyPI into .venv (build backend for the incremental
+# developer build; test, plot and benchmark extras).
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest matplotlib threadpoolctl"
+req_stamp="$VENV/.walker-reqs"
+if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
+  log "installing Python packages into $VENV: $REQS"
+  "${PIP[@]}" install --upgrade pip
+  # shellcheck disable=SC2086
+  "${PIP[@]}" install $REQS
+  echo "$REQS" > "$req_stamp"
+else
+  log "Python packages present"
+fi
+
+# The walker package itself: rebuilt when any tracked source changed. --no-build-isolation
+# reuses the persistent build directory (build/py/...), so rebuilds are incremental.
+src_hash=$( { git ls-files -s -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null;
+              git diff -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null;
+              git ls-files -o --exclude-standard -- include src python cmake 2>/dev/null |
+                xargs -r cat 2>/dev/null; } | sha256sum | cut -d' ' -f1)
+pkg_stamp="$VENV/.walker-src"
+if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
+   ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null; then
+  log "building and installing walker into $VENV"
+  "${PIP[@]}" install --no-build-isolation --no-deps .
+  echo "$src_hash" > "$pkg_stamp"
+else
+  log "walker package up to date"
+fi

@@ -1,0 +1,14 @@
+// walker._core: the compiled half of the walker package; python/walker/ wraps it.
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "walker compiled core (use the walker package, not this module directly)";
+  m.attr("__version__") = WALKER_VERSION_STRING;
+  walker::bindings::bind_errors(m);
+  auto poly = m.def_submodule("poly", "Characteristic polynomials: roots and stability tests");
+  walker::bindings::bind_poly(poly);
+  auto ode = m.def_submodule("ode", "Time-domain integration on SUNDIALS CVODE");
+  walker::bindings::bind_ode(ode);
+  auto hexapod = m.def_submodule("hexapod", "Small motions of a walking machine (Gorinevsky & Shneider)");
+  walker::bindings::bind_hexapod(hexapod);
+}

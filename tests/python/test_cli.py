@@ -1,0 +1,54 @@
+"""The `walker reproduce` main job: its numbers against the paper's printed values and the
+closed forms they come from (hexapod.md §5.1, §5.5, §12)."""
+import math
+
+import numpy as np
+import pytest
+
+from walker import cli, hexapod
+
+
+@pytest.fixture
+def leg():
+    return hexapod.IsotropicLeg(
+        m=cli.DEFAULT_LEG_MASS, m0=1e3, c=5e4, beta=50.0, beta0=3e4, gamma=1.5e5
+    )
+
+
+def test_section4_slow_frequency_rounds_to_printed_1_2_hz_at_k160(leg):
+    (row,) = cli.section4_rows(leg, 10.0, [160.0])
+    assert round(row.slow.freq_hz, 1) == 1.2
+    # and it is close to the paper's estimate [gamma/(m0 + kM)]^(1/2) / 2pi
+    assert row.slow.freq_hz == pytest.approx(math.sqrt(1.5e5 / (1e3 + 1600)) / (2 * math.pi), rel=0.01)
+
+
+def test_section4_fast_redistribution_pair_matches_closed_form_and_printed_14_hz(leg):
+    (row,) = cli.section4_rows(leg, 10.0, [160.0])
+    # exact pair of §5.1: (m+m0) z^2 + (beta+beta0) z + (1+k)c + gamma; |z| = sqrt(a0/a2)
+    omega = math.sqrt((161 * 5e4 + 1.5e5) / (cli.DEFAULT_LEG_MASS + 1e3))
+    assert row.fast_redistribution.freq_hz == pytest.approx(omega / (2 * math.pi), rel=1e-13)
+    assert round(row.fast_redistribution.freq_hz) == 14
+
+
+def test_section4_quartic_roots_are_stable_and_delta_is_minus_max_real_part(leg):
+    rows = cli.section4_rows(leg, 10.0, cli.SECTION4_GAINS)
+    for row in rows:
+        assert row.hurwitz
+        assert row.delta == pytest.approx(-max(row.roots.real), rel=1e-15)
+        # numpy on the same coefficients as an independent computation
+        coeffs = hexapod.isotropic_quartic(leg, 10.0, row.k).coeffs
+        assert -max(np.roots(coeffs).real) == pytest.approx(row.delta, rel=1e-10)
+
+
+def test_reproduce_prints_the_table_and_the_misprint_verdict(capsys, tmp_path):
+    assert cli.main(["reproduce", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "reproduces (rounded to 1.2)" in out
+    assert "reproduces (rounded to 14)" in out
+    assert "does not reproduce" in out  # the gamma = 1.5e8 misprint
+    assert (tmp_path / "report.md").read_text(encoding="utf-8").startswith("# walker")
+
+
+def test_reproduce_rejects_negative_sensor_damping_with_a_clear_error(capsys):
+    assert cli.main(["reproduce", "--sensor-damping", "-1"]) == 1
+    assert "beta" in capsys.readouterr().err
