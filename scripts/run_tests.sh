@@ -4,7 +4,7 @@
 #   example   install walker into a temporary prefix; build and run examples/controller
 #             against it with find_package(walker)
 #   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer
-#   sundials7 the Catch2 tests compiled, linked and run against SUNDIALS 7.9 (the static
+#   sundials7 the CVODE-layer Catch2 tests (test_ode*) compiled, linked and run against SUNDIALS 7.9 (the static
 #             libraries, headers and CMake package inside the PyPI wheel sundials4py)
 #   python    pytest on the package installed in .venv
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
@@ -41,7 +41,8 @@ for stage in "${stages[@]}"; do
     ;;
   sanitize)
     section "C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-    cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    # -O1 without -g: full sanitizer coverage at a fraction of the -O2 -g compile time.
+    cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
           -DWALKER_BUILD_TESTS=ON -DWALKER_SANITIZE=ON >/dev/null
     cmake --build build/sanitize -j "$JOBS"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -60,7 +61,8 @@ for stage in "${stages[@]}"; do
     fi
     cmake -S . -B "$s7/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
           -DSUNDIALS_DIR="$PWD/$s7/prefix/lib64/cmake/sundials" -DWALKER_SUNDIALS_SOLVER=cvodes \
-          -DWALKER_TEST_SUNDIALS4PY_SHIM=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
+          -DWALKER_TEST_SUNDIALS4PY_SHIM=ON -DWALKER_TEST_GLOB="test_ode*.cpp" \
+          -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     grep -q '"7\.' "$s7/prefix/include/sundials/sundials_config.h"
     cmake --build "$s7/build" -j "$JOBS"
     ctest --test-dir "$s7/build" -j "$JOBS" --output-on-failure

@@ -2,10 +2,13 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 # Every tests/cpp/test_*.cpp is one translation unit of walker_tests (parallel compile).
-file(GLOB WALKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# WALKER_TEST_GLOB narrows the selection (the SUNDIALS 7 stage builds only test_ode*).
+set(WALKER_TEST_GLOB "test_*.cpp" CACHE STRING "Which tests/cpp sources form walker_tests")
+file(GLOB WALKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${WALKER_TEST_GLOB})
 add_executable(walker_tests ${WALKER_TEST_SOURCES})
 target_link_libraries(walker_tests PRIVATE walker::walker walker_warnings Catch2::Catch2WithMain)
-catch_discover_tests(walker_tests)
+# --warn NoTests: a test-name filter that matches nothing (e.g. a ";" in a name) fails loudly.
+catch_discover_tests(walker_tests EXTRA_ARGS --warn NoTests)
 
 # SUNDIALS 7 compatibility stage only: see tests/compat/sundials4py_shim.cpp.
 option(WALKER_TEST_SUNDIALS4PY_SHIM "Link the sundials4py destroy-hook shim (SUNDIALS 7 stage)" OFF)
