@@ -19,34 +19,21 @@ and can be limited in-process with --blas-threads 1. The whole script takes < ~2
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import platform
 import re
 import statistics
 import sys
 import time
-import timeit
-from contextlib import nullcontext
 from typing import Callable, Optional
 
 import numpy as np
 
-import walker
+from bench_common import blas_limiter, environment, fmt, load_google_benchmark, median_time
 from walker import poly
 
 EPS = float(np.finfo(np.float64).eps)
 
 
 # --------------------------------------------------------------------------- measurement
-
-
-def median_time(fn: Callable[[], object], *, repeat: int, min_time: float = 0.2) -> float:
-    """Median seconds per call of fn over `repeat` timeit repeats, each at least ~min_time."""
-    timer = timeit.Timer(fn)
-    number, _ = timer.autorange()  # calls per repeat so that one repeat takes >= 0.2 s
-    number = max(1, int(number * min_time / 0.2))
-    return statistics.median(t / number for t in timer.repeat(repeat=repeat, number=number))
 
 
 def median_once(fn: Callable[[], object], *, repeat: int) -> float:
@@ -91,46 +78,15 @@ def random_polys(rng: np.random.Generator, n: int, degree: int) -> np.ndarray:
     return C
 
 
-# --------------------------------------------------------------------------- environment
-
-
-def blas_report() -> list[str]:
-    lines = []
-    env = os.environ.get("OPENBLAS_NUM_THREADS")
-    lines.append("OPENBLAS_NUM_THREADS is " + (f"set to {env!r}" if env is not None else "not set"))
-    try:
-        from threadpoolctl import threadpool_info
-    except ImportError:  # pragma: no cover - threadpoolctl is a bench extra
-        lines.append("threadpoolctl not installed: BLAS thread pools unknown")
-        return lines
-    for info in threadpool_info():
-        lines.append(
-            f"threadpoolctl: {info.get('user_api')}/{info.get('internal_api')} "
-            f"{info.get('version')} ({info.get('architecture', '?')}), "
-            f"{info.get('num_threads')} threads, {os.path.basename(info.get('filepath', '?'))}")
-    return lines
+# --------------------------------------------------------------------------- C++ results
 
 
 def load_cpp_degree4(path: str, pattern: str) -> list[tuple[str, float, Optional[float]]]:
     """(name, seconds per polynomial, max_backward_error counter in eps or None) of every
-    google-benchmark entry whose name matches pattern (median aggregates preferred when the
-    benchmark was run with repetitions)."""
-    with open(path) as f:
-        data = json.load(f)
-    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    google-benchmark entry whose name matches pattern."""
     rx = re.compile(pattern)
-    entries = [b for b in data.get("benchmarks", []) if rx.search(b.get("name", ""))]
-    if any(b.get("aggregate_name") == "median" for b in entries):
-        entries = [b for b in entries if b.get("aggregate_name") == "median"]
-    out = []
-    for b in entries:
-        if "real_time" not in b:
-            continue
-        t = b["real_time"] * scale[b.get("time_unit", "ns")]
-        if b.get("items_per_second"):  # a batch benchmark: report per polynomial
-            t = 1.0 / b["items_per_second"]
-        out.append((b.get("run_name", b["name"]), t, b.get("max_backward_error")))
-    return out
+    return [(name, t, c.get("max_backward_error"))
+            for name, t, c in load_google_benchmark(path, per_item=True) if rx.search(name)]
 
 
 # --------------------------------------------------------------------------- main
@@ -150,11 +106,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     ap.add_argument("--batch", type=int, default=100_000, help="number of quartics in the batch")
     args = ap.parse_args(argv)
 
-    if args.blas_threads == "1":
-        from threadpoolctl import threadpool_limits
-        limiter = threadpool_limits(limits=1, user_api="blas")
-    else:
-        limiter = nullcontext()
+    limiter = blas_limiter(args.blas_threads)
 
     t_start = time.perf_counter()
     rng = np.random.default_rng(12345)
@@ -162,28 +114,12 @@ def main(argv: Optional[list[str]] = None) -> int:
     with limiter:
         out.append("# walker.poly vs numpy")
         out.append("")
-        out.append(f"- walker {walker.__version__}, numpy {np.__version__}, Python "
-                   f"{platform.python_version()}, {platform.machine()}, "
-                   f"{os.cpu_count()} logical CPUs")
-        try:
-            load = os.getloadavg()
-            out.append(f"- load average at start: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
-        except OSError:
-            pass
-        out.append(f"- --blas-threads {args.blas_threads}")
-        out.extend("- " + s for s in blas_report())
+        out.extend(environment(args.blas_threads))
         out.append(f"- times: median of {args.repeat} repeats; backward error = worst "
                    "|p(z)|/sum|a_i||z|^i over roots (and rows), in units of eps")
         out.append("")
         out.append("| case | walker | numpy | numpy / walker | walker bw [eps] | numpy bw [eps] |")
         out.append("|---|---:|---:|---:|---:|---:|")
-
-        def fmt(t: float) -> str:
-            if t < 1e-3:
-                return f"{t * 1e6:.2f} µs"
-            if t < 1.0:
-                return f"{t * 1e3:.2f} ms"
-            return f"{t:.2f} s"
 
         single_np: dict[int, float] = {}
         for degree in (4, 12, 48):

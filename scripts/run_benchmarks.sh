@@ -9,10 +9,23 @@ out=build/bench
 mkdir -p "$out"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
       -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
-cmake --build build/cpp -j "$JOBS" --target bench_poly
+cmake --build build/cpp -j "$JOBS" --target bench_poly bench_qep bench_hexapod
 echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 ./build/cpp/benchmarks/bench_poly --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_format=json --benchmark_out="$out/bench_poly.json" --benchmark_out_format=json \
   >/dev/null
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 .venv/bin/python benchmarks/bench_poly.py --cpp-json "$out/bench_poly.json" --out "$out/bench_poly.md" "$@"
+
+# walker.hexapod / walker.linalg: bench_qep solves the Python script's own model and gains
+# (WALKER_BENCH_MODEL), so the C++-vs-numpy ratio compares the same matrices.
+.venv/bin/python benchmarks/bench_hexapod.py --write-model "$out/model24.bin"
+echo "load before C++ benchmarks: $(cut -d' ' -f1-3 /proc/loadavg)"
+for b in bench_qep bench_hexapod; do
+  WALKER_BENCH_MODEL="$out/model24.bin" ./build/cpp/benchmarks/$b --benchmark_repetitions=5 \
+    --benchmark_report_aggregates_only=true --benchmark_out="$out/$b.json" \
+    --benchmark_out_format=json >/dev/null
+done
+echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+.venv/bin/python benchmarks/bench_hexapod.py --cpp-json "$out/bench_qep.json" \
+  --cpp-json "$out/bench_hexapod.json" --out "$out/bench_hexapod.md" "$@"

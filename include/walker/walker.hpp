@@ -2,6 +2,7 @@
 //
 // Domains (one folder each, one idea per header):
 //   walker/poly     characteristic polynomials: roots, Hurwitz tests, stable gain intervals
+//   walker/linalg   quadratic eigenvalue problems, symmetric-matrix helpers, assignment
 //   walker/ode      SUNDIALS CVODE integration (6.x and 7.x)
 //   walker/hexapod  small motions of a walking machine with force feedback
 // Errors: walker/error.hpp (one walker::Error hierarchy, thrown everywhere).
@@ -9,5 +10,6 @@
 
 #include "walker/error.hpp"
 #include "walker/hexapod.hpp"
+#include "walker/linalg.hpp"
 #include "walker/ode.hpp"
 #include "walker/poly.hpp"

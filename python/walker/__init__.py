@@ -4,6 +4,7 @@ Submodules mirror the C++ namespaces:
 
 * :mod:`walker.poly`    characteristic polynomials: roots, Hurwitz tests, stable gain intervals
 * :mod:`walker.ode`     time-domain integration on SUNDIALS CVODE
+* :mod:`walker.linalg`  dense linear algebra: the quadratic eigenvalue problem
 * :mod:`walker.hexapod` small motions of a walking machine with force feedback
 
 Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
@@ -18,7 +19,7 @@ from ._core import (  # noqa: F401
     SolverError,
     __version__,
 )
-from . import hexapod, ode, poly  # noqa: F401,E402
+from . import hexapod, linalg, ode, poly  # noqa: F401,E402
 
 __all__ = [
     "Error",
@@ -28,6 +29,7 @@ __all__ = [
     "SolverError",
     "poly",
     "ode",
+    "linalg",
     "hexapod",
     "__version__",
 ]

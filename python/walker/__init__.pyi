@@ -1,5 +1,6 @@
 """Type stubs of the walker package."""
 from . import hexapod as hexapod
+from . import linalg as linalg
 from . import ode as ode
 from . import poly as poly
 
@@ -11,6 +12,7 @@ __all__ = [
     "SolverError",
     "poly",
     "ode",
+    "linalg",
     "hexapod",
     "__version__",
 ]

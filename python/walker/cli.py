@@ -158,6 +158,83 @@ def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float
     return "\n".join(lines) + "\n"
 
 
+def section4_feet() -> np.ndarray:
+    """Six feet in the section-5 footprint (hexapod.md §6.1, §7): suspension points at
+    x = ±a/2, 0 and y = ±b/2 with a = 0.7 m, b = 0.21 m; each foot 0.2 m outward and 0.2 m
+    below its suspension point (a mid-workspace stance)."""
+    a, b, reach, depth = 0.7, 0.21, 0.2, 0.2
+    feet = []
+    for x in (a / 2, 0.0, -a / 2):
+        for side in (1.0, -1.0):
+            feet.append((x, side * (b / 2 + reach), -depth))
+    return np.array(feet)
+
+
+def _frequency_clusters(freqs: Sequence[float], rel: float = 1e-8) -> List[tuple]:
+    """(frequency, count) of groups of equal natural frequencies (relative gap < rel)."""
+    out: List[list] = []
+    for f in sorted(freqs):
+        if out and abs(f - out[-1][0]) <= rel * max(f, 1.0):
+            out[-1][1] += 1
+        else:
+            out.append([f, 1])
+    return [(f, n) for f, n in out]
+
+
+def _match_error(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest relative distance between two root multisets (greedy nearest on a sorted
+    copy; both sets come from the same model, so clusters pair within their spread)."""
+    remaining = list(b)
+    worst = 0.0
+    for z in sorted(a, key=lambda w: (-w.real, w.imag)):
+        j = min(range(len(remaining)), key=lambda i: abs(remaining[i] - z))
+        worst = max(worst, abs(remaining[j] - z) / max(abs(z), 1.0))
+        remaining.pop(j)
+    return worst
+
+
+def section4_full_model_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float]) -> str:
+    """The section-4 numbers computed by the full isotropic six-leg model: all 6N + 12 = 48
+    roots of det(M z² + D z + K(k)) (the quadratic eigenproblem of §3), against the union of
+    the six quartics (3.6) and the 3N − 6 redistribution pairs (5.1). The body inertia is
+    A = M·L (L = Σ L_i'L_i), so every normal mode has M_n = M, the paper's reduced mass."""
+    feet = section4_feet()
+    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum  # L = Σ L_i'L_i of these feet
+    iso = hexapod.IsotropicModel(M * L, feet, leg)
+    full = iso.to_small_motion_model()
+    _, Mn = iso.normal_modes()
+    lines = [
+        "## Hexapod, section 4 by the full isotropic model (48 roots)",
+        "",
+        f"Six legs at the section-5 footprint, A = M·L so that all six mode masses are "
+        f"M_n = {Mn.min():.6g}…{Mn.max():.6g} kg; the full model is the (1.6) system with the "
+        "isotropic legs (3.1), n = 24, solved as a quadratic eigenvalue problem.",
+        "",
+        "| k | stable (full) | δ full [1/s] | δ quartics | max rel. diff full vs quartics ∪ pairs "
+        "| slow ν (Hz) | fast redistribution ν (Hz) | quartic fast ν (Hz) | pairs per frequency | paper prints |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for k in gains:
+        cr = hexapod.characteristic_roots(full, k)
+        iso_roots = iso.roots(k)
+        clusters = _frequency_clusters([p.natural_frequency_hz for p in cr.modes])
+        modes = [f for f, _ in clusters]
+        multiplicity = "/".join(str(n) for _, n in clusters)
+        redistribution = _pairs(poly.roots(iso.redistribution_quadratic(k)))[0].freq_hz
+        printed = "slow ≈ 1.2, fast ≈ 14" if k == 160 else "—"
+        lines.append(
+            f"| {k:g} | {'yes' if cr.stable else 'NO'} | {cr.stability_degree:.6f} | "
+            f"{iso.stability_degree(k):.6f} | {_match_error(cr.values, iso_roots):.1e} | "
+            f"{modes[0]:.4f} | {redistribution:.3f} | {modes[-1]:.3f} | {multiplicity} | {printed} |"
+        )
+    lines.append("")
+    lines.append(
+        "Pairs per distinct natural frequency of the full model (ascending): the isotropic theory "
+        "predicts 6 slow quartic pairs, 3N − 6 = 12 redistribution pairs and 6 fast quartic pairs."
+    )
+    return "\n".join(lines) + "\n"
+
+
 def _verdict(computed: float, printed: float, half_unit: float) -> str:
     """'reproduces' when `computed` rounds to `printed` (|difference| <= half a unit of the
     printed number's last digit)."""
@@ -175,8 +252,11 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         beta0=SECTION4["beta0"],
         gamma=SECTION4["gamma"],
     )
-    text = f"# walker {__version__}: reproduction report\n\n" + section4_report(
-        leg, SECTION4["M"], SECTION4_GAINS
+    text = (
+        f"# walker {__version__}: reproduction report\n\n"
+        + section4_report(leg, SECTION4["M"], SECTION4_GAINS)
+        + "\n"
+        + section4_full_model_report(leg, SECTION4["M"], SECTION4_GAINS)
     )
     print(text)
     if args.out:

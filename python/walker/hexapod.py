@@ -1,17 +1,75 @@
 """Small motions of a walking machine with force feedback (C++ ``walker::hexapod``).
 
-Gorinevsky & Shneider; equations as corrected in ``hexapod.md``. At this stage: the
-isotropic-leg quartic (3.6), the redistribution pair (§5.1), the rigid-leg limit (3.5),
-the stability-degree asymptote (3.7) and the section-4 closed-form estimates.
+Gorinevsky & Shneider; equations as corrected in ``hexapod.md``.
+
+The generic model (hexapod.md §1–§3)
+    :class:`Leg` (foot position ``r`` or an explicit 3×6 ``L``; 3×3 ``A``, ``A0``, ``B``,
+    ``B0``, ``C``, ``G`` and the 3×6 ``A_star``) and :class:`SmallMotionModel` (body inertia
+    ``A`` and ``N >= 3`` legs), validated once at construction — messages name the leg and
+    the matrix. :meth:`SmallMotionModel.matrices` gives ``(M, D, K)`` at gain ``k`` in the
+    symmetric or the paper form (the §3 tables), :meth:`SmallMotionModel.stiffness` the
+    affine split ``K = K0 + k K1``.
+
+Roots and stability
+    :func:`characteristic_roots` (all ``6N + 12`` roots via
+    :func:`walker.linalg.quadratic_eigen`, with :class:`ModePair` summaries, the stability
+    degree ``-max Re z`` and stability), :func:`stability_degree`, :func:`is_stable`,
+    :func:`mode_pairs`, :func:`dominant_roots`.
+
+Stiff legs (§4)
+    :func:`fast_reduced` (2.4)–(2.5), :func:`slow_reduced` (2.10), :func:`split_roots`, and
+    the Metelitsyn sufficient conditions :func:`metelitsyn`, :func:`fast_metelitsyn` (2.7),
+    :func:`slow_metelitsyn` (2.12).
+
+Isotropic legs (§5)
+    :class:`IsotropicModel` (six quartics (3.6) and the redistribution pair (5.1) instead of
+    the full eigenproblem), the scalar helpers :func:`isotropic_quartic`,
+    :func:`redistribution_quadratic`, :func:`rigid_leg_quadratic` (3.5),
+    :func:`stability_degree_asymptote` (3.7), :func:`section4_estimates`, and the frequency
+    responses :func:`frequency_response`, :func:`mode_response` (3.8),
+    :func:`rigid_leg_amplitude` (3.10), :func:`mode_response_full` and
+    :func:`modal_transfer_full` (the full model forced mode by mode, §5.6).
+
+Arrays are numpy arrays in and out; root order is walker.poly's (real part descending,
+conjugate pairs adjacent, ``+imag`` first). Bad input raises
+:class:`walker.InvalidArgumentError` (:class:`walker.DimensionError` for shapes), numerical
+failure :class:`walker.NumericalError`. Analyses release the GIL; models are immutable, so
+several Python threads may analyse the same model at once.
 """
 from ._core.hexapod import (  # noqa: F401
+    CharacteristicRoots,
+    FastReduced,
     IsotropicLeg,
+    IsotropicModel,
+    Leg,
+    MetelitsynMargins,
+    ModePair,
+    RootSplit,
     Section4Estimates,
+    SlowReduced,
+    SmallMotionModel,
+    characteristic_roots,
+    dominant_roots,
+    fast_metelitsyn,
+    fast_reduced,
+    frequency_response,
+    is_stable,
     isotropic_quartic,
     isotropic_quartic_affine,
+    metelitsyn,
+    modal_transfer_full,
+    mode_pairs,
+    mode_response,
+    mode_response_full,
+    printed_quartic,
     redistribution_quadratic,
+    rigid_leg_amplitude,
     rigid_leg_quadratic,
     section4_estimates,
+    slow_metelitsyn,
+    slow_reduced,
+    split_roots,
+    stability_degree,
     stability_degree_asymptote,
 )
 
@@ -20,8 +78,34 @@ __all__ = [
     "Section4Estimates",
     "isotropic_quartic",
     "isotropic_quartic_affine",
+    "printed_quartic",
     "redistribution_quadratic",
     "rigid_leg_quadratic",
     "section4_estimates",
     "stability_degree_asymptote",
+    "Leg",
+    "SmallMotionModel",
+    "ModePair",
+    "CharacteristicRoots",
+    "characteristic_roots",
+    "stability_degree",
+    "is_stable",
+    "mode_pairs",
+    "dominant_roots",
+    "FastReduced",
+    "SlowReduced",
+    "RootSplit",
+    "fast_reduced",
+    "slow_reduced",
+    "split_roots",
+    "MetelitsynMargins",
+    "metelitsyn",
+    "fast_metelitsyn",
+    "slow_metelitsyn",
+    "IsotropicModel",
+    "frequency_response",
+    "mode_response",
+    "rigid_leg_amplitude",
+    "modal_transfer_full",
+    "mode_response_full",
 ]

@@ -1,11 +1,67 @@
-// Declarations of the per-domain binding functions of walker._core.
+// Declarations of the per-domain binding functions of walker._core, and the numpy → Eigen
+// converters every binding shares (defined in arrays.cpp).
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace walker::linalg {
+struct QepOptions;
+struct QepResult;
+}
 
 namespace walker::bindings {
 void bind_errors(pybind11::module_& m);
 void bind_poly(pybind11::module_& m);
 void bind_ode(pybind11::module_& m);
+void bind_linalg(pybind11::module_& m);
 void bind_hexapod(pybind11::module_& m);
+
+/// C-contiguous float64 array (what as_real_array returns).
+using RealArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;
+
+/// numpy.asarray(obj) (numpy.asarray looked up once; arrays pass through untouched).
+pybind11::array to_numpy_array(pybind11::handle obj);
+
+/// numpy.asarray(obj) of a numeric dtype (bool, integer, real or complex; any rank), or
+/// InvalidArgument naming `where` and `name`.
+pybind11::array as_numeric_array(pybind11::handle obj, const char* where, const char* name);
+
+/// numpy.asarray(obj) as a C-contiguous float64 array of rank `ndim`, or InvalidArgument /
+/// DimensionError whose message starts with arg_context(where, name): None, complex (the
+/// message then ends with `complex_message`) or non-numeric dtypes and ragged sequences are
+/// rejected.
+RealArray as_real_array(
+    pybind11::handle obj, int ndim, const char* where, const char* name,
+    const char* complex_message = "complex entries are not supported (a real array is expected)");
+
+/// numpy.asarray(obj) as a real 2-D matrix (copied, column-major), or InvalidArgument /
+/// DimensionError whose message starts with arg_context(where, name): complex or non-numeric
+/// dtypes and ragged sequences are rejected, the rank must be 2, and the shape must be
+/// (rows, cols) when those are >= 0. Values are NOT checked for finiteness: the C++ analysis
+/// validates them (and names the leg/matrix in its message).
+Eigen::MatrixXd as_matrix(pybind11::handle obj, const char* where, const char* name,
+                          Eigen::Index rows = -1, Eigen::Index cols = -1);
+
+/// numpy.asarray(obj) as a real 1-D vector (copied), same rules as as_matrix; the length must
+/// be `size` when size >= 0.
+Eigen::VectorXd as_vector(pybind11::handle obj, const char* where, const char* name,
+                          Eigen::Index size = -1);
+
+/// numpy.asarray(obj) as a complex 1-D vector (real input is promoted).
+Eigen::VectorXcd as_complex_vector(pybind11::handle obj, const char* where, const char* name);
+
+/// QepOptions from the Python keywords; `method` is "auto", "companion" or "qz"
+/// (InvalidArgument naming `where` and 'method' otherwise).
+walker::linalg::QepOptions qep_options(const char* where, bool eigenvectors,
+                                       bool left_eigenvectors, const std::string& method,
+                                       bool scale = true, bool balance = true,
+                                       bool condition_numbers = false);
+
+/// The path a QepResult took: "companion" or "qz".
+const char* qep_method_name(const walker::linalg::QepResult& r);
 }  // namespace walker::bindings

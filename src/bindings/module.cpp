@@ -9,6 +9,8 @@ PYBIND11_MODULE(_core, m) {
   walker::bindings::bind_poly(poly);
   auto ode = m.def_submodule("ode", "Time-domain integration on SUNDIALS CVODE");
   walker::bindings::bind_ode(ode);
+  auto linalg = m.def_submodule("linalg", "Dense linear algebra: the quadratic eigenvalue problem");
+  walker::bindings::bind_linalg(linalg);
   auto hexapod = m.def_submodule("hexapod", "Small motions of a walking machine (Gorinevsky & Shneider)");
   walker::bindings::bind_hexapod(hexapod);
 }

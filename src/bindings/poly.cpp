@@ -9,7 +9,6 @@
 // converted with the GIL held, the computation runs with the GIL released.
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
-#include <pybind11/gil_safe_call_once.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -36,60 +35,18 @@ namespace {
 
 using Poly = walker::poly::Polynomial<double>;
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using CArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using CArray = RealArray;
+/// What the complex-dtype message says at this boundary.
+constexpr const char* kRealOnly =
+    "complex coefficients are not supported (walker.poly works with real polynomials)";
 using ZArray = py::array_t<std::complex<double>, py::array::c_style | py::array::forcecast>;
 
 // ------------------------------------------------------------------ conversion helpers
 
-/// numpy.asarray(obj); arrays are returned as they are. (numpy.asarray is looked up once:
-/// importing per call costs microseconds, more than a quartic's roots.)
-py::array to_numpy(py::handle obj) {
-  if (py::isinstance<py::array>(obj)) return py::reinterpret_borrow<py::array>(obj);
-  PYBIND11_CONSTINIT static py::gil_safe_call_once_and_store<py::object> asarray;
-  const py::object& f =
-      asarray.call_once_and_store_result([] { return py::module_::import("numpy").attr("asarray"); })
-          .get_stored();
-  return f(obj);
-}
-
-/// numpy.asarray(obj) as a C-contiguous float64 array of the given rank, or InvalidArgument /
-/// DimensionError naming `where` and `name`. Complex input is rejected (not silently
-/// truncated); ragged nested sequences and non-numeric objects are rejected.
-CArray as_real_array(py::handle obj, int ndim, const char* where, const char* name) {
-  // (messages are built only on failure: this runs on every call from Python)
-  py::array raw;
-  try {
-    raw = to_numpy(obj);
-  } catch (py::error_already_set& e) {
-    // e.g. a ragged list: numpy's own ValueError becomes walker's InvalidArgumentError.
-    const std::string msg = e.what();
-    fail<InvalidArgument>(arg_context(where, name),
-                          "cannot be converted to an array of real numbers (", msg, ")");
-  }
-  const char kind = raw.dtype().kind();
-  if (kind == 'c')
-    fail<InvalidArgument>(arg_context(where, name), "complex coefficients are not supported "
-                          "(walker.poly works with real polynomials)");
-  if (!(kind == 'f' || kind == 'i' || kind == 'u' || kind == 'b' || kind == 'O'))
-    fail<InvalidArgument>(arg_context(where, name), "must be an array of real numbers, got dtype '",
-                          std::string(py::str(raw.dtype())), "'");
-  if (raw.ndim() != ndim)
-    fail<DimensionError>(arg_context(where, name), "must be a ", ndim, "-D array, got ",
-                         raw.ndim(), "-D");
-  CArray out;
-  try {
-    out = CArray(raw);  // converting constructor: raises (keeps numpy's error) on failure
-  } catch (py::error_already_set& e) {
-    const std::string msg = e.what();
-    fail<InvalidArgument>(arg_context(where, name), "cannot be converted to float64 (", msg, ")");
-  }
-  return out;
-}
-
 /// Descending 1-D array-like -> Polynomial, checked here so that the message names the
 /// Python argument and counts coefficients in the caller's (descending) order.
 Poly poly_from_descending(py::handle obj, const char* where, const char* name) {
-  const CArray a = as_real_array(obj, 1, where, name);
+  const CArray a = as_real_array(obj, 1, where, name, kRealOnly);
   const auto n = static_cast<Eigen::Index>(a.shape(0));
   if (n == 0)
     fail<InvalidArgument>(arg_context(where, name),
@@ -142,18 +99,8 @@ bool interval_contains(const walker::poly::GainInterval& g, double k) {
 py::object call_poly(const Poly& p, py::handle z) {
   if (PyFloat_Check(z.ptr()) || PyLong_Check(z.ptr())) return py::float_(p(z.cast<double>()));
   if (PyComplex_Check(z.ptr())) return py::cast(p(z.cast<std::complex<double>>()));
-  py::array raw;
-  try {
-    raw = to_numpy(z);
-  } catch (py::error_already_set& e) {
-    const std::string msg = e.what();
-    fail<InvalidArgument>(arg_context("Polynomial.__call__", "z"),
-                          "cannot be converted to an array of numbers (", msg, ")");
-  }
+  const py::array raw = as_numeric_array(z, "Polynomial.__call__", "z");
   const char kind = raw.dtype().kind();
-  if (!(kind == 'f' || kind == 'i' || kind == 'u' || kind == 'b' || kind == 'c'))
-    fail<InvalidArgument>(arg_context("Polynomial.__call__", "z"), "must be numeric, got dtype '",
-                          std::string(py::str(raw.dtype())), "'");
   std::vector<py::ssize_t> shape(raw.shape(), raw.shape() + raw.ndim());
   if (kind == 'c') {
     const ZArray a = ZArray::ensure(raw);
@@ -221,7 +168,7 @@ void bind_poly(py::module_& m) {
               return py::make_tuple(e.value, e.error_bound);
             }
             if (!PyComplex_Check(z.ptr())) {  // numpy scalars of other widths, 0-d arrays
-              py::array a = to_numpy(z);
+              py::array a = to_numpy_array(z);
               require(a.ndim() == 0, arg_context("Polynomial.evaluate", "z"),
                       "must be a scalar, got a ", a.ndim(), "-D array (use p(z) for arrays)");
               const char kind = a.dtype().kind();
@@ -289,7 +236,8 @@ void bind_poly(py::module_& m) {
   m.def(
       "roots_batch",
       [](py::object descending_coeffs, int threads) {
-        const CArray a = as_real_array(descending_coeffs, 2, "roots_batch", "descending_coeffs");
+        const CArray a = as_real_array(descending_coeffs, 2, "roots_batch",
+                                         "descending_coeffs", kRealOnly);
         Eigen::Map<const RowMatrixXd> c(a.data(), a.shape(0), a.shape(1));
         py::gil_scoped_release release;
         return wp::roots_batch(c, threads);

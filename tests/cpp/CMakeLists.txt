@@ -5,7 +5,8 @@ include(Catch)
 # WALKER_TEST_GLOB narrows the selection (the SUNDIALS 7 stage builds only test_ode*).
 set(WALKER_TEST_GLOB "test_*.cpp" CACHE STRING "Which tests/cpp sources form walker_tests")
 file(GLOB WALKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${WALKER_TEST_GLOB})
-add_executable(walker_tests ${WALKER_TEST_SOURCES})
+# alloc_counter.cpp: the malloc replacement behind tests/cpp/alloc_counter.hpp.
+add_executable(walker_tests ${WALKER_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cpp)
 target_link_libraries(walker_tests PRIVATE walker::walker walker_warnings Catch2::Catch2WithMain)
 # --warn NoTests: a test-name filter that matches nothing (e.g. a ";" in a name) fails loudly.
 catch_discover_tests(walker_tests EXTRA_ARGS --warn NoTests)

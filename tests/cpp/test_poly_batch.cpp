@@ -1,40 +1,14 @@
 // Tests of walker/poly/batch.hpp: bit-identical across thread counts, equal to roots(),
 // errors name the offending row / k, and RootSolver::solve does not allocate.
+#include "alloc_counter.hpp"
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 using namespace walker_test;
 using namespace walker::poly;
-
-// Allocation counter: global operator new/delete replacement (counts only while armed).
-// Not under AddressSanitizer, which owns operator new itself.
-#if defined(__SANITIZE_ADDRESS__)
-#define WALKER_TEST_COUNT_ALLOCS 0
-#else
-#define WALKER_TEST_COUNT_ALLOCS 1
-#endif
-namespace {
-std::atomic<bool> g_count_allocs{false};
-std::atomic<long> g_allocs{0};
-}  // namespace
-#if WALKER_TEST_COUNT_ALLOCS
-static void* counted_alloc(std::size_t n) {
-  if (g_count_allocs.load(std::memory_order_relaxed)) g_allocs.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n) { return counted_alloc(n); }
-void* operator new[](std::size_t n) { return counted_alloc(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#endif
 
 static RowMatrixXd random_rows(std::mt19937& g, int rows, int n) {
   RowMatrixXd m(rows, n + 1);
@@ -106,8 +80,8 @@ TEST_CASE("batch: roots_sweep equals roots(p0 + k p1) and names the k of a degre
 }
 
 TEST_CASE("batch: RootSolver::solve performs no heap allocation once constructed") {
-  if (!WALKER_TEST_COUNT_ALLOCS) {
-    WARN("allocation counting disabled under AddressSanitizer");
+  if (!kCanCountAllocations) {
+    WARN("allocation counting unavailable (sanitizer or non-glibc build): not checked");
     return;
   }
   std::mt19937 g(4);
@@ -118,18 +92,15 @@ TEST_CASE("batch: RootSolver::solve performs no heap allocation once constructed
     std::vector<Eigen::VectorXd> cs;
     for (int t = 0; t < 50; ++t) cs.push_back(random_coeffs(g, n));
     s.solve(cs[0], out, b);  // warm-up
-    g_allocs = 0;
-    g_count_allocs = true;
-    for (const auto& c : cs) s.solve(c, out, b);
-    g_count_allocs = false;
+    const long allocs = count_allocations([&] {
+      for (const auto& c : cs) s.solve(c, out, b);
+    });
     INFO("degree " << n);
-    REQUIRE(g_allocs.load() == 0);
+    REQUIRE(allocs == 0);
   }
   // the counter itself works: roots() builds a solver and its result (allocates)
-  g_allocs = 0;
-  g_count_allocs = true;
-  const auto r = roots(desc({1, 2, 3, 4}));
-  g_count_allocs = false;
-  REQUIRE(r.values.size() == 3);
-  REQUIRE(g_allocs.load() > 0);
+  Eigen::Index nroots = 0;
+  const long allocs = count_allocations([&] { nroots = roots(desc({1, 2, 3, 4})).values.size(); });
+  REQUIRE(nroots == 3);
+  REQUIRE(allocs > 0);
 }

@@ -1,7 +1,7 @@
 // Bad input across walker::poly: the right exception type, a message naming the argument.
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace walker_test;
 using namespace walker::poly;

@@ -2,7 +2,7 @@
 // dominant root crossing the axis, and agreement with a dense k grid on random families.
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace walker_test;
 using namespace walker::poly;

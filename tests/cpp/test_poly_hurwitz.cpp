@@ -2,7 +2,7 @@
 // with roots() on random polynomials (incl. roots within 1e-8 of the axis), Hurwitz minors.
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace walker_test;
 using namespace walker::poly;

@@ -1,7 +1,7 @@
 // Tests of walker/poly/polynomial.hpp: Horner, running error bound, arithmetic identities.
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace walker_test;
 using walker::poly::Polynomial;

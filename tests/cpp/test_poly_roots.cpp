@@ -2,7 +2,7 @@
 // structure (multiple, clustered, huge/tiny scales, zeros, conjugates), fast vs generic path.
 #include "test_util.hpp"
 
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace walker_test;
 using walker::poly::RootOptions;

@@ -52,3 +52,16 @@ def test_reproduce_prints_the_table_and_the_misprint_verdict(capsys, tmp_path):
 def test_reproduce_rejects_negative_sensor_damping_with_a_clear_error(capsys):
     assert cli.main(["reproduce", "--sensor-damping", "-1"]) == 1
     assert "beta" in capsys.readouterr().err
+
+
+def test_section4_full_48_root_model_has_the_isotropic_multiplicities_6_12_6(leg):
+    # A = M L gives six equal mode masses: the full QEP (n = 24) must show exactly three
+    # distinct frequencies with 6 slow, 12 redistribution and 6 fast pairs (hexapod.md §5.1-5.2)
+    text = cli.section4_full_model_report(leg, 10.0, cli.SECTION4_GAINS)
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "yes" in line]
+    assert len(rows) == 3
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert cells[8] == "6/12/6"
+        assert float(cells[4]) < 1e-10  # full roots vs quartics ∪ pairs, relative
+        assert float(cells[2]) == pytest.approx(float(cells[3]), rel=1e-9)  # δ full vs quartics

@@ -81,6 +81,34 @@ inline poly::Polynomial<double> isotropic_quartic(const IsotropicLeg& leg, doubl
   return parts.p0 + parts.p1 * k;
 }
 
+/// The quartic (3.6) with a2 AS PRINTED in the paper, i.e. WITHOUT the +ββ0 term — a misprint
+/// (hexapod.md §11.12): its roots do not reproduce the full model's. Provided only so that
+/// tests can show the mismatch; use isotropic_quartic() for anything else.
+inline poly::Polynomial<double> printed_quartic(const IsotropicLeg& leg, double Mn, double k) {
+  constexpr const char* where = "printed_quartic";
+  detail::check_gain(k, where);
+  auto c = isotropic_quartic(leg, Mn, k).coefficients();
+  c[2] -= leg.beta * leg.beta0;  // the printed a2 lacks ββ0
+  return poly::Polynomial<double>(c);
+}
+
+namespace detail {
+/// Unchecked ascending coefficients of (3.6) at gain k (fixed size, no allocation); for inner
+/// loops on parameters validated elsewhere. Same formula as isotropic_quartic_affine().
+inline Eigen::Matrix<double, 5, 1> quartic_coefficients(const IsotropicLeg& leg, double Mn,
+                                                        double k) {
+  const double m = leg.m, m0 = leg.m0, c = leg.c, b = leg.beta, b0 = leg.beta0, g = leg.gamma;
+  Eigen::Matrix<double, 5, 1> a;
+  a << c * g, c * b0 + g * b, g * (Mn + m) + c * (Mn + m0) + k * c * Mn + b * b0,
+      b * (Mn + m0) + b0 * (Mn + m), Mn * (m + m0) + m * m0;
+  return a;
+}
+/// Unchecked ascending coefficients of the redistribution pair (5.1) at gain k.
+inline Eigen::Vector3d redistribution_coefficients(const IsotropicLeg& leg, double k) {
+  return Eigen::Vector3d((1 + k) * leg.c + leg.gamma, leg.beta + leg.beta0, leg.m + leg.m0);
+}
+}  // namespace detail
+
 /// The redistribution pair of §5.1: (m+m0) z^2 + (β+β0) z + (1+k)c + γ (3N−6 copies).
 inline poly::Polynomial<double> redistribution_quadratic(const IsotropicLeg& leg, double k) {
   constexpr const char* where = "redistribution_quadratic";

@@ -1,0 +1,161 @@
+// walker/hexapod/fast_slow.hpp — stiff legs: the fast and slow reduced problems of the
+// small-motion model (hexapod.md §4, the paper's (2.1)–(2.11)) and the split of the full roots.
+//
+// Stiff family (2.1): C_i = λ² C_i^1, B_i = λ B_i^1, λ ≫ 1.
+//  * Fast: 6N roots z_j = λ w_j + O(1), w_j the roots of det(Λ w² + 𝓜 w + 𝓝) = 0 (2.4)–(2.5).
+//    Implemented with C^1 = C, B^1 = B (λ = 1), so the reduced roots ARE the leading-order
+//    approximations of the fast roots: |z_fast - w| = O(1) absolute.
+//  * Slow: 12 roots z = z'_j + O(1/λ), z'_j the roots of
+//    det((A_q + k A_F) z² + B_q z + G_q) = 0 (2.10).
+// Caveat (§4.2): where sym(A_q + k A_F) loses definiteness, a root of (2.10) passes through
+// infinity; SlowReduced reports the definiteness alongside the roots.
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/hexapod/characteristic_roots.hpp>
+#include <walker/hexapod/small_motion_model.hpp>
+#include <walker/linalg/assignment.hpp>
+#include <walker/linalg/quadratic_eigen.hpp>
+#include <walker/linalg/symmetric.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace walker::hexapod {
+
+/// The fast reduced problem (2.4)–(2.5): det(Λ w² + 𝓜 w + 𝓝) = 0, 3N x 3N.
+struct FastReduced {
+  Eigen::MatrixXd Lambda;  ///< Λ = Λ0 - Λ1, symmetric positive definite (Schur complement of A_q in M_s)
+  Eigen::MatrixXd Mcal;    ///< 𝓜 = diag(B_j), symmetric positive definite
+  Eigen::MatrixXd Ncal;    ///< 𝓝 = 𝓝0 - 𝓝1, non-symmetric in general
+  Eigen::VectorXcd roots;  ///< the 6N roots (QEP order)
+};
+
+/// The slow reduced problem (2.10): det(P z² + B_q z + G_q) = 0, P = A_q + k A_F, 6 x 6.
+struct SlowReduced {
+  Eigen::Matrix<double, 6, 6> Aq, AF, Bq, Gq;
+  Eigen::Matrix<double, 6, 6> P;   ///< A_q + k A_F
+  Eigen::Matrix<double, 6, 6> Ps;  ///< sym P
+  Eigen::Matrix<double, 6, 6> Pa;  ///< asym P
+  Eigen::VectorXcd roots;          ///< the 12 roots (QEP order; infinite ones last if P is singular)
+  double min_eig_Ps;               ///< λmin(P_s)
+  bool Ps_positive_definite;       ///< λmin(P_s) > 0
+  double det_Ps;                   ///< det P_s (sign change = a root through infinity, §4.2)
+};
+
+/// Fast reduced problem (2.4)–(2.5) at gain k, with C^1 = C, B^1 = B:
+///   U_i = L_i'A_i^0 - A_i^{*'} (6x3), A_q = A + Σ L_i'A_i^0 L_i,
+///   Λ = diag(A_j^0 + A_j) - [U_i' A_q^{-1} U_j],  𝓜 = diag(B_j),
+///   𝓝 = diag((1+k) C_j) - k [U_i' A_q^{-1} L_j' C_j].
+inline FastReduced fast_reduced(const SmallMotionModel& model, double k) {
+  require(std::isfinite(k), arg_context("fast_reduced", "k"), "is not finite (", k, ")");
+  const Eigen::Index N = model.num_legs(), m = 3 * N;
+  Eigen::MatrixXd U(6, m), V(6, m);  // U = [U_1 .. U_N], V = [L_1'C_1 .. L_N'C_N]
+  FastReduced f;
+  f.Lambda = Eigen::MatrixXd::Zero(m, m);
+  f.Mcal = Eigen::MatrixXd::Zero(m, m);
+  f.Ncal = Eigen::MatrixXd::Zero(m, m);
+  for (Eigen::Index j = 0; j < N; ++j) {
+    const Leg& leg = model.legs()[static_cast<std::size_t>(j)];
+    const Eigen::Matrix<double, 3, 6> Lj = model.L(j);
+    U.middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
+    V.middleCols<3>(3 * j) = Lj.transpose() * leg.C;
+    f.Lambda.block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;      // Λ0
+    f.Mcal.block<3, 3>(3 * j, 3 * j) = leg.B;                 // 𝓜
+    f.Ncal.block<3, 3>(3 * j, 3 * j) = (1 + k) * leg.C;       // 𝓝0
+  }
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(model.A_q());
+  require<NumericalError>(llt.info() == Eigen::Success,
+                          "fast_reduced: Cholesky factorisation of A_q failed");
+  const Eigen::MatrixXd X = llt.solve(U);  // A_q^{-1} U
+  f.Lambda -= U.transpose() * X;                             // Λ1 (2.5)
+  f.Lambda = linalg::sym(f.Lambda);
+  f.Ncal.noalias() -= k * (X.transpose() * V);               // 𝓝1 (2.5)
+  f.roots = linalg::quadratic_eigen(f.Lambda, f.Mcal, f.Ncal).values;  // (2.4)
+  return f;
+}
+
+/// Slow reduced problem (2.10) at gain k.
+inline SlowReduced slow_reduced(const SmallMotionModel& model, double k) {
+  require(std::isfinite(k), arg_context("slow_reduced", "k"), "is not finite (", k, ")");
+  SlowReduced s;
+  s.Aq = model.A_q();
+  s.AF = model.A_F();
+  s.Bq = model.B_q();
+  s.Gq = model.G_q();
+  s.P = s.Aq + k * s.AF;
+  s.Ps = linalg::sym(s.P);
+  s.Pa = linalg::asym(s.P);
+  s.min_eig_Ps = linalg::lambda_min(s.Ps);
+  s.Ps_positive_definite = s.min_eig_Ps > 0;
+  s.det_Ps = s.Ps.determinant();
+  s.roots = linalg::quadratic_eigen(s.P, s.Bq, s.Gq).values;  // (2.10)
+  return s;
+}
+
+/// Split of the full roots into fast and slow (hexapod.md §9) and their match to the reduced roots.
+struct RootSplit {
+  std::vector<Eigen::Index> fast;  ///< indices into the full root vector: the 6N largest moduli
+  std::vector<Eigen::Index> slow;  ///< the other 12
+  double separation;               ///< min |fast| / max |slow|: > 1 meaningful, ≫ 1 asymptotic
+  bool Ps_positive_definite;       ///< of the slow problem (caveat §4.2)
+  Eigen::VectorXd fast_match_error;  ///< |z_fast[i] - matched fast reduced root|, parallel to `fast`
+  Eigen::VectorXd slow_match_error;  ///< |z_slow[i] - matched slow reduced root|, parallel to `slow`
+  Eigen::VectorXcd fast_reference;   ///< the fast reduced root matched to fast[i]
+  Eigen::VectorXcd slow_reference;   ///< the slow reduced root matched to slow[i]
+};
+
+/// Split `full_roots` (the 6N + 12 roots of the model at gain k) by modulus — the 6N largest
+/// are fast — and match each group to the fast (2.4) / slow (2.10) reduced roots by optimal
+/// assignment (minimal sum of squared distances).
+inline RootSplit split_roots(const SmallMotionModel& model, double k,
+                             const Eigen::Ref<const Eigen::VectorXcd>& full_roots) {
+  constexpr const char* where = "split_roots";
+  const Eigen::Index N = model.num_legs(), nf = 6 * N, n = nf + 12;
+  require<DimensionError>(full_roots.size() == n, arg_context(where, "full_roots"),
+                          "must hold the 6N + 12 = ", n, " roots of the model, got ",
+                          full_roots.size());
+  std::vector<Eigen::Index> idx(static_cast<std::size_t>(n));
+  std::iota(idx.begin(), idx.end(), Eigen::Index(0));
+  std::stable_sort(idx.begin(), idx.end(), [&full_roots](Eigen::Index a, Eigen::Index b) {
+    return std::abs(full_roots[a]) > std::abs(full_roots[b]);
+  });
+  RootSplit r;
+  r.fast.assign(idx.begin(), idx.begin() + nf);
+  r.slow.assign(idx.begin() + nf, idx.end());
+  const double min_fast = std::abs(full_roots[r.fast.back()]);
+  const double max_slow = std::abs(full_roots[r.slow.front()]);
+  r.separation = max_slow > 0 ? min_fast / max_slow : std::numeric_limits<double>::infinity();
+
+  const FastReduced f = fast_reduced(model, k);
+  const SlowReduced s = slow_reduced(model, k);
+  r.Ps_positive_definite = s.Ps_positive_definite;
+  auto match = [&full_roots](const std::vector<Eigen::Index>& group, const Eigen::VectorXcd& ref,
+                             Eigen::VectorXd& err, Eigen::VectorXcd& matched) {
+    Eigen::VectorXcd z(static_cast<Eigen::Index>(group.size()));
+    for (std::size_t i = 0; i < group.size(); ++i)
+      z[static_cast<Eigen::Index>(i)] = full_roots[group[i]];
+    const linalg::RootMatch mr = linalg::match_roots(z, ref);
+    err = mr.error;
+    matched.resize(z.size());
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+      matched[i] = ref[mr.index[static_cast<std::size_t>(i)]];
+  };
+  match(r.fast, f.roots, r.fast_match_error, r.fast_reference);
+  match(r.slow, s.roots, r.slow_match_error, r.slow_reference);
+  return r;
+}
+
+/// split_roots() on the model's own roots at gain k (characteristic_roots()).
+inline RootSplit split_roots(const SmallMotionModel& model, double k) {
+  return split_roots(model, k, characteristic_roots(model, k).qep.values);
+}
+
+}  // namespace walker::hexapod

@@ -1,0 +1,318 @@
+// walker/hexapod/small_motion_model.hpp — the linear small-motion model (1.6) of a walking
+// machine with support-reaction (force) feedback (Gorinevsky & Shneider; hexapod.md §1–§3).
+//
+// State z = (q', y_1', ..., y_N')' of dimension n = 6 + 3N: q = (R', φ')' the small body
+// translation and rotation, y_i the absolute small displacement of foot i (= sensor
+// deformation). The equations of motion are the block second-order system
+//     M z'' + D z' + K(k) z = (0, f_1', ..., f_N')'    (paper form), K(k) = K0 + k K1,
+// in one of two equivalent forms (hexapod.md §3):
+//   Form::Paper     — rows = Lagrange equations in q (at fixed x) and in x_i, as printed (1.6)
+//                     (with the corrections of hexapod.md §11); M non-symmetric;
+//   Form::Symmetric — rows = Lagrange equations in (q, y_i); M_s, D_s, K0 symmetric positive
+//                     definite, K1 non-symmetric (the circulatory force-feedback term).
+// (M, D, K)_paper = T (M, D, K)_sym with T = [[E6, L_1', ..., L_N'], [0, E_3N]], det T = 1,
+// so both forms have the same characteristic polynomial S(z) = det(M z^2 + D z + K(k)).
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/linalg/symmetric.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace walker::hexapod {
+
+/// One stance leg: foot position and the 3x3 / 3x6 matrices of hexapod.md §1 (SI units).
+/// Symmetric matrices are symmetrised by SmallMotionModel after the symmetry check; A_star is
+/// taken as is. Every matrix defaults to zero (so an unset positive-definite matrix is
+/// reported by the model's validation).
+struct Leg {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();  ///< foot position r_i in the body frame [m]
+  bool has_L = false;                           ///< use the explicit L below instead of r
+  Eigen::Matrix<double, 3, 6> L = Eigen::Matrix<double, 3, 6>::Zero();  ///< explicit L_i
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();    ///< A_i: leg kinetic energy in y_i', >= 0 [kg]
+  Eigen::Matrix3d A0 = Eigen::Matrix3d::Zero();   ///< A_i^0: rotor inertia at the foot, > 0 [kg]
+  Eigen::Matrix<double, 3, 6> A_star = Eigen::Matrix<double, 3, 6>::Zero();  ///< A_i^*: cross term y_i'' A_i^* q'
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero();    ///< B_i: sensor damping, > 0 [N s/m]
+  Eigen::Matrix3d B0 = Eigen::Matrix3d::Zero();   ///< B_i^0: motor damping at the foot, > 0 [N s/m]
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();    ///< C_i: sensor stiffness, > 0 [N/m]
+  Eigen::Matrix3d G = Eigen::Matrix3d::Zero();    ///< G_i: position-servo stiffness at the foot, > 0 [N/m]
+};
+
+/// Which rows of (1.6) form the system (see the file header).
+enum class Form { Paper, Symmetric };
+
+/// M z'' + D z' + K z (n x n, n = 6 + 3N).
+struct SecondOrderSystem {
+  Eigen::MatrixXd M, D, K;
+};
+
+/// K(k) = K0 + k K1.
+struct AffineStiffness {
+  Eigen::MatrixXd K0, K1;
+};
+
+/// Tolerances of the construction-time validation.
+struct ModelTolerances {
+  /// Relative symmetry tolerance: a matrix X that must be symmetric passes if
+  /// ||X - X'||_F <= symmetry * ||X||_F. Also the relative tolerance of the A_i >= 0 check
+  /// (λmin(A_i) >= -symmetry ||A_i||_F).
+  double symmetry = 1e-10;
+  /// Relative rank tolerance of the foot-point inertia L = Σ L_i'L_i: the feet are accepted
+  /// if λmin(L) > rank * λmax(L) (collinear feet give λmin(L) = 0).
+  double rank = 1e-10;
+};
+
+/// The validated model (1.6): body inertia A (6x6) and N >= 3 stance legs.
+///
+/// Validation at construction (InvalidArgument, messages name the leg and the matrix):
+///  * every entry finite; A symmetric (relative tolerance tol.symmetry) and positive definite;
+///  * per leg: A_i symmetric >= 0; A_i^0, B_i, B_i^0, C_i, G_i symmetric > 0; A_i^* any 3x6;
+///  * N >= 3 and the foot-point inertia L = Σ L_i'L_i positive definite (rank 6: the feet are
+///    not collinear), relative rank tolerance tol.rank;
+///  * the kinetic-energy matrix M_s of the symmetric form (the quadratic form (1.2) in
+///    (q', y_i')) positive definite — it fails only if the cross terms A_i^* are too large.
+/// Symmetric matrices are stored symmetrised (hexapod.md §9). Legs are numbered from 0 (their
+/// position in `legs`), in messages and in L(i).
+class SmallMotionModel {
+ public:
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  using Matrix36d = Eigen::Matrix<double, 3, 6>;
+
+  SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs, ModelTolerances tol = {})
+      : A_(A), legs_(std::move(legs)), tol_(tol) {
+    constexpr const char* where = "SmallMotionModel";
+    require(std::isfinite(tol_.symmetry) && tol_.symmetry >= 0 && std::isfinite(tol_.rank) &&
+                tol_.rank >= 0,
+            arg_context(where, "tol"), "tolerances must be finite and >= 0, got symmetry = ",
+            tol_.symmetry, ", rank = ", tol_.rank);
+    require_finite(A_, where, "A");
+    linalg::require_symmetric(A_, tol_.symmetry, where, "A", "matrix 'A'");
+    linalg::require_positive_definite(A_, where, "A", "matrix 'A'");
+    A_ = linalg::sym(A_);
+    require(legs_.size() >= 3, arg_context(where, "legs"),
+            "at least 3 stance legs are needed (L = sum L_i'L_i must have rank 6), got ",
+            legs_.size());
+    L_.reserve(legs_.size());
+    for (std::size_t i = 0; i < legs_.size(); ++i) {
+      Leg& leg = legs_[i];
+      const std::string who = "leg " + std::to_string(i) + ": ";
+      auto finite = [&](const auto& X, const char* name) {
+        for (Eigen::Index c = 0; c < X.cols(); ++c)
+          for (Eigen::Index r = 0; r < X.rows(); ++r)
+            if (!std::isfinite(X(r, c)))
+              fail<InvalidArgument>(arg_context(where, "legs"), who, "matrix '", name,
+                                    "' entry (", r, ", ", c, ") is not finite (", X(r, c), ")");
+      };
+      auto spd = [&](Eigen::Matrix3d& X, const char* name) {
+        finite(X, name);
+        const std::string what = who + "matrix '" + name + "'";
+        linalg::require_symmetric(X, tol_.symmetry, where, "legs", what);
+        linalg::require_positive_definite(X, where, "legs", what);
+        X = linalg::sym(X);
+      };
+      if (leg.has_L) finite(leg.L, "L");
+      else finite(leg.r, "r");
+      finite(leg.A, "A");
+      {
+        const std::string what = who + "matrix 'A'";
+        linalg::require_symmetric(leg.A, tol_.symmetry, where, "legs", what);
+        linalg::require_positive_semidefinite(leg.A, tol_.symmetry, where, "legs", what);
+        leg.A = linalg::sym(leg.A);
+      }
+      spd(leg.A0, "A0");
+      finite(leg.A_star, "A_star");
+      spd(leg.B, "B");
+      spd(leg.B0, "B0");
+      spd(leg.C, "C");
+      spd(leg.G, "G");
+      L_.push_back(leg.has_L ? leg.L : foot_L(leg.r));
+    }
+    // Aggregates (hexapod.md §4.2).
+    Lsum_.setZero();
+    Aq_ = A_;
+    AF_ = A_;
+    Bq_.setZero();
+    Gq_.setZero();
+    for (std::size_t i = 0; i < legs_.size(); ++i) {
+      const Matrix36d& Li = L_[i];
+      const Leg& leg = legs_[i];
+      Lsum_ += Li.transpose() * Li;
+      Aq_ += Li.transpose() * leg.A0 * Li;
+      AF_ += Li.transpose() * leg.A_star;
+      Bq_ += Li.transpose() * leg.B0 * Li;
+      Gq_ += Li.transpose() * leg.G * Li;
+    }
+    Lsum_ = linalg::sym(Lsum_);
+    Aq_ = linalg::sym(Aq_);
+    Bq_ = linalg::sym(Bq_);
+    Gq_ = linalg::sym(Gq_);
+    {
+      Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum_, Eigen::EigenvaluesOnly);
+      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
+      require(lmin > tol_.rank * lmax, arg_context(where, "legs"),
+              "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
+              lmax, "): the feet are collinear (or the explicit L_i are degenerate); rank 6 "
+              "needs at least 3 non-collinear feet");
+    }
+    {
+      const Eigen::MatrixXd Ms = mass_matrix(Form::Symmetric);
+      if (!linalg::is_positive_definite(Ms))
+        fail<InvalidArgument>(arg_context(where, "legs"),
+                              "the kinetic-energy matrix M_s of (1.2) in (q', y') is not "
+                              "positive definite (smallest eigenvalue ",
+                              linalg::lambda_min(Ms), "): the cross terms A_i^* are too large");
+    }
+  }
+
+  /// Body kinetic-energy matrix A (6x6, symmetrised).
+  const Matrix6d& A() const { return A_; }
+  /// The stance legs (symmetric matrices symmetrised).
+  const std::vector<Leg>& legs() const { return legs_; }
+  /// Number of stance legs N.
+  Eigen::Index num_legs() const { return static_cast<Eigen::Index>(legs_.size()); }
+  /// State dimension n = 6 + 3N.
+  Eigen::Index dimension() const { return 6 + 3 * num_legs(); }
+  /// The tolerances used at construction.
+  const ModelTolerances& tolerances() const { return tol_; }
+
+  /// L_i = [E, -[r_i]x] (1.1), or the leg's explicit L.
+  Matrix36d L(Eigen::Index i) const {
+    require(i >= 0 && i < num_legs(), arg_context("SmallMotionModel::L", "i"),
+            "leg index out of range [0, ", num_legs(), "), got ", i);
+    return L_[static_cast<std::size_t>(i)];
+  }
+
+  /// L_p = [E, -[p]x]: the small displacement of the body point p is L_p q (1.1).
+  static Matrix36d foot_L(const Eigen::Vector3d& p) {
+    Matrix36d Lp;
+    Lp.leftCols<3>().setIdentity();
+    Lp.rightCols<3>() << 0, p.z(), -p.y(),  //
+        -p.z(), 0, p.x(),                   //
+        p.y(), -p.x(), 0;                   // -[p]x
+    return Lp;
+  }
+
+  /// Foot-point inertia L = Σ L_i'L_i (6x6, positive definite).
+  const Matrix6d& foot_inertia() const { return Lsum_; }
+  /// A_q = A + Σ L_i'A_i^0 L_i (2.10): kinetic energy of the body with rigid legs, > 0.
+  const Matrix6d& A_q() const { return Aq_; }
+  /// A_F = A + Σ L_i'A_i^* (2.10), non-symmetric in general.
+  const Matrix6d& A_F() const { return AF_; }
+  /// B_q = Σ L_i'B_i^0 L_i (2.10), > 0.
+  const Matrix6d& B_q() const { return Bq_; }
+  /// G_q = Σ L_i'G_i L_i (2.10), > 0.
+  const Matrix6d& G_q() const { return Gq_; }
+
+  /// The block second-order system at gain k (any finite k; physically k >= 0), in the given
+  /// form: the two tables of hexapod.md §3.
+  SecondOrderSystem matrices(double k, Form form = Form::Symmetric) const {
+    require(std::isfinite(k), arg_context("SmallMotionModel::matrices", "k"), "is not finite (",
+            k, ")");
+    SecondOrderSystem s;
+    s.M = mass_matrix(form);
+    s.D = damping_matrix(form);
+    const AffineStiffness ks = stiffness(form);
+    s.K = ks.K0 + k * ks.K1;
+    return s;
+  }
+
+  /// K(k) = K0 + k K1 in the given form (hexapod.md §3).
+  AffineStiffness stiffness(Form form = Form::Symmetric) const {
+    const Eigen::Index n = dimension();
+    AffineStiffness s;
+    s.K0 = Eigen::MatrixXd::Zero(n, n);
+    s.K1 = Eigen::MatrixXd::Zero(n, n);
+    const bool paper = form == Form::Paper;
+    if (!paper) s.K0.topLeftCorner<6, 6>() = Gq_;
+    for (Eigen::Index j = 0; j < num_legs(); ++j) {
+      const Leg& leg = legs_[static_cast<std::size_t>(j)];
+      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+      const Eigen::Index c = 6 + 3 * j;
+      if (paper) {
+        s.K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
+      } else {
+        s.K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
+        s.K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
+      }
+      s.K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
+      s.K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
+      s.K1.block<3, 3>(c, c) = leg.C;
+    }
+    return s;
+  }
+
+  /// The mass matrix M of the given form (hexapod.md §3).
+  Eigen::MatrixXd mass_matrix(Form form = Form::Symmetric) const {
+    const Eigen::Index n = dimension();
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+    const bool paper = form == Form::Paper;
+    M.topLeftCorner<6, 6>() = paper ? AF_ : Aq_;              // A_F | A_q
+    for (Eigen::Index j = 0; j < num_legs(); ++j) {
+      const Leg& leg = legs_[static_cast<std::size_t>(j)];
+      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+      const Eigen::Index c = 6 + 3 * j;
+      M.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.A + leg.A_star.transpose())
+                                  : Matrix<6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
+      M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
+      M.block<3, 3>(c, c) = leg.A + leg.A0;
+    }
+    return M;
+  }
+
+  /// The damping matrix D of the given form (hexapod.md §3).
+  Eigen::MatrixXd damping_matrix(Form form = Form::Symmetric) const {
+    const Eigen::Index n = dimension();
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+    const bool paper = form == Form::Paper;
+    if (!paper) D.topLeftCorner<6, 6>() = Bq_;
+    for (Eigen::Index j = 0; j < num_legs(); ++j) {
+      const Leg& leg = legs_[static_cast<std::size_t>(j)];
+      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+      const Eigen::Index c = 6 + 3 * j;
+      D.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.B)
+                                  : Matrix<6, 3>(-Lj.transpose() * leg.B0);
+      D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
+      D.block<3, 3>(c, c) = leg.B + leg.B0;
+    }
+    return D;
+  }
+
+  /// 𝐓 = [[E6, L_1', ..., L_N'], [0, E_3N]]: (M, D, K)_paper = 𝐓 (M, D, K)_sym (hexapod.md §3).
+  Eigen::MatrixXd paper_from_symmetric_transform() const {
+    const Eigen::Index n = dimension();
+    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
+    for (Eigen::Index j = 0; j < num_legs(); ++j)
+      T.block<6, 3>(0, 6 + 3 * j) = L_[static_cast<std::size_t>(j)].transpose();
+    return T;
+  }
+
+  /// Input matrix of the foot forces f = (f_1', ..., f_N')' (n x 3N): the right-hand side is
+  /// input_matrix(form) * f — (0, f) in the paper form, (-Σ L_i'f_i, f) in the symmetric form.
+  Eigen::MatrixXd input_matrix(Form form = Form::Symmetric) const {
+    const Eigen::Index n = dimension(), m = 3 * num_legs();
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, m);
+    F.bottomRows(m).setIdentity();
+    if (form == Form::Symmetric)
+      for (Eigen::Index j = 0; j < num_legs(); ++j)
+        F.block<6, 3>(0, 3 * j) = -L_[static_cast<std::size_t>(j)].transpose();
+    return F;
+  }
+
+ private:
+  template <int R, int C>
+  using Matrix = Eigen::Matrix<double, R, C>;
+
+  Matrix6d A_;
+  std::vector<Leg> legs_;
+  ModelTolerances tol_;
+  std::vector<Matrix36d> L_;
+  Matrix6d Lsum_, Aq_, AF_, Bq_, Gq_;
+};
+
+}  // namespace walker::hexapod

@@ -1,0 +1,36 @@
+// tests/cpp/alloc_counter.hpp — counting heap allocations, for the "does not allocate" tests.
+// Eigen allocates through std::malloc (aligned_malloc) and operator new ends in malloc too, so
+// malloc is the one place to count (alloc_counter.cpp replaces it). glibc only (its
+// __libc_malloc is the real allocator); not under AddressSanitizer, which owns malloc.
+#pragma once
+
+#include <cstdlib>
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define WALKER_TEST_COUNT_ALLOCS 1
+#else
+#define WALKER_TEST_COUNT_ALLOCS 0
+#endif
+
+namespace walker_test {
+
+/// Whether count_allocations() counts (false: sanitizer or non-glibc build).
+inline constexpr bool kCanCountAllocations = WALKER_TEST_COUNT_ALLOCS != 0;
+
+namespace detail {
+void arm_allocation_counter(bool on);  ///< on: reset the count and start counting
+long allocation_count();
+}  // namespace detail
+
+/// The number of malloc calls made (by any thread) while f() runs.
+template <class F>
+long count_allocations(F&& f) {
+  struct Armed {
+    Armed() { detail::arm_allocation_counter(true); }
+    ~Armed() { detail::arm_allocation_counter(false); }
+  } armed;
+  f();
+  return detail::allocation_count();
+}
+
+}  // namespace walker_test
