@@ -1,4 +1,20 @@
-"""Time-domain integration on SUNDIALS CVODE (C++ ``walker::ode``)."""
-from ._core.ode import Trajectory, solve_linear, sundials_version  # noqa: F401
+"""Time-domain integration on SUNDIALS CVODE (C++ ``walker::ode``).
 
-__all__ = ["Trajectory", "solve_linear", "sundials_version"]
+* :func:`solve` — y' = f(t, y) with Python callables (convenience; every evaluation calls
+  Python, so it is slow: C++ models such as :func:`walker.hexapod.simulate` never do);
+  BDF or Adams, analytic or difference-quotient Jacobian, output from CVODE's interpolant,
+  events with stop/restart, breakpoints, statistics.
+* :func:`solve_linear` — y' = A y entirely in C++ (BDF, exact Jacobian).
+"""
+from ._core.ode import (  # noqa: F401
+    Event,
+    Solution,
+    Statistics,
+    Trajectory,
+    solve,
+    solve_linear,
+    sundials_version,
+)
+
+__all__ = ["Event", "Solution", "Statistics", "Trajectory", "solve", "solve_linear",
+           "sundials_version"]
