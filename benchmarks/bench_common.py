@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import platform
 import statistics
 import timeit
 from contextlib import nullcontext
-from typing import Callable, ContextManager
+from typing import Callable, ContextManager, Optional
 
 import numpy as np
 
@@ -95,3 +96,12 @@ def load_google_benchmark(path: str, *, per_item: bool = False) -> list[tuple[st
         counters = {k: v for k, v in b.items() if k not in _NOT_COUNTERS and isinstance(v, (int, float))}
         out.append((b.get("run_name", b["name"]), t, counters))
     return out
+
+
+def emit(lines: list[str], out: Optional[str]) -> None:
+    """Print the markdown report and also write it to `out` when given."""
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if out:
+        with open(out, "w") as f:
+            f.write(text)

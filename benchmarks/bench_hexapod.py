@@ -32,13 +32,12 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 from typing import Optional
 
 import numpy as np
 
-from bench_common import blas_limiter, environment, fmt, load_google_benchmark, median_time
+from bench_common import blas_limiter, emit, environment, fmt, load_google_benchmark, median_time
 from walker import hexapod, linalg
 
 EPS = float(np.finfo(np.float64).eps)
@@ -304,11 +303,7 @@ def main(argv: Optional[list[str]] = None) -> int:
                    f"agree to {agree:.1e} (relative, multiset). Total benchmark time: "
                    f"{time.perf_counter() - t_start:.1f} s.")
 
-    text = "\n".join(out) + "\n"
-    sys.stdout.write(text)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
+    emit(out, args.out)
     return 0
 
 

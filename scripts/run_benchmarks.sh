@@ -29,3 +29,6 @@ done
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 .venv/bin/python benchmarks/bench_hexapod.py --cpp-json "$out/bench_qep.json" \
   --cpp-json "$out/bench_hexapod.json" --out "$out/bench_hexapod.md" "$@"
+
+# the time domain: walker.hexapod.simulate against scipy.integrate.solve_ivp (BDF, RK45)
+.venv/bin/python benchmarks/bench_simulate.py --out "$out/bench_simulate.md"

@@ -8,4 +8,5 @@
 #include "walker/hexapod/isotropic_model.hpp"
 #include "walker/hexapod/isotropic_quartic.hpp"
 #include "walker/hexapod/metelitsyn.hpp"
+#include "walker/hexapod/simulate.hpp"
 #include "walker/hexapod/small_motion_model.hpp"

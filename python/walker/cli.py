@@ -267,6 +267,31 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def section4_isotropic_model(args: argparse.Namespace) -> "hexapod.IsotropicModel":
+    """The six-leg isotropic model of the section-4 experiment (A = M·L, §5.5)."""
+    leg = hexapod.IsotropicLeg(
+        m=args.leg_mass, m0=SECTION4["m0"], c=SECTION4["c"],
+        beta=args.sensor_damping if args.sensor_damping is not None else DEFAULT_SENSOR_TAU * SECTION4["c"],
+        beta0=SECTION4["beta0"], gamma=SECTION4["gamma"],
+    )
+    feet = section4_feet()
+    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum
+    return hexapod.IsotropicModel(SECTION4["M"] * L, feet, leg)
+
+
+def cmd_plot_transient(args: argparse.Namespace) -> int:
+    from .plots import transient_figure
+
+    iso = section4_isotropic_model(args)
+    out = Path(args.out)
+    res = transient_figure(iso, args.k, (0.0, 0.0, args.force), out, t_end=args.t_end,
+                           progress=lambda s: print(f"[walker plot transient] {s}", flush=True))
+    print(f"full model: {res['steps']} CVODE steps over {args.t_end:g} s; Tikhonov error "
+          f"slope over lambda = {res['slope']:.2f} (theory: -1)")
+    print(f"figure written to {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="walker", description="Dynamics and stability analysis of walking machines."
@@ -284,6 +309,21 @@ def build_parser() -> argparse.ArgumentParser:
         help="isotropic sensor damping beta [N s/m] (not printed; default 1e-3 s * c)",
     )
     rep.set_defaults(func=cmd_reproduce)
+
+    plot = sub.add_parser("plot", help="figures of the time-domain results")
+    plot_sub = plot.add_subparsers(dest="figure", required=True)
+    tr = plot_sub.add_parser(
+        "transient",
+        help="section-4 hexapod: step force on one leg, full vs slow (Tikhonov) model, and the "
+             "1/lambda convergence of the stiff family")
+    tr.add_argument("--out", default="transient.png", help="output file (png, pdf, svg)")
+    tr.add_argument("--k", type=float, default=160.0, help="force-feedback gain (default 160)")
+    tr.add_argument("--force", type=float, default=-500.0,
+                    help="vertical step force on leg 0 [N] (default -500)")
+    tr.add_argument("--t-end", type=float, default=3.0, help="duration [s] (default 3)")
+    tr.add_argument("--leg-mass", type=float, default=DEFAULT_LEG_MASS)
+    tr.add_argument("--sensor-damping", type=float, default=None)
+    tr.set_defaults(func=cmd_plot_transient)
     return parser
 
 

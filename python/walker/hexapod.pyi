@@ -5,6 +5,7 @@ import numpy as np
 import numpy.typing as npt
 
 from .linalg import QepResult
+from .ode import Statistics
 from .poly import Polynomial
 
 _FloatArray = npt.NDArray[np.float64]
@@ -47,6 +48,11 @@ __all__ = [
     "rigid_leg_amplitude",
     "modal_transfer_full",
     "mode_response_full",
+    "Forcing",
+    "Transient",
+    "SlowTransient",
+    "simulate",
+    "simulate_slow",
 ]
 
 # ----------------------------------------------------------------- isotropic-leg scalars (§5)
@@ -365,3 +371,89 @@ def mode_response(iso: IsotropicModel, k: float, omega: npt.ArrayLike) -> _Compl
 def rigid_leg_amplitude(iso: IsotropicModel, k: float, omega: npt.ArrayLike) -> _FloatArray: ...
 def modal_transfer_full(iso: IsotropicModel, k: float, omega: npt.ArrayLike) -> _ComplexArray: ...
 def mode_response_full(iso: IsotropicModel, k: float, omega: npt.ArrayLike) -> _ComplexArray: ...
+
+class Forcing:
+    """One force profile f(t) in R^3 [N] on one stance leg (legs numbered from 0)."""
+
+    @staticmethod
+    def step(leg: int, F: npt.ArrayLike, t0: float = ...) -> Forcing: ...
+    @staticmethod
+    def pulse(leg: int, impulse: npt.ArrayLike, t0: float, duration: float) -> Forcing: ...
+    @staticmethod
+    def harmonic(
+        leg: int, cos_amplitude: npt.ArrayLike, omega: float,
+        sin_amplitude: Optional[npt.ArrayLike] = ...
+    ) -> Forcing: ...
+    @staticmethod
+    def sampled(leg: int, times: npt.ArrayLike, values: npt.ArrayLike) -> Forcing: ...
+    @property
+    def kind(self) -> str: ...
+    @property
+    def leg(self) -> int: ...
+    def __call__(self, t: float) -> _FloatArray: ...
+    def breakpoints(self) -> list[float]: ...
+
+class Transient:
+    """simulate(): row j of each array is the state at t[j]."""
+
+    @property
+    def t(self) -> _FloatArray: ...
+    @property
+    def q(self) -> _FloatArray: ...
+    @property
+    def qdot(self) -> _FloatArray: ...
+    @property
+    def y(self) -> _FloatArray: ...
+    @property
+    def ydot(self) -> _FloatArray: ...
+    @property
+    def F(self) -> _FloatArray: ...
+    @property
+    def energy(self) -> _FloatArray: ...
+    @property
+    def stats(self) -> Statistics: ...
+
+class SlowTransient:
+    """simulate_slow(): the forced slow model of section 4.2."""
+
+    @property
+    def t(self) -> _FloatArray: ...
+    @property
+    def q(self) -> _FloatArray: ...
+    @property
+    def qdot(self) -> _FloatArray: ...
+    @property
+    def stats(self) -> Statistics: ...
+
+def simulate(
+    model: SmallMotionModel,
+    k: float,
+    times: npt.ArrayLike,
+    *,
+    q0: Optional[npt.ArrayLike] = ...,
+    qdot0: Optional[npt.ArrayLike] = ...,
+    y0: Optional[npt.ArrayLike] = ...,
+    ydot0: Optional[npt.ArrayLike] = ...,
+    forces: Optional[object] = ...,
+    method: str = ...,
+    rtol: float = ...,
+    atol: float = ...,
+    analytic_jacobian: bool = ...,
+    max_steps: int = ...,
+    max_step: float = ...,
+) -> Transient: ...
+def simulate_slow(
+    model: SmallMotionModel,
+    k: float,
+    times: npt.ArrayLike,
+    *,
+    q0: Optional[npt.ArrayLike] = ...,
+    qdot0: Optional[npt.ArrayLike] = ...,
+    forces: Optional[object] = ...,
+    method: str = ...,
+    rtol: float = ...,
+    atol: float = ...,
+    analytic_jacobian: bool = ...,
+    max_steps: int = ...,
+    max_step: float = ...,
+) -> SlowTransient: ...

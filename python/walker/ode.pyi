@@ -115,6 +115,7 @@ def solve(
     on_event: Optional[Callable[[Event], _Action]] = ...,
     event_samples: int = ...,
     breakpoints: Optional[npt.ArrayLike] = ...,
+    stability_limit_detection: bool = ...,
 ) -> Solution: ...
 
 def solve_linear(

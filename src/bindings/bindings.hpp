@@ -20,6 +20,7 @@ void bind_poly(pybind11::module_& m);
 void bind_ode(pybind11::module_& m);
 void bind_linalg(pybind11::module_& m);
 void bind_hexapod(pybind11::module_& m);
+void bind_hexapod_simulate(pybind11::module_& m);  // after bind_hexapod
 
 /// C-contiguous float64 array (what as_real_array returns).
 using RealArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;

@@ -13,4 +13,5 @@ PYBIND11_MODULE(_core, m) {
   walker::bindings::bind_linalg(linalg);
   auto hexapod = m.def_submodule("hexapod", "Small motions of a walking machine (Gorinevsky & Shneider)");
   walker::bindings::bind_hexapod(hexapod);
+  walker::bindings::bind_hexapod_simulate(hexapod);
 }

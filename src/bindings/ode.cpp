@@ -139,7 +139,7 @@ void bind_ode(py::module_& m) {
          py::object jac, const std::string& method, double rtol, py::handle atol_obj,
          double max_step, double initial_step, int max_order, long max_steps, py::object events,
          int n_events, py::handle directions_obj, py::object on_event, int event_samples,
-         py::handle breakpoints_obj) {
+         py::handle breakpoints_obj, bool stald) {
         constexpr const char* where = "solve";
         require(PyCallable_Check(f.ptr()) != 0, arg_context(where, "f"), "must be callable");
         const Eigen::VectorXd times = as_vector(times_obj, where, "times");
@@ -158,6 +158,7 @@ void bind_ode(py::module_& m) {
         o.max_order = max_order;
         o.max_steps = max_steps;
         o.event_samples = event_samples;
+        o.stability_limit_detection = stald;
         const Eigen::Index n = y0.size();
         require<DimensionError>(n > 0, arg_context(where, "y0"), "is empty");
 
@@ -233,7 +234,7 @@ void bind_ode(py::module_& m) {
       py::arg("max_order") = 0, py::arg("max_steps") = 100000, py::arg("events") = py::none(),
       py::arg("n_events") = 0, py::arg("directions") = py::none(),
       py::arg("on_event") = py::none(), py::arg("event_samples") = 0,
-      py::arg("breakpoints") = py::none(),
+      py::arg("breakpoints") = py::none(), py::arg("stability_limit_detection") = false,
       "Integrate y' = f(t, y) with CVODE and return the states at `times` (CVODE's\n"
       "interpolant). SLOW: f, jac and events are Python callables called once per\n"
       "evaluation; models defined in C++ (walker.hexapod.simulate) do not call Python.\n\n"
@@ -243,7 +244,8 @@ void bind_ode(py::module_& m) {
       "(+1 rising, -1 falling, 0 both); on_event(event) returns None / 'continue', 'stop',\n"
       "'restart' or ('restart', new_y). event_samples > 0 samples the event functions inside\n"
       "every step to catch double crossings and grazes (Solution.event_min_abs).\n"
-      "breakpoints: discontinuities of f; the integration stops and restarts there.");
+      "breakpoints: discontinuities of f; the integration stops and restarts there.\n"
+      "stability_limit_detection: CVODE's BDF order reduction for lightly damped modes.");
 }
 
 }  // namespace walker::bindings

@@ -1,0 +1,77 @@
+"""Figures of walker's results (matplotlib, imported lazily; files are written with the Agg
+backend, so no display is needed)."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from . import hexapod
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def stiff_family(iso: "hexapod.IsotropicModel", lam: float) -> "hexapod.SmallMotionModel":
+    """The full model of `iso` with stiff legs (2.1): C_i = lam² C_i, B_i = lam B_i."""
+    base = iso.to_small_motion_model()
+    legs = [hexapod.Leg(r=leg.r, A=leg.A, A0=leg.A0, A_star=leg.A_star, B=lam * leg.B,
+                        B0=leg.B0, C=lam * lam * leg.C, G=leg.G) for leg in base.legs]
+    return hexapod.SmallMotionModel(base.A, legs)
+
+
+def transient_figure(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
+                     out: Path, *, t_end: float = 3.0, lambdas: Sequence[float] = (1, 3, 10, 30, 100),
+                     boundary_layer: float = 0.3,
+                     progress: Optional[Callable[[str], None]] = None) -> dict:
+    """Step drive force f_0 = `force` [N] on leg 0 ((1.5): added to Q_0) at t = 0 from rest: the body heave of the full model
+    (1.6) and of the forced slow model (§4.2), the support reactions F_i = C_i y_i, and the
+    Tikhonov error max_t>bl |q_full − q_slow| against lam (stiff family (2.1)), log-log with
+    the 1/lam reference. Writes `out` (PNG/PDF/SVG by suffix); returns the numbers plotted."""
+    plt = _pyplot()
+    t = np.linspace(0.0, t_end, 1501)
+    f = [hexapod.Forcing.step(0, np.asarray(force, dtype=float), 0.0)]
+    full = hexapod.simulate(iso.to_small_motion_model(), k, t, forces=f, rtol=1e-9, atol=1e-13)
+    slow = hexapod.simulate_slow(iso.to_small_motion_model(), k, t, forces=f, rtol=1e-9,
+                                 atol=1e-13)
+    errors = []
+    late = t >= boundary_layer
+    for i, lam in enumerate(lambdas):
+        if progress:
+            progress(f"stiff family: lambda = {lam:g} ({i + 1}/{len(lambdas)})")
+        m = stiff_family(iso, lam)
+        a = hexapod.simulate(m, k, t, forces=f, rtol=1e-10, atol=1e-14)
+        b = hexapod.simulate_slow(m, k, t, forces=f, rtol=1e-10, atol=1e-14)
+        errors.append(float(np.max(np.abs(a.q[late] - b.q[late]))))
+    slope = float(np.polyfit(np.log(lambdas), np.log(errors), 1)[0])
+
+    fig, ax = plt.subplots(3, 1, figsize=(7.5, 9.0), constrained_layout=True)
+    ax[0].plot(t, 1e3 * full.q[:, 2], label="full model (1.6)")
+    ax[0].plot(t, 1e3 * slow.q[:, 2], "--", label="slow model (2.10), forced")
+    ax[0].set_ylabel("body heave q_z [mm]")
+    ax[0].set_title(f"Step drive force f_0 = {tuple(force)} N on leg 0 (1.5), k = {k:g}")
+    ax[0].legend()
+    for i in range(iso.num_legs):
+        ax[1].plot(t, full.F[:, 3 * i + 2], label=f"leg {i}")
+    ax[1].set_ylabel("support-reaction deviation F_z = (C y)_z [N]")
+    ax[1].set_xlabel("t [s]")
+    ax[1].legend(ncol=3, fontsize="small")
+    ax[2].loglog(lambdas, errors, "o-", label=f"max |q_full − q_slow|, t ≥ {boundary_layer:g} s "
+                                              f"(slope {slope:.2f})")
+    ax[2].loglog(lambdas, errors[0] * lambdas[0] / np.asarray(lambdas, dtype=float), ":",
+                 label="1/λ")
+    ax[2].set_xlabel("λ (C = λ²C¹, B = λB¹)")
+    ax[2].set_ylabel("[m, rad]")
+    ax[2].legend()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return {"t": t, "q_full": full.q, "q_slow": slow.q, "F": full.F, "lambdas": list(lambdas),
+            "errors": errors, "slope": slope, "steps": full.stats.steps}
