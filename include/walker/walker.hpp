@@ -5,9 +5,11 @@
 //   walker/linalg   quadratic eigenvalue problems, symmetric-matrix helpers, assignment
 //   walker/ode      SUNDIALS CVODE integration (6.x and 7.x)
 //   walker/hexapod  small motions of a walking machine with force feedback
+//   walker/biped    the biped balancer: comfortable gait, reduced model (4.7), periodic gait
 // Errors: walker/error.hpp (one walker::Error hierarchy, thrown everywhere).
 #pragma once
 
+#include "walker/biped.hpp"
 #include "walker/error.hpp"
 #include "walker/hexapod.hpp"
 #include "walker/linalg.hpp"
