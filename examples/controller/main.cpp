@@ -1,6 +1,10 @@
 // A controller-side program linking walker through find_package(walker): it checks which
 // force-feedback gains keep an isotropic-leg mode stable, then simulates a transient.
-#include <walker/walker.hpp>
+// A controller includes the headers of what it uses (walker/walker.hpp has everything, at a
+// compile-time cost: the hexapod analyses instantiate Eigen's eigensolvers).
+#include <walker/hexapod/isotropic_quartic.hpp>
+#include <walker/ode/linear.hpp>
+#include <walker/poly.hpp>
 
 #include <cstdio>
 #include <exception>
