@@ -23,8 +23,10 @@ for stage in "${stages[@]}"; do
   case "$stage" in
   cpp)
     section "C++ tests (Release)"
+    # Benchmarks are built by `make bench` (scripts/run_benchmarks.sh), not here: at -O3 with
+    # -march=native they add ~3 CPU-minutes, and CI must stay under 25 minutes on 2 cores.
     cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
-          -DWALKER_BUILD_BENCHMARKS=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
+          -DWALKER_BUILD_BENCHMARKS=OFF -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     cmake --build build/cpp -j "$JOBS"
     ctest --test-dir build/cpp -j "$JOBS" --output-on-failure
     ;;
