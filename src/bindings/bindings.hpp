@@ -9,6 +9,10 @@
 
 #include <string>
 
+namespace walker::ode {
+enum class Method;
+}
+
 namespace walker::linalg {
 struct QepOptions;
 struct QepResult;
@@ -62,6 +66,9 @@ walker::linalg::QepOptions qep_options(const char* where, bool eigenvectors,
                                        bool left_eigenvectors, const std::string& method,
                                        bool scale = true, bool balance = true,
                                        bool condition_numbers = false);
+
+/// walker::ode::Method from "bdf" / "adams" (InvalidArgument naming `where` and 'method').
+walker::ode::Method ode_method(const std::string& s, const char* where);
 
 /// The path a QepResult took: "companion" or "qz".
 const char* qep_method_name(const walker::linalg::QepResult& r);

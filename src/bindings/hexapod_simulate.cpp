@@ -29,13 +29,7 @@ wh::SimulationOptions sim_options(const char* where, const std::string& method, 
                                   double atol, bool analytic_jacobian, long max_steps,
                                   double max_step) {
   wh::SimulationOptions o;
-  if (method == "bdf" || method == "BDF")
-    o.method = walker::ode::Method::BDF;
-  else if (method == "adams" || method == "Adams")
-    o.method = walker::ode::Method::Adams;
-  else
-    fail<InvalidArgument>(arg_context(where, "method"), "must be 'bdf' or 'adams', got '",
-                          method, "'");
+  o.method = ode_method(method, where);
   o.rtol = rtol;
   o.atol = atol;
   o.analytic_jacobian = analytic_jacobian;

@@ -25,12 +25,6 @@ namespace wo = walker::ode;
 namespace walker::bindings {
 namespace {
 
-wo::Method method_from(const std::string& s, const char* where) {
-  if (s == "bdf" || s == "BDF") return wo::Method::BDF;
-  if (s == "adams" || s == "Adams") return wo::Method::Adams;
-  fail<InvalidArgument>(arg_context(where, "method"), "must be 'bdf' or 'adams', got '", s, "'");
-}
-
 /// The result of a Python callable as a real vector of length n (GIL held).
 void copy_result(const py::object& r, Eigen::Ref<Eigen::VectorXd> out, const char* where,
                  const char* name) {
@@ -48,6 +42,12 @@ py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& y) {
 }
 
 }  // namespace
+
+wo::Method ode_method(const std::string& s, const char* where) {
+  if (s == "bdf" || s == "BDF") return wo::Method::BDF;
+  if (s == "adams" || s == "Adams") return wo::Method::Adams;
+  fail<InvalidArgument>(arg_context(where, "method"), "must be 'bdf' or 'adams', got '", s, "'");
+}
 
 void bind_ode(py::module_& m) {
   m.attr("sundials_version") = wo::sundials_version();
@@ -147,7 +147,7 @@ void bind_ode(py::module_& m) {
         require<DimensionError>(times.size() >= 1, arg_context(where, "times"), "is empty");
         const double t0 = t0_obj.is_none() ? times[0] : t0_obj.cast<double>();
         wo::IntegratorOptions o;
-        o.method = method_from(method, where);
+        o.method = ode_method(method, where);
         o.rtol = rtol;
         if (PyFloat_Check(atol_obj.ptr()) || PyLong_Check(atol_obj.ptr()))
           o.atol = atol_obj.cast<double>();
