@@ -8,6 +8,23 @@ file(GLOB WALKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${WA
 # alloc_counter.cpp: the malloc replacement behind tests/cpp/alloc_counter.hpp.
 add_executable(walker_tests ${WALKER_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cpp)
 target_link_libraries(walker_tests PRIVATE walker::walker walker_warnings Catch2::Catch2WithMain)
+# Unity groups (CI time): the cost of a test TU is dominated by instantiating the Eigen solvers
+# behind the headers it includes, so the tests of one domain compile as one TU per group.
+option(WALKER_TEST_UNITY "Compile the tests of one domain as one translation unit" ON)
+if(WALKER_TEST_UNITY)
+  set_target_properties(walker_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(src IN LISTS WALKER_TEST_SOURCES)
+    get_filename_component(name "${src}" NAME_WE)
+    string(REGEX REPLACE "^test_([a-z0-9]+)_.*$" "\\1" domain "${name}")
+    # the hexapod analyses are the expensive headers: two groups, one per core
+    if(name MATCHES "^test_(linalg_qep|hexapod_simulate|hexapod_frequency_response)$")
+      set(domain hexapod_a)
+    elseif(domain STREQUAL "hexapod")
+      set(domain hexapod_b)
+    endif()
+    set_source_files_properties("${src}" PROPERTIES UNITY_GROUP "${domain}")
+  endforeach()
+endif()
 # --warn NoTests: a test-name filter that matches nothing (e.g. a ";" in a name) fails loudly.
 catch_discover_tests(walker_tests EXTRA_ARGS --warn NoTests)
 

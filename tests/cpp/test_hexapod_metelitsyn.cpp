@@ -21,14 +21,11 @@ using namespace walker::hexapod;
 using walker_test::max_real;
 using walker_test::random_model;
 using walker_test::random_model_data;
+using walker_test::log_uniform;
 using walker_test::random_spd;
 using walker_test::RandomModelSpec;
 
 namespace {
-
-double log_uniform(std::mt19937& g, double lo, double hi) {
-  return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(g));
-}
 
 /// Tallies of one family of random cases.
 struct Tally {

@@ -21,6 +21,7 @@
 using namespace walker::hexapod;
 using walker_test::random_model;
 using walker_test::random_model_data;
+using walker_test::log_uniform;
 using walker_test::RandomModelSpec;
 using walker_test::rel_diff;
 
@@ -34,10 +35,6 @@ Eigen::VectorXcd roots_of(const SecondOrderSystem& s) {
 double set_distance(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
   const auto m = walker::linalg::match_roots(a, b);
   return m.max_error / b.cwiseAbs().maxCoeff();
-}
-
-double log_uniform(std::mt19937& g, double lo, double hi) {
-  return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(g));
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ Eigen::VectorXd concat(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return c;
 }
 
-Eigen::VectorXd randn(std::mt19937& g, Eigen::Index n, double scale) {
+Eigen::VectorXd random_vector(std::mt19937& g, Eigen::Index n, double scale) {
   std::normal_distribution<double> N;
   Eigen::VectorXd v(n);
   for (Eigen::Index i = 0; i < n; ++i) v[i] = scale * N(g);
@@ -160,9 +160,9 @@ TEST_CASE("simulate energy invariant: at k = 0 without forcing E = 1/2 z'M_s z' 
       const double delta = characteristic_roots(model, 0).stability_degree;
       const double T = 12 / delta;  // E ~ exp(-2 δ t): exp(-24) at the end
       InitialState x0;
-      x0.q = randn(g, 6, 0.01);
-      x0.qdot = randn(g, 6, 0.01);
-      x0.y = randn(g, m, 1e-3);
+      x0.q = random_vector(g, 6, 0.01);
+      x0.qdot = random_vector(g, 6, 0.01);
+      x0.y = random_vector(g, m, 1e-3);
       x0.ydot = Eigen::VectorXd::Zero(m);
       // fine samples on [0, 5] for the balance, then coarse to T
       const Eigen::VectorXd times = concat(Eigen::VectorXd::LinSpaced(5001, 0, 5),
@@ -271,10 +271,10 @@ TEST_CASE("simulate free response equals expm of the first-order matrix assemble
         CHECK(rel_diff(fo.B, B) <= 1e-11);
       }
       InitialState x0;
-      x0.q = randn(g, 6, 0.01);
-      x0.qdot = randn(g, 6, 0.01);
-      x0.y = randn(g, m, 1e-3);
-      x0.ydot = randn(g, m, 1e-3);
+      x0.q = random_vector(g, 6, 0.01);
+      x0.qdot = random_vector(g, 6, 0.01);
+      x0.y = random_vector(g, m, 1e-3);
+      x0.ydot = random_vector(g, m, 1e-3);
       const Eigen::VectorXd xs = state_vector(x0);
       Eigen::VectorXd times(5);
       times << 0, 0.3, 1, 2.5, 6;
@@ -715,7 +715,7 @@ TEST_CASE("Forcing profiles: closed-form values, right-continuity at the breakpo
   const auto sys = walker::hexapod::first_order_system(model, 1.0);
   const std::vector<Forcing> forces{st, pu, ha, sa};
   const walker::hexapod::detail::LinearForcedRhs rhs{&sys, &forces};
-  const Eigen::VectorXd x = randn(g, sys.A.rows(), 1.0);
+  const Eigen::VectorXd x = random_vector(g, sys.A.rows(), 1.0);
   Eigen::VectorXd xdot(x.size());
   rhs(0.5, x, xdot);  // warm-up
   Eigen::VectorXd expect = sys.A * x;

@@ -29,6 +29,11 @@ inline Poly desc(std::initializer_list<double> d) {
 }
 
 /// Random polynomial of degree n, standard normal coefficients (ASCENDING).
+/// exp(uniform(log lo, log hi)): a log-uniform sample in [lo, hi].
+inline double log_uniform(std::mt19937& g, double lo, double hi) {
+  return std::exp(std::uniform_real_distribution<double>(std::log(lo), std::log(hi))(g));
+}
+
 inline Eigen::VectorXd random_coeffs(std::mt19937& g, int n) {
   std::normal_distribution<double> N;
   Eigen::VectorXd c(n + 1);

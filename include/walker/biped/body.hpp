@@ -1,0 +1,121 @@
+// walker/biped/body.hpp — the balancer (biped.md §1–§3): a heavy rigid body of mass M with
+// its inertia tensor I about the suspension point O (body axes; any symmetric positive definite
+// tensor) and the offset ρ_b from O to the centre of mass, plus the attitude conventions of §2:
+// unit quaternion q = (w, x, y, z) (Hamilton, v_fixed = Q(q) v_body), the rotation matrix Q and
+// the paper's Euler angles Q = R_x(ψ) R_y(θ) R_z(φ).
+#pragma once
+
+#include <walker/error.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace walker::biped {
+
+/// The balancer: plain data, validated once at construction.
+struct Body {
+  double mass = 1;                                          ///< M > 0
+  double g = 9.81;                                          ///< gravitational acceleration, ≥ 0
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();    ///< I about O, body axes (SPD)
+  Eigen::Vector3d rho = Eigen::Vector3d::Zero();            ///< ρ_b: O → centre of mass, body axes
+
+  Body() = default;
+  Body(double M, double gravity, const Eigen::Matrix3d& I, const Eigen::Vector3d& rho_b = Eigen::Vector3d::Zero())
+      : mass(M), g(gravity), inertia(I), rho(rho_b) {
+    validate();
+  }
+
+  /// The dynamically symmetric body I = diag(A, A, C) with ρ = 0 (biped.md §8).
+  static Body symmetric(double M, double gravity, double A, double C) {
+    return Body(M, gravity, Eigen::Vector3d(A, A, C).asDiagonal().toDenseMatrix());
+  }
+
+  double weight() const { return mass * g; }  ///< P = Mg
+  /// The gravity force P = (0, 0, −Mg) (fixed frame, z up).
+  Eigen::Vector3d gravity_force() const { return {0.0, 0.0, -mass * g}; }
+
+  /// Checks M > 0, g ≥ 0 (finite), ρ finite, I symmetric (relative 1e-12) and positive definite.
+  void validate() const {
+    constexpr const char* where = "Body";
+    require(std::isfinite(mass) && mass > 0, arg_context(where, "mass"),
+            "must be finite and positive, got ", mass);
+    require(std::isfinite(g) && g >= 0, arg_context(where, "g"), "must be finite and >= 0, got ", g);
+    require_finite(inertia, where, "inertia");
+    require_finite(rho, where, "rho");
+    const double scale = inertia.cwiseAbs().maxCoeff();
+    require(scale > 0, arg_context(where, "inertia"), "is zero");
+    require((inertia - inertia.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale,
+            arg_context(where, "inertia"), "is not symmetric (max |I - I^T| = ",
+            (inertia - inertia.transpose()).cwiseAbs().maxCoeff(), ")");
+    const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
+    const Eigen::LLT<Eigen::Matrix3d> llt(sym);
+    require(llt.info() == Eigen::Success && llt.rcond() > 1e-14, arg_context(where, "inertia"),
+            "is not positive definite (Cholesky ",
+            llt.info() == Eigen::Success ? "reciprocal condition " : "failed", 
+            llt.info() == Eigen::Success ? llt.rcond() : 0.0, ")");
+  }
+};
+
+/// [a]×: the cross-product matrix, [a]× b = a × b.
+inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d m;
+  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return m;
+}
+
+/// Q(q) for q = (w, x, y, z), normalised first (§2: v_fixed = Q v_body).
+inline Eigen::Matrix3d rotation_from_quaternion(const Eigen::Vector4d& q) {
+  const double n = q.norm();
+  require(std::isfinite(n) && n > 0, arg_context("rotation_from_quaternion", "q"),
+          "must be a finite non-zero quaternion");
+  return Eigen::Quaterniond(q[0] / n, q[1] / n, q[2] / n, q[3] / n).toRotationMatrix();
+}
+
+/// Unit quaternion (w ≥ 0) of a rotation matrix.
+inline Eigen::Vector4d quaternion_from_rotation(const Eigen::Matrix3d& Q) {
+  Eigen::Quaterniond q(Q);
+  q.normalize();
+  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
+  return v[0] < 0 ? Eigen::Vector4d(-v) : v;
+}
+
+/// The paper's attitude angles (§2): ψ about fixed x, θ about the new y, φ about body z'.
+struct EulerAngles {
+  double psi = 0;
+  double theta = 0;
+  double phi = 0;
+};
+
+/// Q = R_x(ψ) R_y(θ) R_z(φ) (§2, the corrected direction-cosine table).
+inline Eigen::Matrix3d rotation_from_euler(double psi, double theta, double phi) {
+  return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+/// Inverse of rotation_from_euler for |θ| < π/2 (§2): θ = asin Q13, ψ = atan2(−Q23, Q33),
+/// φ = atan2(−Q12, Q11).
+inline EulerAngles euler_from_rotation(const Eigen::Matrix3d& Q) {
+  EulerAngles a;
+  a.theta = std::asin(std::clamp(Q(0, 2), -1.0, 1.0));
+  a.psi = std::atan2(-Q(1, 2), Q(2, 2));
+  a.phi = std::atan2(-Q(0, 1), Q(0, 0));
+  return a;
+}
+
+/// Body components of ω from the Euler rates (4.6).
+inline Eigen::Vector3d body_rate_from_euler_rates(const EulerAngles& a, double psi_dot,
+                                                  double theta_dot, double phi_dot) {
+  const double ct = std::cos(a.theta), st = std::sin(a.theta);
+  const double cf = std::cos(a.phi), sf = std::sin(a.phi);
+  return {psi_dot * ct * cf + theta_dot * sf,   // (4.6) ω_x'
+          -psi_dot * ct * sf + theta_dot * cf,  // (4.6) ω_y'
+          psi_dot * st + phi_dot};              // (4.6) ω_z'
+}
+
+}  // namespace walker::biped

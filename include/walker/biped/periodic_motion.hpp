@@ -1,0 +1,144 @@
+// walker/biped/periodic_motion.hpp — periodic gaits of the full 3-D balancer (biped.md §10,
+// beyond the reduced model): the initial attitude and body angular velocity for which the
+// state after one period returns, or — for gaits with the comfortable gait's mirror symmetry
+// d(t + T/2) = S d(t), S = diag(1, −1, 1) — the state after half a period, mirrored
+// (Q ↦ S Q S, ω_b ↦ −S ω_b), returns. Newton's method with a central-difference Jacobian and
+// SVD steps: the natural gaits come in families (any point of the great circle of §10), so
+// the Jacobian is rank-deficient there and the minimum-norm step picks the nearest member.
+#pragma once
+
+#include <walker/biped/balancer_simulate.hpp>
+#include <walker/error.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <cmath>
+
+namespace walker::biped {
+
+struct PeriodicMotionOptions {
+  bool mirror = true;          ///< half period + the mirror S (else: the full period)
+  double tolerance = 1e-10;    ///< on ‖residual‖∞ (rotation angle, and ω·T/(2π))
+  int max_iterations = 25;
+  double fd_step = 1e-6;       ///< central differences of the residual
+  double rank_tolerance = 1e-7;  ///< singular values below this × the largest are dropped
+  BalancerOptions integration{ode::Method::Adams, 1e-12, 1e-14};
+};
+
+struct PeriodicMotion {
+  BalancerState initial;        ///< the periodic initial state at t0
+  double residual = 0;          ///< ‖F‖∞ at the solution
+  int iterations = 0;
+  int rank = 0;                 ///< numerical rank of the Jacobian at the solution
+  Eigen::Matrix<double, 6, 1> singular_values = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+namespace detail {
+
+struct PeriodicProblem {
+  const Body& body;
+  const SuspensionTrajectory& trajectory;
+  const FootprintTrack& track;
+  double t0, period;
+  const PeriodicMotionOptions& o;
+
+  double span() const { return o.mirror ? 0.5 * period : period; }
+
+  BalancerState state(const Eigen::Matrix3d& Qref, const Eigen::Matrix<double, 6, 1>& x) const {
+    const Eigen::Vector3d d = x.head<3>();
+    const double a = d.norm();
+    const Eigen::Matrix3d dQ = a > 0 ? Eigen::AngleAxisd(a, d / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
+    return {quaternion_from_rotation(Qref * dQ), x.tail<3>()};
+  }
+
+  /// F = (log(Q0ᵀ Q1'), (ω_b1' − ω_b0) · span/(2π)), primes: mirrored when o.mirror.
+  Eigen::Matrix<double, 6, 1> residual(const BalancerState& s0) const {
+    const BalancerMotion m =
+        simulate_balancer(body, trajectory, track, s0, Eigen::Vector2d(t0, t0 + span()), o.integration);
+    const Eigen::Matrix3d Q0 = rotation_from_quaternion(s0.q);
+    Eigen::Matrix3d Q1 = m.rotation(1);
+    Eigen::Vector3d w1 = m.omega_body.col(1);
+    if (o.mirror) {
+      const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, 1).asDiagonal();
+      Q1 = S * Q1 * S;
+      w1 = -(S * w1);
+    }
+    const Eigen::AngleAxisd aa(Q0.transpose() * Q1);
+    Eigen::Matrix<double, 6, 1> F;
+    F.head<3>() = aa.angle() * aa.axis();
+    F.tail<3>() = (w1 - s0.omega_body) * (span() / (2 * 3.14159265358979323846));
+    return F;
+  }
+};
+
+}  // namespace detail
+
+/// Newton search for a periodic motion from `guess` at t0 over `period` (see the header).
+/// SolverError (with the residual and the iteration count) when it does not converge.
+inline PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory& trajectory,
+                                           const FootprintTrack& track, double t0, double period,
+                                           const BalancerState& guess, const PeriodicMotionOptions& o = {}) {
+  constexpr const char* where = "find_periodic_motion";
+  require(std::isfinite(t0), arg_context(where, "t0"), "is not finite");
+  require(std::isfinite(period) && period > 0, arg_context(where, "period"), "must be finite and positive, got ",
+          period);
+  require(std::isfinite(o.tolerance) && o.tolerance > 0, arg_context(where, "tolerance"), "must be positive");
+  require(o.max_iterations >= 1, arg_context(where, "max_iterations"), "must be >= 1");
+  require(std::isfinite(o.fd_step) && o.fd_step > 0, arg_context(where, "fd_step"), "must be positive");
+  require_finite(guess.q, where, "guess.q");
+  require_finite(guess.omega_body, where, "guess.omega_body");
+  const detail::PeriodicProblem prob{body, trajectory, track, t0, period, o};
+  Eigen::Matrix3d Qref = rotation_from_quaternion(guess.q);
+  Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
+  x.tail<3>() = guess.omega_body;
+  const double w_scale = 2 * 3.14159265358979323846 / prob.span();  // ω per unit of the residual
+  PeriodicMotion out;
+  Eigen::Matrix<double, 6, 1> F = prob.residual(prob.state(Qref, x));
+  for (int it = 0;; ++it) {
+    out.residual = F.cwiseAbs().maxCoeff();
+    Eigen::Matrix<double, 6, 6> J;
+    for (int k = 0; k < 6; ++k) {
+      const double h = o.fd_step * (k < 3 ? 1.0 : w_scale);
+      Eigen::Matrix<double, 6, 1> xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      J.col(k) = (prob.residual(prob.state(Qref, xp)) - prob.residual(prob.state(Qref, xm))) / (2 * h);
+      if (k >= 3) J.col(k) *= w_scale;  // columns in the residual's units
+    }
+    // dynamic size: GCC 12 warns (maybe-uninitialized) inside the fixed-size 6×6 JacobiSVD
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(J), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    out.singular_values = svd.singularValues();
+    out.rank = 0;
+    for (int k = 0; k < 6; ++k)
+      if (out.singular_values[k] > o.rank_tolerance * out.singular_values[0]) ++out.rank;
+    if (out.residual < o.tolerance) break;
+    if (it >= o.max_iterations || !std::isfinite(out.residual))
+      fail<SolverError>(where, ": Newton did not converge: residual ", out.residual, " after ", it,
+                        " iterations (tolerance ", o.tolerance, ")");
+    Eigen::Matrix<double, 6, 1> step = Eigen::Matrix<double, 6, 1>::Zero();
+    const Eigen::VectorXd b = svd.matrixU().transpose() * F;
+    for (int k = 0; k < out.rank; ++k) step += svd.matrixV().col(k) * (b[k] / out.singular_values[k]);
+    step.tail<3>() *= w_scale;
+    // damped Newton: halve until the residual decreases
+    double lambda = 1;
+    Eigen::Matrix<double, 6, 1> x_new, F_new;
+    for (int half = 0; half < 30; ++half, lambda *= 0.5) {
+      x_new = x - lambda * step;
+      F_new = prob.residual(prob.state(Qref, x_new));
+      if (F_new.cwiseAbs().maxCoeff() < out.residual) break;
+    }
+    // re-centre the attitude parametrisation at the new point
+    const BalancerState s = prob.state(Qref, x_new);
+    Qref = rotation_from_quaternion(s.q);
+    x.head<3>().setZero();
+    x.tail<3>() = x_new.tail<3>();
+    F = F_new;
+    out.iterations = it + 1;
+  }
+  out.initial = prob.state(Qref, x);
+  return out;
+}
+
+}  // namespace walker::biped
