@@ -9,7 +9,7 @@ out=build/bench
 mkdir -p "$out"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
       -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
-cmake --build build/cpp -j "$JOBS" --target bench_poly bench_qep bench_hexapod
+cmake --build build/cpp -j "$JOBS" --target bench_poly bench_qep bench_hexapod bench_biped
 echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 ./build/cpp/benchmarks/bench_poly --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_format=json --benchmark_out="$out/bench_poly.json" --benchmark_out_format=json \
@@ -32,3 +32,11 @@ echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 # the time domain: walker.hexapod.simulate against scipy.integrate.solve_ivp (BDF, RK45)
 .venv/bin/python benchmarks/bench_simulate.py --out "$out/bench_simulate.md"
+
+# walker.biped: the reduced model (4.7) through the binding against solve_ivp DOP853 at equal
+# achieved accuracy, and the periodic search against scipy root; the C++ times listed beside
+echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+./build/cpp/benchmarks/bench_biped --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$out/bench_biped.json" --benchmark_out_format=json >/dev/null
+echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+.venv/bin/python benchmarks/bench_biped.py --cpp-json "$out/bench_biped.json" --out "$out/bench_biped.md"

@@ -6,6 +6,7 @@ Submodules mirror the C++ namespaces:
 * :mod:`walker.ode`     time-domain integration on SUNDIALS CVODE
 * :mod:`walker.linalg`  dense linear algebra: the quadratic eigenvalue problem
 * :mod:`walker.hexapod` small motions of a walking machine with force feedback
+* :mod:`walker.biped`   biped walking: the balancer's comfortable gait, reduced model (4.7)
 
 Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
 :class:`walker.InvalidArgumentError` (a :class:`ValueError`), numerical failures
@@ -19,7 +20,7 @@ from ._core import (  # noqa: F401
     SolverError,
     __version__,
 )
-from . import hexapod, linalg, ode, poly  # noqa: F401,E402
+from . import biped, hexapod, linalg, ode, poly  # noqa: F401,E402
 
 __all__ = [
     "Error",
@@ -31,5 +32,6 @@ __all__ = [
     "ode",
     "linalg",
     "hexapod",
+    "biped",
     "__version__",
 ]

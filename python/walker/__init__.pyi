@@ -1,4 +1,5 @@
 """Type stubs of the walker package."""
+from . import biped as biped
 from . import hexapod as hexapod
 from . import linalg as linalg
 from . import ode as ode
@@ -14,6 +15,7 @@ __all__ = [
     "ode",
     "linalg",
     "hexapod",
+    "biped",
     "__version__",
 ]
 __version__: str

@@ -4,7 +4,10 @@
 papers print and shows them beside the printed values. At this stage it covers the section-4
 experiment of Gorinevsky & Shneider (hexapod.md §5.5, §8, §12): the isotropic quartic (3.6)
 for k = 80, 160, 320, its Hurwitz verdict and stability degree, and the fast and slow
-frequencies and damping against the paper's ≈14 Hz, ≈1.2 Hz and ξ ~ 1.
+frequencies and damping against the paper's ≈14 Hz, ≈1.2 Hz and ξ ~ 1; and Beletsky's
+comfortable biped gait for n0 = n1 = 1, K0 = 2 (biped.md §11, §14): the printed extrema of
+the first and second approximations (4.10), (4.11), the spin per step Δφ and the mean
+momentum l_y⁰ beside the approximations and the exact periodic solution of (4.7).
 """
 from __future__ import annotations
 
@@ -17,7 +20,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from . import __version__, hexapod, poly
+from . import __version__, biped, hexapod, poly
 
 # Section-4 data (hexapod.md §8). gamma is printed as 1.5e8, a misprint for 1.5e5 (§11.14).
 SECTION4 = dict(c=5e4, m0=1e3, beta0=3e4, gamma=1.5e5, M=10.0)
@@ -243,6 +246,126 @@ def _verdict(computed: float, printed: float, half_unit: float) -> str:
     return f"does not reproduce ({computed:.3g} vs {printed:g})"
 
 
+# ------------------------------------------------------------------ biped (Beletsky, §4)
+
+BIPED_CASE = dict(n0=1.0, n1=1.0, K0=2.0)  # Fig. 4 / Fig. 5 of the paper (biped.md §14)
+BIPED_ORDER_FACTOR = 1.5  # a '~' statement reproduces within this factor
+
+
+def biped_grid() -> np.ndarray:
+    """τ on one half period [0, 2]: 2001 points plus the extremal points 1 ± 1/√3 of θ1."""
+    s = 1.0 / math.sqrt(3.0)
+    return np.unique(np.concatenate([np.linspace(0.0, 2.0, 2001), [1.0 - s, 1.0 + s]]))
+
+
+def _num(x: float) -> str:
+    """A table number (6 significant digits)."""
+    return f"{x:.6g}"
+
+
+def _cell(text: str) -> str:
+    """A markdown table cell: '|' (as in max|ψ|) escaped."""
+    return text.replace("|", "\\|")
+
+
+def _verdict_digits(computed: float, printed: float, decimals: int) -> str:
+    """'reproduces' when `computed` rounds to `printed` at `decimals` decimals, or (said so)
+    when it truncates to it; otherwise 'does not reproduce'."""
+    half = 0.5 * 10.0 ** (-decimals)
+    if abs(computed - printed) <= half * (1 + 1e-12):
+        return f"reproduces (rounded to {printed:g})"
+    truncated = math.trunc(computed * 10**decimals) / 10**decimals
+    if abs(truncated - printed) <= 1e-12 * max(1.0, abs(printed)):
+        return (f"reproduces (truncated to {printed:g}; {computed:.{decimals + 2}f} rounds to "
+                f"{round(computed, decimals):g})")
+    return f"does not reproduce ({computed:.3g} vs {printed:g})"
+
+
+def _verdict_order(computed: float, printed: float) -> str:
+    """For the paper's '~'/'≈' statements: 'reproduces' within BIPED_ORDER_FACTOR."""
+    ratio = computed / printed
+    if 1.0 / BIPED_ORDER_FACTOR <= ratio <= BIPED_ORDER_FACTOR:
+        return f"reproduces (~: {ratio:.2f} × {printed:g})"
+    return f"does not reproduce ({computed:.3g} vs ~{printed:g})"
+
+
+@dataclass
+class BipedRow:
+    key: str
+    quantity: str
+    printed: str
+    first: Optional[float]   # first approximation (4.10) / the paper's formula
+    second: Optional[float]  # second approximation (4.11)
+    exact: float             # exact periodic solution of (4.7)
+    verdict: str
+
+
+def biped_rows(n0: float = BIPED_CASE["n0"], n1: float = BIPED_CASE["n1"],
+               K0: float = BIPED_CASE["K0"]) -> List[BipedRow]:
+    """The §14 statements for the comfortable gait: maxima over the half period τ ∈ [0, 2]
+    (biped_grid) of the first approximation (4.10), the second approximation (4.11) and the
+    exact natural periodic solution of (4.7) (θ0 = 0, Newton), Δφ and l_y⁰."""
+    t = biped_grid()
+    gait = biped.find_periodic_gait(n0, n1, K0)
+    ex = gait.sample(t)
+    th1, ps1 = biped.theta_first(t, n0), biped.psi_first(t, n1)
+    th2 = biped.theta_second_correction(t, n0, n1)
+    ps2 = biped.psi_second_correction(t, n0, n1)
+    amax = lambda a: float(np.max(np.abs(a)))  # noqa: E731
+    m_th1, m_ps1 = amax(th1), amax(ps1)
+    m_th2, m_ps2 = amax(th2), amax(ps2)
+    dphi_formula = biped.delta_phi_approx(n0, n1, K0)
+    rows = [
+        BipedRow("psi1", "max|ψ| (lateral tilt)", "0.5 (first approx.)", m_ps1,
+                 amax(ps1 + ps2), amax(ex.psi), _verdict_digits(m_ps1, 0.5, 1)),
+        BipedRow("theta1", "max|θ| (pitch)", "≈ 0.0641 (first approx.)", m_th1,
+                 amax(th1 + th2), amax(ex.theta), _verdict_digits(m_th1, 0.0641, 4)),
+        BipedRow("psi2", "max|ψ2|; exact: max|ψ − ψ1|", "~ 0.0005 (~ 0.1 % of max|ψ1|)", None,
+                 m_ps2, amax(ex.psi - ps1),
+                 _verdict_order(m_ps2, 0.0005) + f"; {100 * m_ps2 / m_ps1:.2f} % of max|ψ1|"),
+        BipedRow("theta2", "max|θ2|; exact: max|θ − θ1|", "~ 0.003 (5 % of max|θ1|)", None,
+                 m_th2, amax(ex.theta - th1),
+                 _verdict_order(m_th2, 0.003) + f"; {100 * m_th2 / m_th1:.1f} % of max|θ1|"),
+        BipedRow("delta_phi", "Δφ = φ(2) − φ0 (spin per step)", "−0.136 (Fig. 5)",
+                 dphi_formula, None, gait.delta_phi,
+                 "exact: " + _verdict_digits(gait.delta_phi, -0.136, 3) + "; formula (2/45) n0 n1 "
+                 "(1 − 2K0): " + _verdict_digits(dphi_formula, -0.136, 3)),
+        BipedRow("ly0", "l_y⁰ (mean momentum)", "≈ −(2/315) n1²", biped.ly0_first(n1), None,
+                 gait.ly0, _verdict_order(gait.ly0, biped.ly0_first(n1))
+                 + f"; −(2/315) n1²/(1 − n1²/15) = {_num(biped.ly0_first_resummed(n1))}"),
+    ]
+    return rows
+
+
+def biped_report() -> str:
+    c = BIPED_CASE
+    gait = biped.find_periodic_gait(c["n0"], c["n1"], c["K0"])
+    lines = [
+        "## Biped, comfortable gait: the reduced equations (4.7) and their approximations",
+        "",
+        f"n0 = {c['n0']:g}, n1 = {c['n1']:g}, K0 = {c['K0']:g} (Figs. 4, 5; biped.md §14). Exact: "
+        f"the natural periodic solution (θ0 = 0) by Newton on the half-period residual "
+        f"({gait.iterations} iterations, residual {gait.residual:.1e}): l_y⁰ = {_num(gait.ly0)}, "
+        f"ψ0 = {gait.psi0:.1e}. Maxima over τ ∈ [0, 2]. Verdicts: a printed number reproduces when "
+        f"the computed value rounds to it (truncation is said); a '~'/'≈' statement when it is "
+        f"within a factor {BIPED_ORDER_FACTOR:g}.",
+        "",
+        "| quantity | paper prints | first approximation (4.10), (4.12) | second approximation "
+        "(4.11) | exact periodic solution | verdict |",
+        "|---|---|---|---|---|---|",
+    ]
+    dash = lambda x: "—" if x is None else _num(x)  # noqa: E731
+    for r in biped_rows():
+        lines.append(f"| {_cell(r.quantity)} | {_cell(r.printed)} | {dash(r.first)} | "
+                     f"{dash(r.second)} | {_num(r.exact)} | {_cell(r.verdict)} |")
+    lines.append("")
+    lines.append(
+        "The paper's Δφ = −0.136 is the exact periodic solution's, not its formula's "
+        "(2/45)·n0·n1·(1 − 2K0) = −2/15 (biped.md §13); max|θ1| = 1/(9√3) = 0.064150 "
+        "(printed 0.0641; the OCR has √(1/3)).")
+    return "\n".join(lines) + "\n"
+
+
 def cmd_reproduce(args: argparse.Namespace) -> int:
     leg = hexapod.IsotropicLeg(
         m=args.leg_mass,
@@ -257,6 +380,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         + section4_report(leg, SECTION4["M"], SECTION4_GAINS)
         + "\n"
         + section4_full_model_report(leg, SECTION4["M"], SECTION4_GAINS)
+        + "\n"
+        + biped_report()
     )
     print(text)
     if args.out:

@@ -25,6 +25,8 @@ void bind_ode(pybind11::module_& m);
 void bind_linalg(pybind11::module_& m);
 void bind_hexapod(pybind11::module_& m);
 void bind_hexapod_simulate(pybind11::module_& m);  // after bind_hexapod
+void bind_biped(pybind11::module_& m);
+void bind_biped_balancer(pybind11::module_& m);  // after bind_biped
 
 /// C-contiguous float64 array (what as_real_array returns).
 using RealArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;

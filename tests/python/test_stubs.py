@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-MODULES = ["walker", "walker.poly", "walker.ode", "walker.linalg", "walker.hexapod"]
+MODULES = ["walker", "walker.poly", "walker.ode", "walker.linalg", "walker.hexapod",
+           "walker.biped"]
 
 
 def stub_path(modname: str) -> Path:
@@ -69,7 +70,8 @@ def test_every_public_stub_name_exists_at_runtime(modname: str) -> None:
         assert not absent, f"{modname}.{cls} lacks {absent}"
 
 
-@pytest.mark.parametrize("modname", ["walker.poly", "walker.ode", "walker.linalg", "walker.hexapod"])
+@pytest.mark.parametrize("modname", ["walker.poly", "walker.ode", "walker.linalg", "walker.hexapod",
+                                     "walker.biped"])
 def test_every_public_runtime_function_is_in_all_and_documented(modname: str) -> None:
     mod = importlib.import_module(modname)
     public = {n for n, v in vars(mod).items()

@@ -1,0 +1,493 @@
+// walker._core.biped, the 3-D balancer (biped.md §3–§7, §10): Body, suspension trajectories,
+// the footprint track, simulate_balancer, gait feasibility (§5), legs and joint torques (§6),
+// the 3-D periodic-gait finder. The biped domain is bound in two translation units
+// (biped.cpp: the reduced model and the approximations) so that they compile in parallel.
+// Arrays: one row per time (n × 3), the Python convention; the C++ side stores columns.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bindings.hpp"
+#include "walker/biped/balancer_simulate.hpp"
+#include "walker/biped/gait_feasibility.hpp"
+#include "walker/biped/periodic_motion.hpp"
+#include "walker/error.hpp"
+
+namespace py = pybind11;
+namespace wb = walker::biped;
+
+namespace walker::bindings {
+namespace {
+
+Eigen::Vector3d vec3(py::handle obj, const char* where, const char* name) {
+  return as_vector(obj, where, name, 3);
+}
+
+/// (3, n) columns → (n, 3) rows.
+Eigen::MatrixXd rows(const Eigen::Matrix3Xd& m) { return m.transpose(); }
+
+/// An (n, 3) array → 3 × n columns.
+Eigen::Matrix3Xd columns(py::handle obj, const char* where, const char* name) {
+  const Eigen::MatrixXd a = as_matrix(obj, where, name, -1, 3);
+  return a.transpose();
+}
+
+wb::TransferShape transfer_shape(const std::string& s, const char* where) {
+  if (s == "linear") return wb::TransferShape::Linear;
+  if (s == "smoothstep") return wb::TransferShape::Smoothstep;
+  if (s == "cosine") return wb::TransferShape::Cosine;
+  fail<InvalidArgument>(arg_context(where, "transfer"), "must be 'linear', 'smoothstep' or 'cosine' (or a ",
+                        "sequence of three of them for a diagonal Λ), got '", s, "'");
+}
+
+wb::LoadTransfer load_transfer(py::handle obj, const char* where) {
+  if (obj.is_none()) return {};
+  if (py::isinstance<py::str>(obj)) return wb::LoadTransfer::scalar(transfer_shape(obj.cast<std::string>(), where));
+  if (!py::isinstance<py::sequence>(obj))
+    fail<InvalidArgument>(arg_context(where, "transfer"), "must be a shape name or a sequence of three");
+  const auto seq = py::reinterpret_borrow<py::sequence>(obj);
+  if (seq.size() != 3)
+    fail<DimensionError>(arg_context(where, "transfer"), "needs 3 shapes (Λ = diag(λ1, λ2, λ3)), got ", seq.size());
+  return wb::LoadTransfer::diagonal(transfer_shape(py::str(seq[0]), where), transfer_shape(py::str(seq[1]), where),
+                                    transfer_shape(py::str(seq[2]), where));
+}
+
+const char* shape_name(wb::TransferShape s) {
+  switch (s) {
+    case wb::TransferShape::Linear: return "linear";
+    case wb::TransferShape::Smoothstep: return "smoothstep";
+    case wb::TransferShape::Cosine: return "cosine";
+  }
+  return "linear";
+}
+
+wb::KneeConfiguration knee(const std::string& s, const char* where) {
+  if (s == "forward" || s == "human") return wb::KneeConfiguration::Forward;
+  if (s == "backward" || s == "bird") return wb::KneeConfiguration::Backward;
+  fail<InvalidArgument>(arg_context(where, "knee"), "must be 'forward' (human) or 'backward' (bird), got '", s, "'");
+}
+
+wb::LegGeometry leg_geometry(py::handle lengths, const std::string& knee_s, py::handle reference,
+                             py::handle ankle_direction, const char* where) {
+  wb::LegGeometry g;
+  const Eigen::VectorXd l = as_vector(lengths, where, "lengths");
+  if (l.size() != 2 && l.size() != 3)
+    fail<DimensionError>(arg_context(where, "lengths"), "must have 2 or 3 links, got ", l.size());
+  g.lengths.assign(l.data(), l.data() + l.size());
+  g.knee = knee(knee_s, where);
+  g.reference = vec3(reference, where, "reference");
+  g.ankle_direction = vec3(ankle_direction, where, "ankle_direction");
+  return g;
+}
+
+py::dict condition_dict(const wb::ConditionReport& c) {
+  py::dict d;
+  d["satisfied"] = c.satisfied;
+  d["first_violation"] = c.first_violation;
+  d["worst_margin"] = c.worst_margin;
+  d["worst_time"] = c.worst_time;
+  return d;
+}
+
+}  // namespace
+
+void bind_biped_balancer(py::module_& m) {
+  py::class_<wb::Body>(m, "Body",
+                       "The balancer (biped.md §1): mass M, gravity g, the inertia tensor about the "
+                       "suspension point O in body axes (symmetric positive definite) and ρ_b from O "
+                       "to the centre of mass. Validated at construction.")
+      .def(py::init([](double mass, double g, py::handle inertia, py::handle rho) {
+             return wb::Body(mass, g, as_matrix(inertia, "Body", "inertia", 3, 3),
+                             rho.is_none() ? Eigen::Vector3d::Zero() : vec3(rho, "Body", "rho"));
+           }),
+           py::arg("mass"), py::arg("g"), py::arg("inertia"), py::arg("rho") = py::none())
+      .def_static("symmetric", &wb::Body::symmetric, py::arg("mass"), py::arg("g"), py::arg("A"), py::arg("C"),
+                  "I = diag(A, A, C), ρ = 0 (the comfortable gait's body, §8).")
+      .def_readonly("mass", &wb::Body::mass)
+      .def_readonly("g", &wb::Body::g)
+      .def_property_readonly("inertia", [](const wb::Body& b) { return Eigen::Matrix3d(b.inertia); })
+      .def_property_readonly("rho", [](const wb::Body& b) { return Eigen::Vector3d(b.rho); })
+      .def_property_readonly("weight", &wb::Body::weight)
+      .def("__repr__", [](const wb::Body& b) {
+        return "Body(mass=" + std::to_string(b.mass) + ", g=" + std::to_string(b.g) + ")";
+      });
+
+  py::class_<wb::SuspensionTrajectory>(m, "SuspensionTrajectory",
+                                       "A prescribed trajectory r0(t) of the suspension point O with ṙ0 "
+                                       "and r̈0 (built in C++: uniform_line, comfortable_line, "
+                                       "bobbing_line, spline_trajectory).")
+      .def(
+          "__call__",
+          [](const wb::SuspensionTrajectory& s, double t) {
+            const wb::SuspensionState v = s(t);
+            return py::make_tuple(Eigen::Vector3d(v.r), Eigen::Vector3d(v.v), Eigen::Vector3d(v.a));
+          },
+          py::arg("t"), "(r0, r0', r0'') at t.")
+      .def_property_readonly("name", &wb::SuspensionTrajectory::name)
+      .def("__repr__", [](const wb::SuspensionTrajectory& s) { return "SuspensionTrajectory(" + s.name() + ")"; });
+
+  m.def(
+      "uniform_line",
+      [](py::handle start, py::handle velocity) {
+        return wb::uniform_line(vec3(start, "uniform_line", "start"), vec3(velocity, "uniform_line", "velocity"));
+      },
+      py::arg("start"), py::arg("velocity"), "r0(t) = start + velocity t ((4.1) generalised).");
+  m.def("comfortable_line", &wb::comfortable_line, py::arg("x0"), py::arg("z0"), py::arg("V"),
+        "(4.1): r0 = (x0 + V t, 0, z0).");
+  m.def(
+      "bobbing_line",
+      [](py::handle start, py::handle velocity, py::handle amplitude, double omega, double phase) {
+        constexpr const char* w = "bobbing_line";
+        return wb::bobbing_line(vec3(start, w, "start"), vec3(velocity, w, "velocity"), vec3(amplitude, w, "amplitude"),
+                                omega, phase);
+      },
+      py::arg("start"), py::arg("velocity"), py::arg("amplitude"), py::arg("omega"), py::arg("phase") = 0.0,
+      "r0 = start + velocity t + amplitude sin(omega t + phase) (vertical bob: amplitude (0, 0, a)).");
+  m.def(
+      "spline_trajectory",
+      [](py::handle times, py::handle points) {
+        constexpr const char* w = "spline_trajectory";
+        return wb::spline_trajectory(as_vector(times, w, "times"), columns(points, w, "points"));
+      },
+      py::arg("times"), py::arg("points"),
+      "The interpolating cubic spline through points[j] (shape (n, 3)) at times[j], splined in C++.");
+
+  py::class_<wb::Phase>(m, "Phase", "One phase: single support on foothold `front` or double support from `rear` to `front`.")
+      .def_readonly("t_begin", &wb::Phase::t_begin)
+      .def_readonly("t_end", &wb::Phase::t_end)
+      .def_readonly("rear", &wb::Phase::rear)
+      .def_readonly("front", &wb::Phase::front)
+      .def_property_readonly("double_support", &wb::Phase::double_support)
+      .def("__repr__", [](const wb::Phase& p) {
+        return std::string(p.double_support() ? "Phase(double " : "Phase(single ") + std::to_string(p.t_begin) +
+               " .. " + std::to_string(p.t_end) + ", footholds " + std::to_string(p.rear) + "->" +
+               std::to_string(p.front) + ")";
+      });
+
+  py::class_<wb::FootprintTrack>(m, "FootprintTrack",
+                                 "The footprint track and phase schedule (biped.md §3, §4): footholds "
+                                 "(K, 3), the leg (0/1) of each, the start and the K - 1 switch times "
+                                 "(timed), or a state-dependent switch distance (switch when "
+                                 "(r0 - r_k).direction = distance, located by CVODE's events); "
+                                 "double-support phases of duration double_support with the "
+                                 "load-transfer weights Λ(t) of (1.5).")
+      .def(py::init([](py::handle footholds, py::handle legs, double start, py::handle switch_times,
+                       double double_support, py::handle transfer, py::handle switch_distance,
+                       py::handle switch_direction) {
+             constexpr const char* w = "FootprintTrack";
+             const Eigen::Matrix3Xd F = columns(footholds, w, "footholds");
+             Eigen::VectorXi L;
+             if (legs.is_none()) {
+               L.resize(F.cols());
+               for (Eigen::Index k = 0; k < F.cols(); ++k) L[k] = static_cast<int>(k % 2);
+             } else {
+               const Eigen::VectorXd Ld = as_vector(legs, w, "legs");
+               L = Ld.cast<int>();
+               require((L.cast<double>() - Ld).cwiseAbs().maxCoeff() == 0, arg_context(w, "legs"),
+                       "must be integers 0 or 1");
+             }
+             std::optional<wb::DistanceSwitch> ds;
+             if (!switch_distance.is_none())
+               ds = wb::DistanceSwitch{vec3(switch_direction, w, "switch_direction"), switch_distance.cast<double>()};
+             const Eigen::VectorXd sw = switch_times.is_none() ? Eigen::VectorXd() : as_vector(switch_times, w, "switch_times");
+             return wb::FootprintTrack(F, L, start, sw, double_support, load_transfer(transfer, w), ds);
+           }),
+           py::arg("footholds"), py::arg("legs") = py::none(), py::arg("start") = 0.0,
+           py::arg("switch_times") = py::none(), py::kw_only(), py::arg("double_support") = 0.0,
+           py::arg("transfer") = py::none(), py::arg("switch_distance") = py::none(),
+           py::arg("switch_direction") = Eigen::Vector3d::UnitX())
+      .def_property_readonly("footholds", [](const wb::FootprintTrack& t) { return rows(t.footholds); })
+      .def_property_readonly("legs", [](const wb::FootprintTrack& t) { return Eigen::VectorXi(t.legs); })
+      .def_readonly("start", &wb::FootprintTrack::start)
+      .def_property_readonly("switch_times", [](const wb::FootprintTrack& t) { return Eigen::VectorXd(t.switch_times); })
+      .def_readonly("double_support", &wb::FootprintTrack::double_support)
+      .def_property_readonly("transfer",
+                             [](const wb::FootprintTrack& t) {
+                               return py::make_tuple(shape_name(t.transfer.shapes[0]), shape_name(t.transfer.shapes[1]),
+                                                     shape_name(t.transfer.shapes[2]));
+                             })
+      .def_property_readonly("timed", &wb::FootprintTrack::timed)
+      .def("phases", &wb::FootprintTrack::phases, py::arg("t_end"), "The phases of a timed track over [start, t_end].")
+      .def("load_weights",
+           [](const wb::FootprintTrack& t, double s) { return Eigen::Vector3d(t.transfer.weights(s)); },
+           py::arg("s"), "(λ1, λ2, λ3) at s = (t - t_i)/τ_ds in [0, 1] (1.5).")
+      .def("__len__", &wb::FootprintTrack::steps);
+
+  m.def(
+      "comfortable_gait_track",
+      [](double V, double T, double y0, double x0, int steps, py::handle Delta0, double start, double double_support,
+         py::handle transfer) {
+        wb::ComfortableGaitSpec s;
+        s.V = V;
+        s.T = T;
+        s.y0 = y0;
+        s.x0 = x0;
+        s.steps = steps;
+        if (!Delta0.is_none()) s.Delta0 = Delta0.cast<double>();
+        s.start = start;
+        s.double_support = double_support;
+        s.transfer = load_transfer(transfer, "comfortable_gait_track");
+        return wb::comfortable_gait_track(s);
+      },
+      py::arg("V"), py::arg("T"), py::arg("y0"), py::kw_only(), py::arg("x0") = 0.0, py::arg("steps") = 8,
+      py::arg("Delta0") = py::none(), py::arg("start") = 0.0, py::arg("double_support") = 0.0,
+      py::arg("transfer") = py::none(),
+      "The track of (4.2): step i at t_i = start + iT/2 on (x_ν⁰ + V t_i, (-1)^i y0, 0), x_ν⁰ = x0 - Δ0; "
+      "Δ0 = -VT/4 (4.4) unless given.");
+
+  py::class_<wb::BalancerState>(m, "BalancerState", "Attitude quaternion q = (w, x, y, z) and body angular velocity ω_b.")
+      .def(py::init([](py::handle q, py::handle omega_body) {
+             wb::BalancerState s;
+             s.q = as_vector(q, "BalancerState", "q", 4);
+             s.omega_body = vec3(omega_body, "BalancerState", "omega_body");
+             return s;
+           }),
+           py::arg("q") = Eigen::Vector4d(1, 0, 0, 0), py::arg("omega_body") = Eigen::Vector3d::Zero())
+      .def_static(
+          "from_euler",
+          [](double psi, double theta, double phi, py::handle w) {
+            return wb::BalancerState::from_euler(psi, theta, phi, vec3(w, "BalancerState.from_euler", "omega_body"));
+          },
+          py::arg("psi"), py::arg("theta"), py::arg("phi"), py::arg("omega_body") = Eigen::Vector3d::Zero(),
+          "From the paper's Euler angles (§2: Q = R_x(ψ) R_y(θ) R_z(φ)).")
+      .def_static(
+          "from_momentum",
+          [](const wb::Body& b, py::handle Q, py::handle L) {
+            return wb::BalancerState::from_momentum(b, as_matrix(Q, "BalancerState.from_momentum", "Q", 3, 3),
+                                                    vec3(L, "BalancerState.from_momentum", "L"));
+          },
+          py::arg("body"), py::arg("Q"), py::arg("L"), "ω_b = I⁻¹ Qᵀ L.")
+      .def_property_readonly("q", [](const wb::BalancerState& s) { return Eigen::Vector4d(s.q); })
+      .def_property_readonly("omega_body", [](const wb::BalancerState& s) { return Eigen::Vector3d(s.omega_body); });
+
+  py::class_<wb::BalancerMotion>(m, "BalancerMotion", "The balancer's motion: one row per output time.")
+      .def_property_readonly("t", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.t); })
+      .def_property_readonly("q", [](const wb::BalancerMotion& r) { return Eigen::MatrixXd(r.q.transpose()); })
+      .def_property_readonly("euler", [](const wb::BalancerMotion& r) { return rows(r.euler); },
+                             "(psi, theta, phi) per row (§2), psi and phi unwrapped.")
+      .def_property_readonly("psi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(0).transpose()); })
+      .def_property_readonly("theta", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(1).transpose()); })
+      .def_property_readonly("phi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(2).transpose()); })
+      .def_property_readonly("rotation",
+                             [](const wb::BalancerMotion& r) {
+                               py::array_t<double> out({static_cast<py::ssize_t>(r.t.size()), py::ssize_t(3), py::ssize_t(3)});
+                               auto a = out.mutable_unchecked<3>();
+                               for (Eigen::Index j = 0; j < r.t.size(); ++j) {
+                                 const Eigen::Matrix3d Q = r.rotation(j);
+                                 for (int i = 0; i < 3; ++i)
+                                   for (int k = 0; k < 3; ++k) a(j, i, k) = Q(i, k);
+                               }
+                               return out;
+                             })
+      .def_property_readonly("omega_body", [](const wb::BalancerMotion& r) { return rows(r.omega_body); })
+      .def_property_readonly("omega", [](const wb::BalancerMotion& r) { return rows(r.omega); })
+      .def_property_readonly("L", [](const wb::BalancerMotion& r) { return rows(r.L); },
+                             "Angular momentum about O, fixed frame.")
+      .def_property_readonly("r0", [](const wb::BalancerMotion& r) { return rows(r.r0); })
+      .def_property_readonly("v0", [](const wb::BalancerMotion& r) { return rows(r.v0); })
+      .def_property_readonly("a0", [](const wb::BalancerMotion& r) { return rows(r.a0); })
+      .def_property_readonly("R", [](const wb::BalancerMotion& r) { return rows(r.R); }, "Total reaction (1.1).")
+      .def_property_readonly("R_leg",
+                             [](const wb::BalancerMotion& r) {
+                               py::array_t<double> out({py::ssize_t(2), static_cast<py::ssize_t>(r.t.size()), py::ssize_t(3)});
+                               auto a = out.mutable_unchecked<3>();
+                               for (int leg = 0; leg < 2; ++leg)
+                                 for (Eigen::Index j = 0; j < r.t.size(); ++j)
+                                   for (int i = 0; i < 3; ++i) a(leg, j, i) = r.R_leg[leg](i, j);
+                               return out;
+                             },
+                             "Reactions on leg 0 and leg 1, shape (2, n, 3) ((1.3), (1.5)).")
+      .def_property_readonly("foothold", [](const wb::BalancerMotion& r) { return Eigen::MatrixXi(r.foothold.transpose()); },
+                             "Foothold index carried by leg 0 / 1 per row, -1 when swinging.")
+      .def_property_readonly("phase", [](const wb::BalancerMotion& r) { return Eigen::VectorXi(r.phase); })
+      .def_property_readonly("rcond", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.rcond); })
+      .def_readonly("phases", &wb::BalancerMotion::phases)
+      .def_property_readonly("steps", [](const wb::BalancerMotion& r) { return r.stats.steps; })
+      .def_property_readonly("rhs_evals", [](const wb::BalancerMotion& r) { return r.stats.rhs_evals; });
+
+  m.def(
+      "simulate_balancer",
+      [](const wb::Body& body, const wb::SuspensionTrajectory& traj, const wb::FootprintTrack& track,
+         const wb::BalancerState& initial, py::handle times, const std::string& method, double rtol, double atol,
+         double max_step, long max_steps, double min_rcond) {
+        constexpr const char* w = "simulate_balancer";
+        const Eigen::VectorXd t = as_vector(times, w, "times");
+        wb::BalancerOptions o;
+        o.method = ode_method(method, w);
+        o.rtol = rtol;
+        o.atol = atol;
+        o.max_step = max_step;
+        o.max_steps = max_steps;
+        o.min_rcond = min_rcond;
+        py::gil_scoped_release release;
+        return wb::simulate_balancer(body, traj, track, initial, t, o);
+      },
+      py::arg("body"), py::arg("trajectory"), py::arg("track"), py::arg("initial"), py::arg("times"), py::kw_only(),
+      py::arg("method") = "adams", py::arg("rtol") = 1e-10, py::arg("atol") = 1e-12, py::arg("max_step") = 0.0,
+      py::arg("max_steps") = 1000000, py::arg("min_rcond") = 1e-10,
+      "Integrate the balancer ((1.4), weighted form) phase by phase on CVODE (biped.md §4).");
+
+  m.def(
+      "standing_still_momentum",
+      [](const wb::Body& b, py::handle r0, py::handle r_support, py::handle L0, double t) {
+        constexpr const char* w = "standing_still_momentum";
+        return Eigen::Vector3d(wb::standing_still_momentum(b, vec3(r0, w, "r0"), vec3(r_support, w, "r_support"),
+                                                           vec3(L0, w, "L0"), t));
+      },
+      py::arg("body"), py::arg("r0"), py::arg("r_support"), py::arg("L0"), py::arg("t"),
+      "(3.1): L(t) = L(0) + t (r0 - r_ν) × P (ρ = 0, any inertia).");
+
+  // ---- §5, §6 --------------------------------------------------------------------------------
+  m.def(
+      "friction_margin",
+      [](py::handle R, py::handle n, double K) {
+        return wb::friction_margin(vec3(R, "friction_margin", "R"), vec3(n, "friction_margin", "n"), K);
+      },
+      py::arg("R"), py::arg("n"), py::arg("K"), "(2.1): K (R·n) - |R - n (R·n)|.");
+  m.def(
+      "push_quantity",
+      [](py::handle R, py::handle r0, py::handle rs, py::handle v) {
+        constexpr const char* w = "push_quantity";
+        return wb::push_quantity(vec3(R, w, "R"), vec3(r0, w, "r0"), vec3(rs, w, "r_support"), vec3(v, w, "r0dot"));
+      },
+      py::arg("R"), py::arg("r0"), py::arg("r_support"), py::arg("r0dot"), "(2.2): (R·τ̂)(e_ν·τ̂).");
+  m.def(
+      "two_link_ik",
+      [](py::handle hip, py::handle foot, double l0, double l1, const std::string& k, py::handle ref) {
+        constexpr const char* w = "two_link_ik";
+        const wb::TwoLinkJoints J = wb::two_link_ik(vec3(hip, w, "hip"), vec3(foot, w, "foot"), l0, l1, knee(k, w),
+                                                    vec3(ref, w, "reference"));
+        py::dict d;
+        d["hip"] = J.hip;
+        d["knee"] = J.knee;
+        d["foot"] = J.foot;
+        d["a"] = J.a;
+        d["h"] = J.h;
+        d["e_hat"] = J.e_hat;
+        d["b_hat"] = J.b_hat;
+        return d;
+      },
+      py::arg("hip"), py::arg("foot"), py::arg("l0"), py::arg("l1"), py::arg("knee") = "forward",
+      py::arg("reference") = Eigen::Vector3d::UnitX(), "2-link leg inverse kinematics (§6).");
+  m.def(
+      "three_link_ik",
+      [](py::handle hip, py::handle foot, double l0, double l1, double l2, py::handle c, const std::string& k,
+         py::handle ref) {
+        constexpr const char* w = "three_link_ik";
+        const wb::ThreeLinkJoints J =
+            wb::three_link_ik(vec3(hip, w, "hip"), vec3(foot, w, "foot"), l0, l1, l2, vec3(c, w, "ankle_direction"),
+                              knee(k, w), vec3(ref, w, "reference"));
+        py::dict d;
+        d["hip"] = J.hip;
+        d["knee"] = J.knee;
+        d["ankle"] = J.ankle;
+        d["foot"] = J.foot;
+        return d;
+      },
+      py::arg("hip"), py::arg("foot"), py::arg("l0"), py::arg("l1"), py::arg("l2"), py::arg("ankle_direction"),
+      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
+      "3-link leg: the ankle at foot + l2 ĉ, then the 2-link IK (§6).");
+
+  m.def(
+      "gait_feasibility",
+      [](const wb::BalancerMotion& motion, const wb::FootprintTrack& track, double friction, py::handle normal,
+         bool require_push, py::handle leg_lengths, const std::string& k, py::handle reference,
+         py::handle ankle_direction) {
+        constexpr const char* w = "gait_feasibility";
+        wb::FeasibilityOptions o;
+        o.friction = friction;
+        o.normal = vec3(normal, w, "normal");
+        o.require_push = require_push;
+        if (!leg_lengths.is_none()) {
+          o.check_reach = true;
+          o.leg = leg_geometry(leg_lengths, k, reference, ankle_direction, w);
+        }
+        wb::GaitFeasibility f;
+        {
+          py::gil_scoped_release release;
+          f = wb::gait_feasibility(motion, track, o);
+        }
+        py::dict d;
+        d["feasible"] = f.feasible();
+        d["normal_force"] = Eigen::MatrixXd(f.normal_force.transpose());
+        d["friction_margin"] = Eigen::MatrixXd(f.friction_margin.transpose());
+        d["push"] = Eigen::MatrixXd(f.push.transpose());
+        d["reach_margin"] = Eigen::MatrixXd(f.reach_margin.transpose());
+        d["lift_off"] = condition_dict(f.lift_off);
+        d["friction"] = condition_dict(f.friction);
+        d["push_condition"] = condition_dict(f.push_condition);
+        d["reach"] = condition_dict(f.reach);
+        return d;
+      },
+      py::arg("motion"), py::arg("track"), py::kw_only(), py::arg("friction") = 0.6,
+      py::arg("normal") = Eigen::Vector3d::UnitZ(), py::arg("require_push") = true, py::arg("leg_lengths") = py::none(),
+      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
+      py::arg("ankle_direction") = Eigen::Vector3d::UnitZ(),
+      "The §5 conditions at every output time: per leg (n, 2) arrays and per condition the first "
+      "violation time (NaN: never) and the worst margin.");
+
+  m.def(
+      "leg_motion",
+      [](const wb::BalancerMotion& motion, const wb::FootprintTrack& track, int leg, py::handle lengths,
+         const std::string& k, py::handle reference, py::handle ankle_direction) {
+        constexpr const char* w = "leg_motion";
+        const wb::LegGeometry g = leg_geometry(lengths, k, reference, ankle_direction, w);
+        wb::LegMotion L;
+        {
+          py::gil_scoped_release release;
+          L = wb::leg_motion(motion, track, leg, g);
+        }
+        py::dict d;
+        d["hip"] = rows(L.hip);
+        d["knee"] = rows(L.knee);
+        d["ankle"] = rows(L.ankle);
+        d["foot"] = rows(L.foot);
+        d["hip_torque"] = rows(L.torque[0]);
+        d["knee_torque"] = rows(L.torque[1]);
+        d["ankle_torque"] = rows(L.torque[2]);
+        d["loaded"] = Eigen::VectorXi(L.loaded);
+        return d;
+      },
+      py::arg("motion"), py::arg("track"), py::arg("leg"), py::arg("lengths"), py::kw_only(),
+      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
+      py::arg("ankle_direction") = Eigen::Vector3d::UnitZ(),
+      "Joint positions and the joint torques (2.3) u^i = (r^i - r_ν) × R_ν of one leg over the motion.");
+
+  m.def(
+      "find_periodic_motion",
+      [](const wb::Body& body, const wb::SuspensionTrajectory& traj, const wb::FootprintTrack& track, double t0,
+         double period, const wb::BalancerState& guess, bool mirror, double tolerance, int max_iterations,
+         double rtol) {
+        wb::PeriodicMotionOptions o;
+        o.mirror = mirror;
+        o.tolerance = tolerance;
+        o.max_iterations = max_iterations;
+        o.integration.rtol = rtol;
+        o.integration.atol = rtol * 1e-2;
+        wb::PeriodicMotion p;
+        {
+          py::gil_scoped_release release;
+          p = wb::find_periodic_motion(body, traj, track, t0, period, guess, o);
+        }
+        py::dict d;
+        d["initial"] = p.initial;
+        d["residual"] = p.residual;
+        d["iterations"] = p.iterations;
+        d["rank"] = p.rank;
+        d["singular_values"] = Eigen::VectorXd(p.singular_values);
+        return d;
+      },
+      py::arg("body"), py::arg("trajectory"), py::arg("track"), py::arg("t0"), py::arg("period"), py::arg("guess"),
+      py::kw_only(), py::arg("mirror") = true, py::arg("tolerance") = 1e-10, py::arg("max_iterations") = 25,
+      py::arg("rtol") = 1e-12,
+      "A periodic 3-D gait by Newton (SVD steps): the state after half a period mirrored by "
+      "S = diag(1, -1, 1) (mirror=True, the comfortable gait's symmetry) or after a full period returns.");
+}
+
+}  // namespace walker::bindings
