@@ -9,7 +9,7 @@
 //   * FixedPoint: the paper's scheme — start from (4.10) with ψ0 = 0, get (l_y⁰, ψ0) from the
 //     integrals (4.8) of the current solution, re-integrate, repeat.
 // φ is a quadrature of the known φ'(τ, e(τ)) (Gauss–Legendre, 20 nodes per panel of width
-// ≤ 0.25 / max(1, |Ω|)), e from the Taylor series at the nodes. The second half period is
+// ≤ 2 / max(1, |Ω|)), e from the Taylor series at the nodes. The second half period is
 // integrated with the second branch of (4.5) (restart at τ = 2), not by the symmetry, so the
 // symmetries of §10 remain checks.
 //
@@ -126,7 +126,7 @@ class AxisWalker {
       : p_(p), o_(o), e_(axis_from_angles(theta0, psi0)), psi_(psi0), phi_(phi0) {
     const double om = std::abs(p.n1) * (std::abs(p.lx0) + 1) +
                       std::abs(p.n0) * (std::abs(p.ly0) + 1.0 / 3.0 + std::abs(p.lz));
-    width_ = 0.25 / std::max(1.0, om);
+    width_ = 2.0 / std::max(1.0, om);
   }
   double tau() const { return t_; }
   double phi() const { return phi_; }
@@ -178,9 +178,13 @@ class AxisWalker {
 
   ReducedParams p_;
   TaylorOptions o_;
-  GaussLegendre20 gl_;
+  static const GaussLegendre20& gl() {
+    static const GaussLegendre20 table;  // computed once (thread-safe initialisation)
+    return table;
+  }
+  const GaussLegendre20& gl_ = gl();
   Eigen::Vector3d e_;
-  double t_ = 0, psi_ = 0, phi_ = 0, width_ = 0.25;
+  double t_ = 0, psi_ = 0, phi_ = 0, width_ = 1.0;
 };
 
 inline void check_start(double theta0, double psi0, double phi0, const char* where) {
