@@ -148,6 +148,40 @@ void BM_periodic_search_fixed_point(benchmark::State& state) {
 }
 BENCHMARK(BM_periodic_search_fixed_point)->Unit(benchmark::kMicrosecond);
 
+/// The 3-D balancer (walker/biped/balancer_simulate.hpp) over one period T of the comfortable
+/// gait, from the reduced natural solution's state (the link of biped.md §10), CVODE Adams at
+/// rtol = state.range(0) exponent; achieved error: max |Δθ|, |Δψ| at T against the reduced
+/// model (Taylor, refined).
+void BM_balancer_one_period(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const ReducedParams p = natural_params();
+  // n0 = n1 = 1, K0 = 2 from M = 70 kg, g = 9.81, V = 1.2 m/s, T = 1.2 s
+  const double M = 70, g = 9.81, V = 1.2, T = 1.2, T0 = T / 4, P = M * g;
+  const double A = P * V * T0 * T0 * T0, C = A / 2, y0 = A / (P * T0 * T0);
+  const Body body = Body::symmetric(M, g, A, C);
+  ComfortableGaitSpec gs;
+  gs.V = V;
+  gs.T = T;
+  gs.y0 = y0;
+  gs.steps = 3;
+  const FootprintTrack track = comfortable_gait_track(gs);
+  const SuspensionTrajectory traj = comfortable_line(0, 0.9, V);
+  const Eigen::Vector3d L0(-P * y0 * T0, P * V * T0 * T0 * (p.ly0 + 1.0 / 3), 0);
+  const BalancerState x0 = BalancerState::from_momentum(body, rotation_from_euler(kPsi0, kTheta0, 0), L0);
+  BalancerOptions o;
+  o.rtol = rtol;
+  o.atol = rtol * 1e-2;
+  BalancerMotion m;
+  for (auto _ : state) {
+    m = simulate_balancer(body, traj, track, x0, Eigen::Vector2d(0, T), o);
+    benchmark::DoNotOptimize(m);
+  }
+  const AxisAngles ref = angles_from_axis(propagate_axis(p, 0, 4, axis_from_angles(kTheta0, kPsi0), fine()));
+  state.counters["achieved_error"] = std::max(std::abs(m.euler(1, 1) - ref.theta), std::abs(m.euler(0, 1) - ref.psi));
+  state.counters["steps"] = static_cast<double>(m.stats.steps);
+}
+BENCHMARK(BM_balancer_one_period)->Arg(8)->Arg(10)->Arg(12)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

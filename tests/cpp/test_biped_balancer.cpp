@@ -477,3 +477,17 @@ TEST_CASE("find_periodic_motion: the 3-D periodic gait of the comfortable gait h
   REQUIRE(back.angle() < 1e-8);
   REQUIRE((m.omega_body.col(1) - p.initial.omega_body).norm() < 1e-8 * p.initial.omega_body.norm());
 }
+
+TEST_CASE("find_periodic_motion: a Newton solve that does not converge is reported with its residual (bad input)",
+          "[biped][periodic][errors]") {
+  const LinkCase c(1, 1, 2);
+  PeriodicMotionOptions o;
+  o.max_iterations = 1;
+  o.tolerance = 1e-15;
+  const BalancerState far = c.initial(0.2, 0.4, 0.3, 0.0);
+  REQUIRE_THROWS_AS(find_periodic_motion(c.body(), c.trajectory(), c.track(4), 0.0, c.T, far, o), walker::SolverError);
+  REQUIRE_THROWS_WITH(find_periodic_motion(c.body(), c.trajectory(), c.track(4), 0.0, c.T, far, o),
+                      Catch::Contains("did not converge: residual"));
+  REQUIRE_THROWS_WITH(find_periodic_motion(c.body(), c.trajectory(), c.track(4), 0.0, -1.0, far, o),
+                      Catch::Contains("period"));
+}
