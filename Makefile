@@ -17,7 +17,7 @@ setup:
 	@bash scripts/setup.sh
 
 demo: setup
-	$(VENV)/bin/walker reproduce
+	$(VENV)/bin/walker reproduce --out build/report
 
 test: setup
 	@bash scripts/run_tests.sh

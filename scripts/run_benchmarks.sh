@@ -33,6 +33,11 @@ echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 # the time domain: walker.hexapod.simulate against scipy.integrate.solve_ivp (BDF, RK45)
 .venv/bin/python benchmarks/bench_simulate.py --out "$out/bench_simulate.md"
 
+# the section-5 stability map: walker.hexapod.stability_map (60 x 60 x 4 gains, 1 and 2 threads)
+# against the same computation in numpy/scipy (timed on a subsample, scaled per point)
+echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+.venv/bin/python benchmarks/bench_hexapod_map.py --out "$out/bench_hexapod_map.md"
+
 # walker.biped: the reduced model (4.7) through the binding against solve_ivp DOP853 at equal
 # achieved accuracy, and the periodic search against scipy root; the C++ times listed beside
 echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"

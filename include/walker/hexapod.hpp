@@ -8,5 +8,7 @@
 #include "walker/hexapod/isotropic_model.hpp"
 #include "walker/hexapod/isotropic_quartic.hpp"
 #include "walker/hexapod/metelitsyn.hpp"
+#include "walker/hexapod/physical_model.hpp"
 #include "walker/hexapod/simulate.hpp"
 #include "walker/hexapod/small_motion_model.hpp"
+#include "walker/hexapod/stability_map.hpp"

@@ -383,12 +383,76 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         + "\n"
         + biped_report()
     )
+    maps = None
+    if args.section5:
+        from . import section5
+
+        s5, maps = section5.report(args.grid, progress=_progress_line("walker reproduce"))
+        text += "\n" + s5
     print(text)
-    if args.out:
-        out = Path(args.out)
+    out = Path(args.out) if args.out else None
+    if out is not None:
         out.mkdir(parents=True, exist_ok=True)
         (out / "report.md").write_text(text, encoding="utf-8")
         print(f"report written to {out / 'report.md'}")
+        if maps is not None:
+            for name in _write_section5_maps(maps, out):
+                print(f"map written to {name}")
+    return 0
+
+
+def _progress_line(prefix: str):
+    """A progress callback for long computations: one line per message on stderr; for
+    (done, total) pairs an in-place percentage."""
+    def report(msg, total=None):
+        if total is None:
+            print(f"[{prefix}] {msg}", file=sys.stderr, flush=True)
+        else:
+            end = "\n" if msg >= total else "\r"
+            print(f"[{prefix}] {msg}/{total} points ({100.0 * msg / max(1, total):.0f} %)", end=end,
+                  file=sys.stderr, flush=True)
+    return report
+
+
+def _write_section5_maps(maps: dict, out: Path) -> List[Path]:
+    from .plots import stability_maps_figure
+
+    written = []
+    six = {k.split(", ")[-1].replace(" k=40", ""): v for k, v in maps.items() if k.startswith("(i) six legs")}
+    tri = {k.split(", ")[-1].replace(" k=240", ""): v for k, v in maps.items() if k.startswith("(ii) tripod")}
+    for name, group, title in (("map_six_legs_k40.png", six, "six legs, k = 40: elasticity models"),
+                               ("map_tripod_k240.png", tri, "tripod, k = 240: elasticity models")):
+        if group:
+            stability_maps_figure(group, out / name, title=title)
+            written.append(out / name)
+    slow = maps.get("(iii) six legs, k ≤ 1000")
+    if slow is not None:
+        stability_maps_figure({"six legs (shank c_a = c_l)": slow}, out / "map_six_legs_slow.png",
+                              gain_index=len(slow.gains) - 1, title="the slow conditions (2.12), (2.10)")
+        written.append(out / "map_six_legs_slow.png")
+    return written
+
+
+def cmd_plot_maps(args: argparse.Namespace) -> int:
+    from . import section5
+    from .plots import stability_maps_figure
+
+    stance = None if args.stance == "six" else list(hexapod.msu_hexapod().tripod)
+    variants = {}
+    for sensor in args.sensor:
+        kw = {"joints": dict(sensor="joints"), "shank": dict(sensor="shank"),
+              "shank-axial-soft": dict(sensor="shank", axial_ratio=0.25),
+              "shank-axial-stiff": dict(sensor="shank", axial_ratio=4.0)}[sensor]
+        machine = hexapod.msu_hexapod(tau=args.tau, knee=args.knee, **kw)
+        reach, depth = section5.workspace_grid(machine, args.grid, args.grid)
+        print(f"[walker plot maps] {sensor}: {args.grid} x {args.grid} points, k = {args.k:g}", file=sys.stderr)
+        variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
+                                                 threads=args.threads, progress=_progress_line("walker plot maps"))
+    out = Path(args.out)
+    ranges = stability_maps_figure(variants, out, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}")
+    for name, (lo, hi) in ranges.items():
+        print(f"{name}: stability degree of the full system from {lo:.3g} to {hi:.3g} 1/s")
+    print(f"figure written to {out}")
     return 0
 
 
@@ -433,6 +497,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--sensor-damping", type=float, default=None,
         help="isotropic sensor damping beta [N s/m] (not printed; default 1e-3 s * c)",
     )
+    rep.add_argument("--no-section5", dest="section5", action="store_false",
+                     help="skip the section-5 stability maps of the MSU hexapod")
+    rep.add_argument("--grid", type=int, default=24,
+                     help="section-5 map resolution per axis (default 24)")
     rep.set_defaults(func=cmd_reproduce)
 
     plot = sub.add_parser("plot", help="figures of the time-domain results")
@@ -449,6 +517,19 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--leg-mass", type=float, default=DEFAULT_LEG_MASS)
     tr.add_argument("--sensor-damping", type=float, default=None)
     tr.set_defaults(func=cmd_plot_transient)
+    mp = plot_sub.add_parser(
+        "maps", help="section-5 MSU hexapod: stability maps over the foot position (reach x depth), "
+                     "one panel per elasticity model")
+    mp.add_argument("--out", default="maps.png", help="output file (png, pdf, svg)")
+    mp.add_argument("--k", type=float, default=40.0, help="force-feedback gain (default 40)")
+    mp.add_argument("--stance", choices=["six", "tripod"], default="six")
+    mp.add_argument("--sensor", nargs="+", default=["shank", "joints"],
+                    choices=["shank", "shank-axial-soft", "shank-axial-stiff", "joints"])
+    mp.add_argument("--tau", type=float, default=0.6, help="sensor damping time B = tau C [s] (default 0.6)")
+    mp.add_argument("--knee", choices=["up", "down"], default="up")
+    mp.add_argument("--grid", type=int, default=40, help="points per axis (default 40)")
+    mp.add_argument("--threads", type=int, default=0, help="threads (default: all cores)")
+    mp.set_defaults(func=cmd_plot_maps)
     return parser
 
 

@@ -30,6 +30,17 @@ Isotropic legs (§5)
     :func:`rigid_leg_amplitude` (3.10), :func:`mode_response_full` and
     :func:`modal_transfer_full` (the full model forced mode by mode, §5.6).
 
+The physical machine (§6–§7)
+    :func:`msu_hexapod` — the paper's section-5 machine (:class:`PhysicalHexapod`,
+    :class:`PhysicalLeg`) with the §6.6 modelling choices as parameters (τ, knee branch,
+    sensor model, tripod, elevation of link l0, length unit ℓ); :func:`leg_stance` (§6.2
+    inverse kinematics, foot Jacobian, distances to the singular sets); :func:`build_model`
+    (§6.3 kinetic-energy decomposition, §6.4 drives and sensor → :class:`SmallMotionModel`);
+    :func:`stability_map` — over a reach × depth grid and a list of k, in C++ threads: the
+    stability degree of the full system, the reduced fast/slow degrees, the Metelitsyn margins
+    (2.7), (2.12), the definiteness indicator, the workspace mask
+    (:class:`StabilityMap`). URDF robots through Pinocchio: :mod:`walker.urdf`.
+
 Arrays are numpy arrays in and out; root order is walker.poly's (real part descending,
 conjugate pairs adjacent, ``+imag`` first). Bad input raises
 :class:`walker.InvalidArgumentError` (:class:`walker.DimensionError` for shapes), numerical
@@ -44,6 +55,13 @@ from ._core.hexapod import (  # noqa: F401
     IsotropicModel,
     Leg,
     MetelitsynMargins,
+    PhysicalHexapod,
+    PhysicalLeg,
+    StabilityMap,
+    build_model,
+    leg_stance,
+    msu_hexapod,
+    stability_map,
     ModePair,
     RootSplit,
     Section4Estimates,
@@ -118,4 +136,11 @@ __all__ = [
     "SlowTransient",
     "simulate",
     "simulate_slow",
+    "PhysicalLeg",
+    "PhysicalHexapod",
+    "msu_hexapod",
+    "leg_stance",
+    "build_model",
+    "StabilityMap",
+    "stability_map",
 ]

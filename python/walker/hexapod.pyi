@@ -1,5 +1,5 @@
 """Type stubs of walker.hexapod."""
-from typing import Literal, Optional
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +14,13 @@ _Form = Literal["symmetric", "paper"]
 _Method = Literal["auto", "companion", "qz"]
 
 __all__ = [
+    "PhysicalLeg",
+    "PhysicalHexapod",
+    "msu_hexapod",
+    "leg_stance",
+    "build_model",
+    "StabilityMap",
+    "stability_map",
     "IsotropicLeg",
     "Section4Estimates",
     "isotropic_quartic",
@@ -457,3 +464,72 @@ def simulate_slow(
     max_steps: int = ...,
     max_step: float = ...,
 ) -> SlowTransient: ...
+
+
+# ---- the physical machine (§6–§7) ---------------------------------------------------------
+class PhysicalLeg:
+    suspension: npt.NDArray[np.float64]
+    side: float
+    l0: float
+    l1: float
+    l2: float
+    m1: float
+    m2: float
+    m3: float
+    M1: float
+    M2: float
+    M3: float
+    gear: npt.NDArray[np.float64]
+    rotor_inertia: float
+    gamma0: float
+    b0: float
+    l0_elevation: float
+
+class PhysicalHexapod:
+    body_mass: float
+    body_com: npt.NDArray[np.float64]
+    body_inertia: npt.NDArray[np.float64]
+    legs: List[PhysicalLeg]
+    sensor: str
+    sensor_c_axial: float
+    sensor_c_lateral: float
+    sensor_joint_stiffness: float
+    sensor_tau: float
+    knee: str
+    length_unit: float
+    tripod: List[int]
+
+def msu_hexapod(*, tau: float = ..., knee: str = ..., sensor: str = ..., axial_ratio: float = ...,
+                joint_stiffness: float = ..., tripod: Optional[Sequence[int]] = ...,
+                l0_elevation: float = ..., length_unit: Optional[float] = ...) -> PhysicalHexapod: ...
+def leg_stance(machine: PhysicalHexapod, leg: int, reach: float, depth: float,
+               knee: Optional[str] = ...) -> Dict[str, Any]: ...
+def build_model(machine: PhysicalHexapod, reach: float, depth: float,
+                stance_legs: Optional[Sequence[int]] = ...) -> Dict[str, Any]: ...
+
+class StabilityMap:
+    reach: npt.NDArray[np.float64]
+    depth: npt.NDArray[np.float64]
+    gains: List[float]
+    length_unit: float
+    l2: float
+    workspace: npt.NDArray[np.int32]
+    d_axis: npt.NDArray[np.float64]
+    d_out: npt.NDArray[np.float64]
+    d_in: npt.NDArray[np.float64]
+    stability_degree: npt.NDArray[np.float64]
+    fast_degree: npt.NDArray[np.float64]
+    slow_degree: npt.NDArray[np.float64]
+    fast_rho: npt.NDArray[np.float64]
+    fast_rho_scalar: npt.NDArray[np.float64]
+    slow_rho: npt.NDArray[np.float64]
+    slow_rho_scalar: npt.NDArray[np.float64]
+    fast_exact: npt.NDArray[np.float64]
+    slow_exact: npt.NDArray[np.float64]
+    Ps_min_eig: npt.NDArray[np.float64]
+    failed_points: int
+
+def stability_map(machine: PhysicalHexapod, reach: npt.ArrayLike, depth: npt.ArrayLike, *,
+                  gains: Sequence[float] = ..., stance_legs: Optional[Sequence[int]] = ...,
+                  threads: int = ..., length_unit: Optional[float] = ...,
+                  progress: Optional[Callable[[int, int], None]] = ...) -> StabilityMap: ...

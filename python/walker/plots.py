@@ -75,3 +75,46 @@ def transient_figure(iso: "hexapod.IsotropicModel", k: float, force: Sequence[fl
     plt.close(fig)
     return {"t": t, "q_full": full.q, "q_slow": slow.q, "F": full.F, "lambdas": list(lambdas),
             "errors": errors, "slope": slope, "steps": full.stats.steps}
+
+
+def stability_maps_figure(maps: "dict", out: Path, *, gain_index: int = 0, l2: Optional[float] = None,
+                          title: Optional[str] = None) -> dict:
+    """Filled stability maps of the physical hexapod, one panel per entry of `maps` (label →
+    :class:`walker.hexapod.StabilityMap`, e.g. one per stiffness variant): colour = the
+    stability degree δ of the full system at gains[gain_index] (masked outside the workspace),
+    with the workspace boundary and the boundaries of the regions where (2.7) (matrix form),
+    (2.12) (printed scalar form) hold and where the slow problem (2.10) is stable. Axes: reach
+    ρ and depth h of the foot in units of l2. Writes `out`; returns {label: (δ min, δ max)}."""
+    plt = _pyplot()
+    labels = list(maps)
+    fig, axes = plt.subplots(1, len(labels), figsize=(4.2 * len(labels), 3.9), squeeze=False)
+    ranges = {}
+    for ax, label in zip(axes[0], labels):
+        m = maps[label]
+        unit = l2 if l2 is not None else m.l2
+        R, H = np.meshgrid(m.reach / unit, m.depth / unit)
+        ws = m.workspace == 1
+        delta = np.where(ws, m.stability_degree[gain_index], np.nan)
+        pc = ax.pcolormesh(R, H, delta, shading="nearest", cmap="viridis")
+        fig.colorbar(pc, ax=ax, label="δ of the full system [1/s]")
+        ax.contour(R, H, ws.astype(float), levels=[0.5], colors="k", linewidths=1.5)
+        handles = [plt.Line2D([], [], color="k", lw=1.5, label="workspace")]
+        for field, level, colour, name in (("fast_rho", 1.0, "tab:red", "(2.7) holds"),
+                                           ("slow_rho_scalar", 1.0, "tab:orange", "(2.12) scalar holds"),
+                                           ("slow_degree", 0.0, "w", "(2.10) stable")):
+            z = np.where(ws, getattr(m, field)[gain_index], np.nan)
+            if np.nanmax(z) > level > np.nanmin(z):
+                ax.contour(R, H, z, levels=[level], colors=colour, linewidths=1.2, linestyles="--")
+            handles.append(plt.Line2D([], [], color=colour, lw=1.2, ls="--", label=name))
+        ax.set_xlabel("reach ρ / l2")
+        ax.set_ylabel("depth h / l2")
+        ax.invert_yaxis()
+        ax.set_title(f"{label}\nk = {m.gains[gain_index]:g}", fontsize=9)
+        ax.legend(handles=handles, fontsize=7, loc="lower right")
+        ranges[label] = (float(np.nanmin(delta)), float(np.nanmax(delta)))
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return ranges

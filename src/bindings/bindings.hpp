@@ -25,6 +25,7 @@ void bind_ode(pybind11::module_& m);
 void bind_linalg(pybind11::module_& m);
 void bind_hexapod(pybind11::module_& m);
 void bind_hexapod_simulate(pybind11::module_& m);  // after bind_hexapod
+void bind_hexapod_physical(pybind11::module_& m);  // after bind_hexapod
 void bind_biped(pybind11::module_& m);
 void bind_biped_balancer(pybind11::module_& m);  // after bind_biped
 

@@ -14,6 +14,7 @@ PYBIND11_MODULE(_core, m) {
   auto hexapod = m.def_submodule("hexapod", "Small motions of a walking machine (Gorinevsky & Shneider)");
   walker::bindings::bind_hexapod(hexapod);
   walker::bindings::bind_hexapod_simulate(hexapod);
+  walker::bindings::bind_hexapod_physical(hexapod);
   auto biped = m.def_submodule("biped", "Biped walking: the balancer model (Beletsky)");
   walker::bindings::bind_biped(biped);
   walker::bindings::bind_biped_balancer(biped);

@@ -17,7 +17,7 @@ if(WALKER_TEST_UNITY)
     get_filename_component(name "${src}" NAME_WE)
     string(REGEX REPLACE "^test_([a-z0-9]+)_.*$" "\\1" domain "${name}")
     # the hexapod analyses are the expensive headers: two groups, one per core
-    if(name MATCHES "^test_(linalg_qep|hexapod_simulate|hexapod_frequency_response)$")
+    if(name MATCHES "^test_(linalg_qep|hexapod_simulate|hexapod_frequency_response|hexapod_physical)$")
       set(domain hexapod_a)
     elseif(domain STREQUAL "hexapod")
       set(domain hexapod_b)

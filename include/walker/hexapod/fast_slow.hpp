@@ -54,7 +54,9 @@ struct SlowReduced {
 ///   U_i = L_i'A_i^0 - A_i^{*'} (6x3), A_q = A + Σ L_i'A_i^0 L_i,
 ///   Λ = diag(A_j^0 + A_j) - [U_i' A_q^{-1} U_j],  𝓜 = diag(B_j),
 ///   𝓝 = diag((1+k) C_j) - k [U_i' A_q^{-1} L_j' C_j].
-inline FastReduced fast_reduced(const SmallMotionModel& model, double k) {
+/// compute_roots = false skips the 6N roots (for callers that solve (2.4) themselves, e.g. the
+/// Metelitsyn test with eigenvectors); `roots` is then empty.
+inline FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_roots = true) {
   require(std::isfinite(k), arg_context("fast_reduced", "k"), "is not finite (", k, ")");
   const Eigen::Index N = model.num_legs(), m = 3 * N;
   Eigen::MatrixXd U(6, m), V(6, m);  // U = [U_1 .. U_N], V = [L_1'C_1 .. L_N'C_N]
@@ -78,7 +80,7 @@ inline FastReduced fast_reduced(const SmallMotionModel& model, double k) {
   f.Lambda -= U.transpose() * X;                             // Λ1 (2.5)
   f.Lambda = linalg::sym(f.Lambda);
   f.Ncal.noalias() -= k * (X.transpose() * V);               // 𝓝1 (2.5)
-  f.roots = linalg::quadratic_eigen(f.Lambda, f.Mcal, f.Ncal).values;  // (2.4)
+  if (compute_roots) f.roots = linalg::quadratic_eigen(f.Lambda, f.Mcal, f.Ncal).values;  // (2.4)
   return f;
 }
 

@@ -125,7 +125,7 @@ inline MetelitsynMargins metelitsyn(const Eigen::Ref<const Eigen::MatrixXd>& Aca
 
 /// Fast condition (2.7): metelitsyn(Λ, 𝓜, 𝓝) of the fast reduced problem (2.4) at gain k.
 inline MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k) {
-  const FastReduced f = fast_reduced(model, k);
+  const FastReduced f = fast_reduced(model, k, /*compute_roots=*/false);  // metelitsyn solves (2.4)
   return metelitsyn(f.Lambda, f.Mcal, f.Ncal);
 }
 

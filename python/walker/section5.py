@@ -1,0 +1,185 @@
+"""Section 5 of Gorinevsky & Shneider, honestly: the paper's five claims about the physical
+hexapod (hexapod.md §12) against what walker's stability maps of the MSU machine give, with
+the parameters used and the sensitivity to the modelling choices of §6.6 (τ, the knee branch,
+the length unit ℓ of (2.12), the elasticity model, the tripod).
+
+The claims are phrased as regions of foot positions in the leg plane, in units of the shank
+length l2; here each is evaluated on a grid over the workspace |l1 − l2| < s < l1 + l2:
+
+* region claims (i), (ii): the set where the fast condition (2.7) (matrix form) holds — its
+  bounding-box size in units of l2 (claimed < 0.3 l2), per elasticity model;
+* threshold claims (iii), (iv): the smallest distance d from the joint-1 axis such that the
+  condition holds at every grid point with d_axis > d and the other distances above the
+  claim's margin — for the printed scalar (2.12), its matrix form, the exact per-eigenvector
+  test, and the actual stability of the slow problem (2.10);
+* (v): the fraction of the workspace where (2.12) holds for k ≤ 320.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import hexapod
+
+SIX = (0, 1, 2, 3, 4, 5)
+
+
+def workspace_grid(machine: "hexapod.PhysicalHexapod", n_reach: int = 24, n_depth: int = 24,
+                   margin: float = 0.01) -> Tuple[np.ndarray, np.ndarray]:
+    """Reach ρ and depth h axes covering the workspace of the first leg (§6.2): ρ from
+    margin·l2 to l0 + l1 + l2, h from margin·l2 to l1 + l2 (foot below the suspension point)."""
+    leg = machine.legs[0]
+    l0, l1, l2 = leg.l0, leg.l1, leg.l2
+    reach = np.linspace(margin * l2, l0 + l1 + l2, n_reach)
+    depth = np.linspace(margin * l2, l1 + l2, n_depth)
+    return reach, depth
+
+
+def region_size(mask: np.ndarray, reach: np.ndarray, depth: np.ndarray, l2: float) -> float:
+    """Bounding-box size max(Δρ, Δh)/l2 of the points where mask is true (0 if empty)."""
+    if not np.any(mask):
+        return 0.0
+    ii, jj = np.nonzero(mask)
+    dr = reach[jj].max() - reach[jj].min()
+    dh = depth[ii].max() - depth[ii].min()
+    return float(max(dr, dh) / l2)
+
+
+def axis_threshold(ok: np.ndarray, maps: "hexapod.StabilityMap", other: float) -> float:
+    """The smallest d (units of l2) such that `ok` holds at every workspace point with
+    d_axis > d and d_out, d_in > other: the largest d_axis among the failing points."""
+    inside = (maps.workspace == 1) & (maps.d_out > other) & (maps.d_in > other)
+    fail = inside & ~ok
+    return float(maps.d_axis[fail].max()) if np.any(fail) else 0.0
+
+
+@dataclass
+class Claim:
+    label: str
+    printed: str
+    computed: str
+    verdict: str
+
+
+def _maps(machine, reach, depth, gains, stance, progress=None, length_unit=None):
+    return hexapod.stability_map(machine, reach, depth, gains=list(gains), stance_legs=list(stance),
+                                 length_unit=length_unit, progress=progress)
+
+
+def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tuple[List[Claim], Dict[str, object]]:
+    """Evaluate the five section-5 claims; returns the table rows and the maps computed
+    (keyed by a short description) for plotting."""
+    say = progress or (lambda s: None)
+    base = hexapod.msu_hexapod()
+    reach, depth = workspace_grid(base, n, n)
+    l2 = base.legs[0].l2
+    tripod = tuple(base.tripod)
+    variants = {
+        "shank c_a = c_l": dict(sensor="shank", axial_ratio=1.0),
+        "shank c_a = c_l/4": dict(sensor="shank", axial_ratio=0.25),
+        "shank c_a = 4 c_l": dict(sensor="shank", axial_ratio=4.0),
+        "joint compliance": dict(sensor="joints"),
+    }
+    out: Dict[str, object] = {"reach": reach, "depth": depth, "l2": l2}
+    rows: List[Claim] = []
+
+    def fast_region(stance, k, label, printed):
+        parts = []
+        sizes = []
+        for name, kw in variants.items():
+            say(f"section 5: (2.7) map, {label}, {name}, k = {k}")
+            m = _maps(hexapod.msu_hexapod(**kw), reach, depth, [k], stance)
+            out[f"{label} {name} k={k}"] = m
+            holds = (m.fast_rho[0] > 1) & (m.workspace == 1)
+            size = region_size(holds, reach, depth, l2)
+            sizes.append(size)
+            frac = holds.sum() / max(1, (m.workspace == 1).sum())
+            parts.append(f"{name}: {size:.2f} l2 ({100 * frac:.1f} % of the workspace)")
+        # τ sensitivity on the first variant
+        m_tau = _maps(hexapod.msu_hexapod(tau=1e-3), reach, depth, [k], stance)
+        tau_frac = ((m_tau.fast_rho[0] > 1) & (m_tau.workspace == 1)).sum() / max(1, (m_tau.workspace == 1).sum())
+        m_down = _maps(hexapod.msu_hexapod(knee="down"), reach, depth, [k], stance)
+        down = region_size((m_down.fast_rho[0] > 1) & (m_down.workspace == 1), reach, depth, l2)
+        parts.append(f"τ = 1e-3 s: {100 * tau_frac:.1f} % of the workspace; knee down: {down:.2f} l2")
+        nonempty = [s for s in sizes if s > 0]
+        if not nonempty:
+            verdict = "does not reproduce (no region for any elasticity model)"
+        elif all(s < 0.3 for s in nonempty):
+            verdict = "reproduces (regions smaller than 0.3 l2, model dependent)"
+        else:
+            verdict = (f"qualitatively only: small model-dependent regions that vanish for τ = 1e-3 s, but "
+                       f"{min(nonempty):.2f}–{max(nonempty):.2f} l2 across, not < 0.3 l2"
+                       if tau_frac == 0 else "does not reproduce (regions ≥ 0.3 l2, also for τ = 1e-3 s)")
+        rows.append(Claim(label, printed, "; ".join(parts), verdict))
+
+    fast_region(SIX, 40.0, "(i) six legs, k = 40",
+                "(2.7) holds only in a region smaller than 0.3 l2; shape depends on the elasticity model")
+    fast_region(tripod, 240.0, "(ii) tripod, k = 240", "the same situation at k = 240")
+
+    gains = [40.0, 160.0, 320.0, 1000.0]
+
+    def slow_threshold(stance, ks, other, label, printed, claimed_axis):
+        say(f"section 5: (2.12) map, {label}")
+        m = _maps(base, reach, depth, gains, stance)
+        out[f"{label}"] = m
+        idx = [gains.index(k) for k in ks]
+        tests = {
+            "printed scalar (2.12)": np.all([m.slow_rho_scalar[g] > 1 for g in idx], axis=0),
+            "matrix (2.12)": np.all([m.slow_rho[g] > 1 for g in idx], axis=0),
+            "exact test": np.all([m.slow_exact[g] == 1 for g in idx], axis=0),
+            "slow problem (2.10) stable": np.all([m.slow_degree[g] > 0 for g in idx], axis=0),
+            "full system stable": np.all([m.stability_degree[g] > 0 for g in idx], axis=0),
+        }
+        th = {name: axis_threshold(ok, m, other) for name, ok in tests.items()}
+        alt = _maps(base, reach, depth, [max(ks)], stance, length_unit=base.legs[0].l0 + base.legs[0].l1 + l2)
+        th_alt = axis_threshold(alt.slow_rho_scalar[0] > 1, alt, other)
+        parts = [f"{name}: d_axis > {t:.2f} l2" for name, t in th.items()]
+        parts.append(f"scalar (2.12) with ℓ = l0 + l1 + l2: d_axis > {th_alt:.2f} l2")
+        verdict_scalar = "reproduces" if th["printed scalar (2.12)"] <= claimed_axis else "does not reproduce"
+        t_slow = th["slow problem (2.10) stable"]
+        verdict_slow = (f"is consistent with the {claimed_axis} l2 threshold (stable beyond {t_slow:.2f} l2)"
+                        if t_slow <= claimed_axis else f"contradicts it (unstable up to {t_slow:.2f} l2)")
+        rows.append(Claim(label, printed, "; ".join(parts),
+                          f"printed scalar form: {verdict_scalar}; the actual slow stability {verdict_slow}"))
+        return m, tests
+
+    m6, t6 = slow_threshold(SIX, gains, 0.03, "(iii) six legs, k ≤ 1000",
+                            "(2.12) holds if d_axis > 0.35 l2 and the other distances > 0.03 l2", 0.35)
+    slow_threshold(tripod, gains, 0.02, "(iv) tripod, k ≤ 1000",
+                   "(2.12) holds if d_axis > 0.06 l2 and the other distances > 0.02 l2", 0.06)
+    slow_threshold(SIX, [40.0, 160.0, 320.0], 0.02, "(iv) six legs, k ≤ 320",
+                   "(2.12) holds if d_axis > 0.06 l2 and the other distances > 0.02 l2", 0.06)
+    ws = m6.workspace == 1
+    idx = [0, 1, 2]
+    frac_scalar = np.all([m6.slow_rho_scalar[g] > 1 for g in idx], axis=0)[ws].mean()
+    frac_slow = np.all([m6.slow_degree[g] > 0 for g in idx], axis=0)[ws].mean()
+    rows.append(Claim("(v) six legs, k ≤ 320", "(2.12) holds for practically all configurations",
+                      f"printed scalar (2.12) holds on {100 * frac_scalar:.1f} % of the workspace; "
+                      f"the slow problem (2.10) is stable on {100 * frac_slow:.1f} %",
+                      "reproduces" if frac_scalar > 0.9 else
+                      ("does not reproduce for the printed condition; the slow problem is stable almost "
+                       "everywhere" if frac_slow > 0.9 else "does not reproduce")))
+    return rows, out
+
+
+def report(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tuple[str, Dict[str, object]]:
+    """The section-5 claims as a Markdown table (and the maps for the figures)."""
+    rows, maps = claims(n, progress)
+    m = hexapod.msu_hexapod()
+    lines = [
+        "## Hexapod, section 5: the MSU machine's stability claims",
+        "",
+        f"Model: hexapod.md §6–§7 (τ = {m.sensor_tau:g} s as printed, knee up, tripod legs "
+        f"{tuple(i + 1 for i in m.tripod)} (1-based), ℓ = l_d = {m.length_unit:.4g} m); grid {n} × {n} over the "
+        "workspace (reach × depth); distances in units of l2 = 0.174 m. Region sizes are bounding boxes of the "
+        "grid points where the condition holds; thresholds are the largest distance from the joint-1 axis "
+        "among the points where it fails.",
+        "",
+        "| claim | paper | walker computes | verdict |",
+        "|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(f"| {r.label} | {r.printed} | {r.computed} | {r.verdict} |")
+    return "\n".join(lines) + "\n", maps

@@ -1,0 +1,247 @@
+// walker._core.hexapod, the physical machine: PhysicalHexapod (plain data of hexapod.md §6–§7),
+// msu_hexapod (the paper's section-5 machine with the §6.6 modelling choices as parameters),
+// leg_stance (§6.2), build_model (§6.3–§6.4 → SmallMotionModel) and stability_map (§6.5) over
+// reach × depth across threads with the GIL released and an optional progress callback.
+// Bound after bind_hexapod (SmallMotionModel is registered there).
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "walker/error.hpp"
+#include "walker/hexapod/physical_model.hpp"
+#include "walker/hexapod/stability_map.hpp"
+
+namespace py = pybind11;
+namespace wh = walker::hexapod;
+
+namespace walker::bindings {
+namespace {
+
+wh::KneeBranch knee_branch(const std::string& s, const char* where) {
+  if (s == "up") return wh::KneeBranch::Up;
+  if (s == "down") return wh::KneeBranch::Down;
+  fail<InvalidArgument>(arg_context(where, "knee"), "must be 'up' or 'down', got '", s, "'");
+}
+
+const char* knee_name(wh::KneeBranch k) { return k == wh::KneeBranch::Up ? "up" : "down"; }
+
+wh::SensorModel sensor_model(const std::string& s, const char* where) {
+  if (s == "shank") return wh::SensorModel::ShankDiagonal;
+  if (s == "joints") return wh::SensorModel::JointCompliance;
+  fail<InvalidArgument>(arg_context(where, "sensor"),
+                        "must be 'shank' (diagonal in the shank frame) or 'joints' (compliance in the joints), got '", s,
+                        "'");
+}
+
+std::vector<int> leg_list(py::handle obj, const char* where, const char* name) {
+  std::vector<int> out;
+  if (obj.is_none()) return out;
+  const Eigen::VectorXd v = as_vector(obj, where, name);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    require(v[i] == std::floor(v[i]), arg_context(where, name), "entry ", i, " is not an integer leg index");
+    out.push_back(static_cast<int>(v[i]));
+  }
+  return out;
+}
+
+/// (G, rows, cols) array from a vector of equally sized matrices.
+py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& v) {
+  const py::ssize_t G = static_cast<py::ssize_t>(v.size());
+  const py::ssize_t R = G ? v[0].rows() : 0, C = G ? v[0].cols() : 0;
+  py::array_t<double> out({G, R, C});
+  auto a = out.mutable_unchecked<3>();
+  for (py::ssize_t g = 0; g < G; ++g)
+    for (py::ssize_t i = 0; i < R; ++i)
+      for (py::ssize_t j = 0; j < C; ++j) a(g, i, j) = v[static_cast<std::size_t>(g)](i, j);
+  return out;
+}
+
+py::dict stance_dict(const wh::LegStance& s) {
+  py::dict d;
+  d["reach"] = s.reach;
+  d["depth"] = s.depth;
+  d["foot"] = s.foot;
+  d["p1"] = s.p1;
+  d["p2"] = s.p2;
+  d["p3"] = s.p3;
+  d["theta"] = s.theta;
+  d["Jf"] = s.Jf;
+  d["s"] = s.s;
+  d["d_axis"] = s.d_axis;
+  d["d_out"] = s.d_out;
+  d["d_in"] = s.d_in;
+  return d;
+}
+
+}  // namespace
+
+void bind_hexapod_physical(py::module_& m) {
+  py::class_<wh::PhysicalLeg>(m, "PhysicalLeg", "One leg of the physical machine (hexapod.md §6.1, §7), SI units.")
+      .def_readonly("suspension", &wh::PhysicalLeg::suspension)
+      .def_readonly("side", &wh::PhysicalLeg::side)
+      .def_readonly("l0", &wh::PhysicalLeg::l0)
+      .def_readonly("l1", &wh::PhysicalLeg::l1)
+      .def_readonly("l2", &wh::PhysicalLeg::l2)
+      .def_readonly("m1", &wh::PhysicalLeg::m1)
+      .def_readonly("m2", &wh::PhysicalLeg::m2)
+      .def_readonly("m3", &wh::PhysicalLeg::m3)
+      .def_readonly("M1", &wh::PhysicalLeg::M1)
+      .def_readonly("M2", &wh::PhysicalLeg::M2)
+      .def_readonly("M3", &wh::PhysicalLeg::M3)
+      .def_readonly("gear", &wh::PhysicalLeg::gear)
+      .def_readonly("rotor_inertia", &wh::PhysicalLeg::rotor_inertia)
+      .def_readonly("gamma0", &wh::PhysicalLeg::gamma0)
+      .def_readonly("b0", &wh::PhysicalLeg::b0)
+      .def_readonly("l0_elevation", &wh::PhysicalLeg::l0_elevation);
+
+  py::class_<wh::PhysicalHexapod>(m, "PhysicalHexapod",
+                                  "A walking machine described physically (hexapod.md §6): body, legs with "
+                                  "three revolute joints, link and point masses, gears and rotors, servo "
+                                  "stiffness and motor damping, force-sensor elasticity and damping τ. "
+                                  "Build one with msu_hexapod().")
+      .def_property_readonly("body_mass", [](const wh::PhysicalHexapod& h) { return h.body.mass; })
+      .def_property_readonly("body_com", [](const wh::PhysicalHexapod& h) { return Eigen::Vector3d(h.body.com); })
+      .def_property_readonly("body_inertia", [](const wh::PhysicalHexapod& h) { return Eigen::Matrix3d(h.body.inertia); })
+      .def_readonly("legs", &wh::PhysicalHexapod::legs)
+      .def_property_readonly("sensor", [](const wh::PhysicalHexapod& h) {
+        return h.sensor.model == wh::SensorModel::ShankDiagonal ? "shank" : "joints";
+      })
+      .def_property_readonly("sensor_c_axial", [](const wh::PhysicalHexapod& h) { return h.sensor.c_axial; })
+      .def_property_readonly("sensor_c_lateral", [](const wh::PhysicalHexapod& h) { return h.sensor.c_lateral; })
+      .def_property_readonly("sensor_joint_stiffness", [](const wh::PhysicalHexapod& h) { return h.sensor.joint_stiffness; })
+      .def_property_readonly("sensor_tau", [](const wh::PhysicalHexapod& h) { return h.sensor.tau; })
+      .def_property_readonly("knee", [](const wh::PhysicalHexapod& h) { return knee_name(h.knee); })
+      .def_readonly("length_unit", &wh::PhysicalHexapod::length_unit)
+      .def_readonly("tripod", &wh::PhysicalHexapod::tripod)
+      .def("__repr__", [](const wh::PhysicalHexapod& h) {
+        return "PhysicalHexapod(" + std::to_string(h.legs.size()) + " legs, knee " + knee_name(h.knee) + ", tau " +
+               std::to_string(h.sensor.tau) + " s)";
+      });
+
+  m.def(
+      "msu_hexapod",
+      [](double tau, const std::string& knee, const std::string& sensor, double axial_ratio, double joint_stiffness,
+         py::handle tripod, double l0_elevation, py::handle length_unit) {
+        constexpr const char* w = "msu_hexapod";
+        wh::MsuOptions o;
+        o.tau = tau;
+        o.knee = knee_branch(knee, w);
+        o.sensor = sensor_model(sensor, w);
+        o.axial_ratio = axial_ratio;
+        o.joint_stiffness = joint_stiffness;
+        if (!tripod.is_none()) o.tripod = leg_list(tripod, w, "tripod");
+        o.l0_elevation = l0_elevation;
+        if (!length_unit.is_none()) o.length_unit = length_unit.cast<double>();
+        return wh::msu_hexapod(o);
+      },
+      py::kw_only(), py::arg("tau") = 0.6, py::arg("knee") = "up", py::arg("sensor") = "shank",
+      py::arg("axial_ratio") = 1.0, py::arg("joint_stiffness") = 1e3, py::arg("tripod") = py::none(),
+      py::arg("l0_elevation") = 0.0, py::arg("length_unit") = py::none(),
+      "The section-5 machine of the paper (parameter table hexapod.md §7) with every modelling choice of "
+      "§6.6 a parameter: tau (B_i = tau C_i, printed 0.6 s), the knee branch, the sensor model ('shank': "
+      "c_a e e' + c_l (E - e e') with c_a c_l = 25e8 and c_a/c_l = axial_ratio; 'joints': J_f^-T diag(kappa) "
+      "J_f^-1), the tripod (0-based legs, default (0, 3, 4)), the elevation of link l0, the length unit of "
+      "(2.12) (default l_d = l0 + l1 + a/2).");
+
+  m.def(
+      "leg_stance",
+      [](const wh::PhysicalHexapod& h, int leg, double reach, double depth, py::handle knee) {
+        constexpr const char* w = "leg_stance";
+        require(leg >= 0 && leg < static_cast<int>(h.legs.size()), arg_context(w, "leg"), "must be in 0 .. ",
+                h.legs.size() - 1, ", got ", leg);
+        const wh::KneeBranch k = knee.is_none() ? h.knee : knee_branch(knee.cast<std::string>(), w);
+        return stance_dict(wh::leg_stance(h.legs[static_cast<std::size_t>(leg)], reach, depth, k, {}, leg));
+      },
+      py::arg("machine"), py::arg("leg"), py::arg("reach"), py::arg("depth"), py::arg("knee") = py::none(),
+      "Inverse kinematics of one leg (§6.2) for the foot at reach ρ and depth h in the leg plane: joints, "
+      "angles, the foot Jacobian J_f and the distances to the singular sets.");
+
+  m.def(
+      "build_model",
+      [](const wh::PhysicalHexapod& h, double reach, double depth, py::handle stance_legs) {
+        std::vector<int> legs = leg_list(stance_legs, "build_model", "stance_legs");
+        if (legs.empty()) legs = wh::all_legs(h);
+        wh::BuiltModel b = [&] {
+          py::gil_scoped_release release;
+          return wh::build_model(h, reach, depth, legs);
+        }();
+        py::dict d;
+        d["model"] = b.model;
+        d["A"] = Eigen::Matrix<double, 6, 6>(b.A);
+        d["stance_legs"] = b.stance_legs;
+        py::list st;
+        for (const auto& s : b.stances) st.append(stance_dict(s));
+        d["stances"] = st;
+        d["d_axis"] = b.d_axis;
+        d["d_out"] = b.d_out;
+        d["d_in"] = b.d_in;
+        return d;
+      },
+      py::arg("machine"), py::arg("reach"), py::arg("depth"), py::arg("stance_legs") = py::none(),
+      "The small-motion model (1.6) of the machine with every leg at (reach, depth) (left/right mirror "
+      "images) and the given stance legs (default: all; swing legs rigid with the body): a dict with "
+      "'model' (SmallMotionModel), 'A', 'stances' (per machine leg), 'd_axis', 'd_out', 'd_in' (minima).");
+
+  py::class_<wh::StabilityMap>(m, "StabilityMap",
+                               "A stability map over reach × depth: per-gain arrays of shape (gains, depth, "
+                               "reach), NaN outside the workspace; distances in units of l2.")
+      .def_property_readonly("reach", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.reach); })
+      .def_property_readonly("depth", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.depth); })
+      .def_readonly("gains", &wh::StabilityMap::gains)
+      .def_readonly("length_unit", &wh::StabilityMap::length_unit)
+      .def_readonly("l2", &wh::StabilityMap::l2)
+      .def_property_readonly("workspace", [](const wh::StabilityMap& s) { return Eigen::MatrixXi(s.workspace); })
+      .def_property_readonly("d_axis", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_axis); })
+      .def_property_readonly("d_out", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_out); })
+      .def_property_readonly("d_in", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_in); })
+      .def_property_readonly("stability_degree", [](const wh::StabilityMap& s) { return stack(s.stability_degree); })
+      .def_property_readonly("fast_degree", [](const wh::StabilityMap& s) { return stack(s.fast_degree); })
+      .def_property_readonly("slow_degree", [](const wh::StabilityMap& s) { return stack(s.slow_degree); })
+      .def_property_readonly("fast_rho", [](const wh::StabilityMap& s) { return stack(s.fast_rho); })
+      .def_property_readonly("fast_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.fast_rho_scalar); })
+      .def_property_readonly("slow_rho", [](const wh::StabilityMap& s) { return stack(s.slow_rho); })
+      .def_property_readonly("slow_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.slow_rho_scalar); })
+      .def_property_readonly("fast_exact", [](const wh::StabilityMap& s) { return stack(s.fast_exact); })
+      .def_property_readonly("slow_exact", [](const wh::StabilityMap& s) { return stack(s.slow_exact); })
+      .def_property_readonly("Ps_min_eig", [](const wh::StabilityMap& s) { return stack(s.Ps_min_eig); })
+      .def_readonly("failed_points", &wh::StabilityMap::failed_points);
+
+  m.def(
+      "stability_map",
+      [](const wh::PhysicalHexapod& h, py::handle reach, py::handle depth, std::vector<double> gains,
+         py::handle stance_legs, int threads, py::handle length_unit, py::object progress) {
+        constexpr const char* w = "stability_map";
+        wh::StabilityMapOptions o;
+        o.gains = std::move(gains);
+        o.stance_legs = leg_list(stance_legs, w, "stance_legs");
+        o.threads = threads;
+        if (!length_unit.is_none()) o.length_unit = length_unit.cast<double>();
+        if (!progress.is_none()) {
+          o.progress = [progress](std::size_t done, std::size_t total) {
+            py::gil_scoped_acquire acquire;
+            progress(done, total);
+            if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          };
+        }
+        const Eigen::VectorXd r = as_vector(reach, w, "reach"), d = as_vector(depth, w, "depth");
+        py::gil_scoped_release release;
+        return wh::stability_map(h, r, d, o);
+      },
+      py::arg("machine"), py::arg("reach"), py::arg("depth"), py::kw_only(), py::arg("gains") = std::vector<double>{40.0},
+      py::arg("stance_legs") = py::none(), py::arg("threads") = 0, py::arg("length_unit") = py::none(),
+      py::arg("progress") = py::none(),
+      "Stability map (§6.5) over the grid reach × depth for each gain: the full system's stability "
+      "degree, the reduced fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar "
+      "forms, and the exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular "
+      "sets. Runs in C++ threads with the GIL released; progress(done, total) is called from the calling "
+      "thread (Ctrl-C cancels).");
+}
+
+}  // namespace walker::bindings
