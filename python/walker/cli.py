@@ -418,17 +418,18 @@ def _write_section5_maps(maps: dict, out: Path) -> List[Path]:
     from .plots import stability_maps_figure
 
     written = []
-    six = {k.split(", ")[-1].replace(" k=40", ""): v for k, v in maps.items() if k.startswith("(i) six legs")}
-    tri = {k.split(", ")[-1].replace(" k=240", ""): v for k, v in maps.items() if k.startswith("(ii) tripod")}
+    six = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(i)|")}
+    tri = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(ii)|")}
     for name, group, title in (("map_six_legs_k40.png", six, "six legs, k = 40: elasticity models"),
                                ("map_tripod_k240.png", tri, "tripod, k = 240: elasticity models")):
         if group:
-            stability_maps_figure(group, out / name, title=title)
+            stability_maps_figure(group, out / name, title=title, color="fast_degree")
             written.append(out / name)
     slow = maps.get("(iii) six legs, k ≤ 1000")
     if slow is not None:
         stability_maps_figure({"six legs (shank c_a = c_l)": slow}, out / "map_six_legs_slow.png",
-                              gain_index=len(slow.gains) - 1, title="the slow conditions (2.12), (2.10)")
+                              gain_index=len(slow.gains) - 1, title="the slow conditions (2.12), (2.10)",
+                              color="slow_degree")
         written.append(out / "map_six_legs_slow.png")
     return written
 
@@ -449,9 +450,10 @@ def cmd_plot_maps(args: argparse.Namespace) -> int:
         variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
                                                  threads=args.threads, progress=_progress_line("walker plot maps"))
     out = Path(args.out)
-    ranges = stability_maps_figure(variants, out, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}")
+    ranges = stability_maps_figure(variants, out, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}",
+                                   color=args.color)
     for name, (lo, hi) in ranges.items():
-        print(f"{name}: stability degree of the full system from {lo:.3g} to {hi:.3g} 1/s")
+        print(f"{name}: {args.color} from {lo:.3g} to {hi:.3g} 1/s")
     print(f"figure written to {out}")
     return 0
 
@@ -529,6 +531,8 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--knee", choices=["up", "down"], default="up")
     mp.add_argument("--grid", type=int, default=40, help="points per axis (default 40)")
     mp.add_argument("--threads", type=int, default=0, help="threads (default: all cores)")
+    mp.add_argument("--color", choices=["stability_degree", "fast_degree", "slow_degree"], default="fast_degree",
+                    help="the filled quantity: stability degree of the full system or of a reduced problem")
     mp.set_defaults(func=cmd_plot_maps)
     return parser
 

@@ -78,10 +78,12 @@ def transient_figure(iso: "hexapod.IsotropicModel", k: float, force: Sequence[fl
 
 
 def stability_maps_figure(maps: "dict", out: Path, *, gain_index: int = 0, l2: Optional[float] = None,
-                          title: Optional[str] = None) -> dict:
+                          title: Optional[str] = None, color: str = "stability_degree") -> dict:
     """Filled stability maps of the physical hexapod, one panel per entry of `maps` (label →
     :class:`walker.hexapod.StabilityMap`, e.g. one per stiffness variant): colour = the
-    stability degree δ of the full system at gains[gain_index] (masked outside the workspace),
+    stability degree δ at gains[gain_index] of the full system (color="stability_degree"; with
+    τ = 0.6 s it is pinned near 1/τ by the sensor relaxation roots, §11.14) or of the reduced
+    fast (2.4) / slow (2.10) problem (color="fast_degree" / "slow_degree"), masked outside the workspace,
     with the workspace boundary and the boundaries of the regions where (2.7) (matrix form),
     (2.12) (printed scalar form) hold and where the slow problem (2.10) is stable. Axes: reach
     ρ and depth h of the foot in units of l2. Writes `out`; returns {label: (δ min, δ max)}."""
@@ -94,9 +96,13 @@ def stability_maps_figure(maps: "dict", out: Path, *, gain_index: int = 0, l2: O
         unit = l2 if l2 is not None else m.l2
         R, H = np.meshgrid(m.reach / unit, m.depth / unit)
         ws = m.workspace == 1
-        delta = np.where(ws, m.stability_degree[gain_index], np.nan)
-        pc = ax.pcolormesh(R, H, delta, shading="nearest", cmap="viridis")
-        fig.colorbar(pc, ax=ax, label="δ of the full system [1/s]")
+        delta = np.where(ws, getattr(m, color)[gain_index], np.nan)
+        # robust colour range: a root of (2.10) through infinity (§4.2) gives huge negative δ
+        lo, hi = np.nanpercentile(delta, [3, 100]) if np.any(np.isfinite(delta)) else (0.0, 1.0)
+        pc = ax.pcolormesh(R, H, delta, shading="nearest", cmap="viridis", vmin=lo, vmax=hi)
+        what = {"stability_degree": "full system", "fast_degree": "fast problem (2.4)",
+                "slow_degree": "slow problem (2.10)"}[color]
+        fig.colorbar(pc, ax=ax, label=f"δ of the {what}" + (" [1/s]" if color != "fast_degree" else ""))
         ax.contour(R, H, ws.astype(float), levels=[0.5], colors="k", linewidths=1.5)
         handles = [plt.Line2D([], [], color="k", lw=1.5, label="workspace")]
         for field, level, colour, name in (("fast_rho", 1.0, "tab:red", "(2.7) holds"),

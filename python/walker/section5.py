@@ -91,7 +91,7 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
         for name, kw in variants.items():
             say(f"section 5: (2.7) map, {label}, {name}, k = {k}")
             m = _maps(hexapod.msu_hexapod(**kw), reach, depth, [k], stance)
-            out[f"{label} {name} k={k}"] = m
+            out[f"{label.split(' ')[0]}|{name}"] = m
             holds = (m.fast_rho[0] > 1) & (m.workspace == 1)
             size = region_size(holds, reach, depth, l2)
             sizes.append(size)
@@ -103,6 +103,11 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
         m_down = _maps(hexapod.msu_hexapod(knee="down"), reach, depth, [k], stance)
         down = region_size((m_down.fast_rho[0] > 1) & (m_down.workspace == 1), reach, depth, l2)
         parts.append(f"τ = 1e-3 s: {100 * tau_frac:.1f} % of the workspace; knee down: {down:.2f} l2")
+        if stance != SIX:
+            other = tuple(sorted(set(SIX) - set(stance)))
+            m_other = _maps(base, reach, depth, [k], other)
+            o_frac = ((m_other.fast_rho[0] > 1) & (m_other.workspace == 1)).sum() / max(1, (m_other.workspace == 1).sum())
+            parts.append(f"the other tripod {tuple(i + 1 for i in other)}: {100 * o_frac:.1f} % (its mirror image)")
         nonempty = [s for s in sizes if s > 0]
         if not nonempty:
             verdict = "does not reproduce (no region for any elasticity model)"
@@ -123,7 +128,7 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
     def slow_threshold(stance, ks, other, label, printed, claimed_axis):
         say(f"section 5: (2.12) map, {label}")
         m = _maps(base, reach, depth, gains, stance)
-        out[f"{label}"] = m
+        out[label] = m
         idx = [gains.index(k) for k in ks]
         tests = {
             "printed scalar (2.12)": np.all([m.slow_rho_scalar[g] > 1 for g in idx], axis=0),
