@@ -72,7 +72,8 @@ TEST_CASE("stability_map: two threads give the single-threaded map bit for bit, 
     REQUIRE(same(a.slow_rho_scalar[g], b.slow_rho_scalar[g]));
     REQUIRE(same(a.Ps_min_eig[g], b.Ps_min_eig[g]));
   }
-  const PhysicalLeg& leg = msu_hexapod().legs[0];
+  const PhysicalHexapod machine = msu_hexapod();  // (a reference into a temporary would dangle)
+  const PhysicalLeg& leg = machine.legs[0];
   for (Eigen::Index i = 0; i < a.depth.size(); ++i)
     for (Eigen::Index j = 0; j < a.reach.size(); ++j) {
       const double s = std::hypot(a.reach[j] - leg.l0, a.depth[i]);
