@@ -13,5 +13,6 @@
 #include "walker/error.hpp"
 #include "walker/hexapod.hpp"
 #include "walker/linalg.hpp"
+#include "walker/locus.hpp"
 #include "walker/ode.hpp"
 #include "walker/poly.hpp"

@@ -6,7 +6,8 @@ Submodules mirror the C++ namespaces:
 * :mod:`walker.ode`     time-domain integration on SUNDIALS CVODE
 * :mod:`walker.linalg`  dense linear algebra: the quadratic eigenvalue problem
 * :mod:`walker.hexapod` small motions of a walking machine with force feedback
-* :mod:`walker.biped`   biped walking: the balancer's comfortable gait, reduced model (4.7)
+* :mod:`walker.biped`   biped walking: the 3-D balancer, the comfortable gait, the reduced model (4.7)
+* :mod:`walker.locus`   root-locus sweeps: tracked branches, exact stability boundaries
 
 Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
 :class:`walker.InvalidArgumentError` (a :class:`ValueError`), numerical failures
@@ -20,7 +21,7 @@ from ._core import (  # noqa: F401
     SolverError,
     __version__,
 )
-from . import biped, hexapod, linalg, ode, poly  # noqa: F401,E402
+from . import biped, hexapod, linalg, locus, ode, poly  # noqa: F401,E402
 
 __all__ = [
     "Error",
@@ -33,5 +34,6 @@ __all__ = [
     "linalg",
     "hexapod",
     "biped",
+    "locus",
     "__version__",
 ]

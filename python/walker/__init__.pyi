@@ -2,6 +2,7 @@
 from . import biped as biped
 from . import hexapod as hexapod
 from . import linalg as linalg
+from . import locus as locus
 from . import ode as ode
 from . import poly as poly
 
@@ -16,6 +17,7 @@ __all__ = [
     "linalg",
     "hexapod",
     "biped",
+    "locus",
     "__version__",
 ]
 __version__: str

@@ -383,6 +383,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         + "\n"
         + biped_report()
     )
+    loci = locus_report()
+    text += "\n" + loci[0]
     maps = None
     if args.section5:
         from . import section5
@@ -398,7 +400,46 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         if maps is not None:
             for name in _write_section5_maps(maps, out):
                 print(f"map written to {name}")
+        from .plots import root_locus_figure
+
+        for label, (L, cr) in loci[1].items():
+            name = out / f"root_locus_{label.replace(' ', '_')}.png"
+            root_locus_figure(L, name, crossings=cr, title=f"MSU hexapod, {label}, k in [0, 1000]",
+                              xlim=(-60, 5))
+            print(f"root locus written to {name}")
     return 0
+
+
+LOCUS_STANCE = (0.162, 0.15)   # reach, depth [m]: mid-workspace
+
+
+def locus_report(kmax: float = 1000.0):
+    """Root loci of the MSU hexapod (six legs and the tripod) over k in [0, kmax] at a
+    mid-workspace stance: tracked branches (adaptive sweep) and the imaginary-axis crossings
+    (stability boundaries). Returns (markdown, {label: (locus, crossings)})."""
+    from . import locus
+
+    msu = hexapod.msu_hexapod()
+    rows, loci = [], {}
+    for label, stance in (("six legs", None), ("tripod", list(msu.tripod))):
+        model = hexapod.build_model(msu, *LOCUS_STANCE, stance)["model"]
+        L = locus.root_locus(model, np.linspace(0.0, kmax, 401))
+        cr = locus.imaginary_axis_crossings(model, 0.0, kmax, grid=2001)
+        loci[label] = (L, cr)
+        bounds = ", ".join(f"k = {c['p']:.10g} (ω = {c['omega']:.4g} rad/s, {c['direction']})" for c in cr) or "none"
+        edges = [0.0] + [c["p"] for c in cr] + [kmax]
+        stable = "; ".join(f"[{a:.6g}, {b:.6g}]" for a, b in zip(edges[:-1], edges[1:])
+                           if hexapod.stability_degree(model, 0.5 * (a + b)) > 0)
+        rows.append(f"| {label} | {model.num_legs} | {L.roots.shape[1]} | {len(L.p)} | {bounds} | {stable or 'nowhere'} |")
+    text = (
+        "## Hexapod: root locus over the force-feedback gain\n\n"
+        f"MSU machine (τ = 0.6 s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
+        f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on a "
+        "2001-point grid and refined by Newton to 1e-12 relative in k.\n\n"
+        "| stance | legs | roots | sweep points | stability boundaries | stable for k in |\n|---|---|---|---|---|---|\n"
+        + "\n".join(rows) + "\n"
+    )
+    return text, loci
 
 
 def _progress_line(prefix: str):

@@ -124,3 +124,49 @@ def stability_maps_figure(maps: "dict", out: Path, *, gain_index: int = 0, l2: O
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return ranges
+
+
+def root_locus_figure(locus: "object", out: Path, *, crossings: Optional[Sequence[dict]] = None,
+                      title: Optional[str] = None, parameter: str = "k",
+                      xlim: Optional[Sequence[float]] = None) -> int:
+    """Root locus: each tracked branch (a column of ``locus.roots``) drawn as one curve coloured
+    by the parameter (colour bar), the imaginary-axis crossings marked. Writes `out`; returns
+    the number of branches drawn."""
+    plt = _pyplot()
+    from matplotlib.collections import LineCollection
+
+    z = np.asarray(locus.roots)
+    p = np.asarray(locus.p)
+    fig, ax = plt.subplots(figsize=(7.0, 5.0))
+    norm = plt.Normalize(float(p.min()), float(p.max()))
+    lc = None
+    for b in range(z.shape[1]):
+        pts = np.stack([z[:, b].real, z[:, b].imag], axis=1)
+        ok = np.all(np.isfinite(pts), axis=1)
+        seg = np.stack([pts[:-1], pts[1:]], axis=1)[ok[:-1] & ok[1:]]
+        lc = LineCollection(seg, cmap="viridis", norm=norm, linewidths=1.2)
+        lc.set_array(p[:-1][ok[:-1] & ok[1:]])
+        ax.add_collection(lc)
+    ax.plot(z[0].real, z[0].imag, "kx", ms=4, label=f"{parameter} = {p[0]:g}")
+    for c in crossings or []:
+        ax.plot([0, 0], [c["omega"], -c["omega"]], "ro", ms=6, mfc="none")
+    if crossings:
+        ax.plot([], [], "ro", mfc="none", label="imaginary-axis crossing")
+    ax.axvline(0, color="k", lw=0.6)
+    ax.autoscale_view()
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+        vis = z[np.isfinite(z) & (z.real >= xlim[0]) & (z.real <= xlim[1])]
+        if vis.size:
+            top = 1.1 * max(1.0, float(np.abs(vis.imag).max()))
+            ax.set_ylim(-top, top)
+    if lc is not None:
+        fig.colorbar(lc, ax=ax, label=parameter)
+    ax.set_xlabel("Re z [1/s]")
+    ax.set_ylabel("Im z [rad/s]")
+    ax.set_title(title or "root locus (tracked branches)")
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return int(z.shape[1])

@@ -4,7 +4,7 @@ find_package(pybind11 CONFIG REQUIRED)
 # One translation unit per domain, so the bindings compile in parallel.
 pybind11_add_module(_core MODULE
   module.cpp arrays.cpp errors.cpp poly.cpp ode.cpp linalg.cpp hexapod.cpp hexapod_simulate.cpp hexapod_physical.cpp
-  biped.cpp biped_balancer.cpp)
+  biped.cpp biped_balancer.cpp locus.cpp)
 target_link_libraries(_core PRIVATE walker::walker walker_warnings)
 target_compile_definitions(_core PRIVATE WALKER_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -28,6 +28,7 @@ void bind_hexapod_simulate(pybind11::module_& m);  // after bind_hexapod
 void bind_hexapod_physical(pybind11::module_& m);  // after bind_hexapod
 void bind_biped(pybind11::module_& m);
 void bind_biped_balancer(pybind11::module_& m);  // after bind_biped
+void bind_locus(pybind11::module_& m);  // after bind_hexapod (takes SmallMotionModel)
 
 /// C-contiguous float64 array (what as_real_array returns).
 using RealArray = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;

@@ -18,4 +18,6 @@ PYBIND11_MODULE(_core, m) {
   auto biped = m.def_submodule("biped", "Biped walking: the balancer model (Beletsky)");
   walker::bindings::bind_biped(biped);
   walker::bindings::bind_biped_balancer(biped);
+  auto locus = m.def_submodule("locus", "Root-locus sweeps over an affine parameter");
+  walker::bindings::bind_locus(locus);
 }

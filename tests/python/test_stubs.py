@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 MODULES = ["walker", "walker.poly", "walker.ode", "walker.linalg", "walker.hexapod",
-           "walker.biped"]
+           "walker.biped", "walker.locus"]
 
 
 def stub_path(modname: str) -> Path:
@@ -70,7 +70,7 @@ def test_every_public_stub_name_exists_at_runtime(modname: str) -> None:
         assert not absent, f"{modname}.{cls} lacks {absent}"
 
 
-@pytest.mark.parametrize("modname", ["walker.poly", "walker.ode", "walker.linalg", "walker.hexapod",
+@pytest.mark.parametrize("modname", ["walker.poly", "walker.ode", "walker.linalg", "walker.hexapod", "walker.locus",
                                      "walker.biped"])
 def test_every_public_runtime_function_is_in_all_and_documented(modname: str) -> None:
     mod = importlib.import_module(modname)

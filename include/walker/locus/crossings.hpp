@@ -1,0 +1,310 @@
+// walker/locus/crossings.hpp — exact imaginary-axis crossings of the root branches of an affine
+// QEP family and the p intervals of asymptotic stability (all roots Re z < 0).
+//
+// Method
+//  (C1) Sweep: root_locus_adaptive() on [pmin, pmax] with options.sweep_tol; its event rule
+//       (A2) leaves every sign change of Re z on a tracked branch inside a step of width
+//       <= event_step. A bracket is a step whose end values of Re z_b have different signs
+//       (Re z < 0 versus Re z >= 0). For a conjugate pair only the branch with Im z >= 0 is
+//       refined (the other one mirrors it exactly).
+//  (C2) Refinement on the single critical eigenvalue: f(p) = Re z_b(p), where z_b(p) is the
+//       root nearest to the first-order prediction (T1) from the nearer bracket end; Newton
+//       p <- p − f / Re(dz/dp) with dz/dp from (L1), safeguarded by bisection (a Newton point
+//       outside the bracket, an unreliable derivative or a step that does not halve the one
+//       before it bisects), until |Δp| or the bracket width <= crossing_rtol max(|p|, 1e-3 span).
+//  (C3) A crossing reports p, ω = |Im z| (0: a real root through z = 0), the branch, the
+//       direction (Destabilising: Re z increases through 0 with p) and the multiplicity
+//       (crossings of coincident roots — e.g. the 3N − 6 redistribution copies of the isotropic
+//       model, hexapod.md §5.1 — are merged into one).
+//  (C4) stable_intervals(): the crossing points split [pmin, pmax]; each open piece is stable or
+//       not as a whole (roots move continuously and meet the axis only at crossings), decided
+//       by the roots at its midpoint; a crossing point has a root on the axis (never stable);
+//       pmin and pmax are tested directly (closed ends when stable).
+// Limitation: a root through infinity (det M(p) = 0, possible only when M1 != 0) is not a
+// crossing here; such families should be split at the real roots of det(M0 + p M1).
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/locus/adaptive.hpp>
+#include <walker/locus/root_locus.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace walker::locus {
+
+enum class CrossingDirection {
+  Destabilising,  ///< Re z goes from < 0 to > 0 as p increases
+  Stabilising     ///< Re z goes from > 0 to < 0 as p increases
+};
+
+/// One imaginary-axis crossing (C3).
+struct Crossing {
+  double p = 0;                ///< parameter value
+  double omega = 0;            ///< crossing frequency |Im z| (0: a real root through 0)
+  Eigen::Index branch = -1;    ///< column of the sweep's RootLocus (lowest of merged copies)
+  CrossingDirection direction = CrossingDirection::Destabilising;
+  std::complex<double> z;      ///< the root at p (Re z ~ 0)
+  double dre_dp = 0;           ///< d Re z / dp at p by (L1); NaN if unreliable
+  int multiplicity = 1;        ///< coincident branches crossing together
+  int iterations = 0;          ///< eigenproblems solved in the refinement
+};
+
+/// A p interval of asymptotic stability; lower == upper for an isolated stable point.
+struct StableInterval {
+  double lower, upper;
+  bool lower_closed, upper_closed;
+};
+
+namespace detail {
+
+struct Bracket {
+  double a, b;
+  Complex za, zb, sa, sb;
+  Eigen::Index branch;
+};
+
+inline int axis_side(double re) { return re < 0 ? -1 : 1; }
+
+/// (C2) for one bracket; solver of the calling worker.
+inline Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
+                                const LocusOptions& o) {
+  double a = br.a, b = br.b;
+  Complex za = br.za, zb = br.zb, sa = br.sa, sb = br.sb;
+  const int side_a = axis_side(za.real());
+  PointData d;
+  auto root_at = [&](double x, Complex& z, Complex& s) {
+    solver.solve(x, d);
+    const bool near_a = std::abs(x - a) <= std::abs(b - x);
+    const Complex z0 = near_a ? za : zb, s0 = near_a ? sa : sb;
+    const double x0 = near_a ? a : b;
+    const Complex zp = finite(s0) ? z0 + (x - x0) * s0 : za + (x - a) / (b - a) * (zb - za);
+    Eigen::Index best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < d.z.size(); ++j) {
+      if (!finite(d.z[j])) continue;
+      const double dist = std::abs(d.z[j] - zp);
+      if (dist < bd) {
+        bd = dist;
+        best = j;
+      }
+    }
+    z = d.z[best];
+    s = d.slope[best];
+  };
+  // start: regula falsi on Re z
+  double x = a - za.real() * (b - a) / (zb.real() - za.real());
+  if (!(x > std::min(a, b) && x < std::max(a, b))) x = a + (b - a) / 2;
+  Complex zx, sx;
+  double xe = x;  // the last evaluated point (zx, sx belong to it)
+  double last_step = std::abs(b - a), prev_step = last_step;
+  int it = 0;
+  for (; it < o.max_refine_iterations; ++it) {
+    root_at(x, zx, sx);
+    xe = x;
+    if (zx.real() == 0) break;
+    if (axis_side(zx.real()) == side_a) {
+      a = x;
+      za = zx;
+      sa = sx;
+    } else {
+      b = x;
+      zb = zx;
+      sb = sx;
+    }
+    const double tol_p = o.crossing_rtol * std::max(std::abs(x), pscale);
+    if (std::abs(b - a) <= tol_p) break;
+    double xn = std::numeric_limits<double>::quiet_NaN();
+    const double df = sx.real();
+    if (finite(sx) && df != 0) xn = x - zx.real() / df;
+    const bool newton_ok = std::isfinite(xn) && xn > std::min(a, b) && xn < std::max(a, b) &&
+                           std::abs(xn - x) <= 0.5 * prev_step;
+    if (!newton_ok) xn = a + (b - a) / 2;
+    prev_step = last_step;
+    last_step = std::abs(xn - x);
+    if (newton_ok && last_step <= tol_p) break;  // converged Newton: |Δp| <= tol
+    x = xn;
+  }
+  Crossing c;
+  c.p = xe;
+  c.z = zx;
+  c.omega = std::abs(zx.imag());
+  c.branch = br.branch;
+  c.dre_dp = finite(sx) ? sx.real() : std::numeric_limits<double>::quiet_NaN();
+  const bool up = std::isfinite(c.dre_dp) && c.dre_dp != 0 ? c.dre_dp > 0
+                                                          : (side_a < 0) == (br.b > br.a);
+  c.direction = up ? CrossingDirection::Destabilising : CrossingDirection::Stabilising;
+  c.iterations = it + 1;
+  return c;
+}
+
+inline void check_range(double pmin, double pmax, const char* where) {
+  require(std::isfinite(pmin), arg_context(where, "pmin"), "is not finite (", pmin, ")");
+  require(std::isfinite(pmax), arg_context(where, "pmax"), "is not finite (", pmax, ")");
+  require(pmin < pmax, arg_context(where, "pmin"), "must be < pmax, got pmin = ", pmin,
+          ", pmax = ", pmax);
+}
+
+}  // namespace detail
+
+/// Crossings of a given locus (its steps are the brackets, (C1)–(C3)); the locus should come from
+/// root_locus_adaptive() (event refinement) or a fine grid. Sorted by p, then branch.
+inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, const RootLocus& loc,
+                                                      const LocusOptions& options = {}) {
+  constexpr const char* where = "imaginary_axis_crossings";
+  validate(qep, where);
+  require<DimensionError>(loc.roots.rows() == loc.p.size() && loc.roots.cols() == 2 * qep.M0.rows(),
+                          arg_context(where, "loc"), "does not match the family (",
+                          loc.roots.rows(), " x ", loc.roots.cols(), " roots for ", loc.p.size(),
+                          " points, n = ", qep.M0.rows(), ")");
+  require(std::isfinite(options.crossing_rtol) && options.crossing_rtol > 0,
+          arg_context(where, "options.crossing_rtol"), "must be finite and > 0, got ",
+          options.crossing_rtol);
+  std::vector<detail::Bracket> brs;
+  for (Eigen::Index i = 0; i + 1 < loc.p.size(); ++i)
+    for (Eigen::Index b = 0; b < loc.roots.cols(); ++b) {
+      const std::complex<double> z0 = loc.roots(i, b), z1 = loc.roots(i + 1, b);
+      if (!detail::finite(z0) || !detail::finite(z1)) continue;
+      if (detail::axis_side(z0.real()) == detail::axis_side(z1.real())) continue;
+      if (z0.imag() < 0 && z1.imag() < 0) continue;  // mirror of the +imag branch
+      brs.push_back({loc.p[i], loc.p[i + 1], z0, z1, loc.slope(i, b), loc.slope(i + 1, b), b});
+    }
+  if (brs.empty()) return {};
+  const double span = std::abs(loc.p[loc.p.size() - 1] - loc.p[0]);
+  const double pscale = 1e-3 * span;
+  const unsigned T = detail::resolve_threads(options.threads);
+  std::vector<detail::PointSolver> solvers;
+  for (unsigned w = 0; w < std::min<std::size_t>(T, brs.size()); ++w)
+    solvers.emplace_back(qep, options.method);
+  std::vector<Crossing> found(brs.size());
+  detail::parallel_for(brs.size(), T, [&](unsigned w, std::size_t i) {
+    found[i] = detail::refine_crossing(solvers[w], brs[i], pscale, options);
+  });
+  std::vector<Crossing> kept;
+  for (const auto& c : found)
+    if (c.z.imag() >= 0) kept.push_back(c);
+  std::sort(kept.begin(), kept.end(), [](const Crossing& x, const Crossing& y) {
+    return x.p < y.p || (x.p == y.p && x.branch < y.branch);
+  });
+  // (C3) merge coincident crossings (same p and root within rounding)
+  std::vector<Crossing> out;
+  for (const auto& c : kept) {
+    if (!out.empty()) {
+      Crossing& l = out.back();
+      const double tp = 1e3 * options.crossing_rtol * std::max(std::abs(c.p), pscale) + 1e-9 * pscale;
+      const double tz = 1e-7 * (1 + std::abs(c.z));
+      if (std::abs(c.p - l.p) <= tp && std::abs(c.z - l.z) <= tz) {
+        ++l.multiplicity;
+        l.branch = std::min(l.branch, c.branch);
+        l.iterations += c.iterations;
+        continue;
+      }
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+/// Exact imaginary-axis crossings on [pmin, pmax]: adaptive sweep (options.sweep_tol), then
+/// (C1)–(C3). Sorted by p.
+inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, double pmin,
+                                                      double pmax,
+                                                      const LocusOptions& options = {}) {
+  constexpr const char* where = "imaginary_axis_crossings";
+  validate(qep, where);
+  detail::check_range(pmin, pmax, where);
+  const RootLocus loc = root_locus_adaptive(qep, pmin, pmax, options.sweep_tol, options);
+  return imaginary_axis_crossings(qep, loc, options);
+}
+
+/// All roots at p have Re z < 0 (and are finite).
+inline bool is_stable_at(const AffineQep& qep, double p, const LocusOptions& options = {}) {
+  validate(qep, "is_stable_at");
+  require(std::isfinite(p), arg_context("is_stable_at", "p"), "is not finite (", p, ")");
+  detail::PointSolver s(qep, options.method);
+  detail::PointData d;
+  s.solve(p, d, false);
+  for (Eigen::Index j = 0; j < d.z.size(); ++j)
+    if (!detail::finite(d.z[j]) || !(d.z[j].real() < 0)) return false;
+  return true;
+}
+
+/// (C4) with given crossings (from imaginary_axis_crossings on the same range).
+inline std::vector<StableInterval> stable_intervals(const AffineQep& qep, double pmin, double pmax,
+                                                    const std::vector<Crossing>& crossings,
+                                                    const LocusOptions& options = {}) {
+  constexpr const char* where = "stable_intervals";
+  validate(qep, where);
+  detail::check_range(pmin, pmax, where);
+  std::vector<double> pts{pmin};
+  std::vector<char> on_axis{0};
+  for (const auto& c : crossings) {
+    if (!(c.p >= pmin && c.p <= pmax)) continue;
+    if (c.p == pts.back()) {
+      on_axis.back() = 1;
+      continue;
+    }
+    if (c.p < pts.back()) continue;  // (crossings are sorted; ignore disorder)
+    pts.push_back(c.p);
+    on_axis.push_back(1);
+  }
+  if (pts.back() == pmax) on_axis.back() = 1;
+  else {
+    pts.push_back(pmax);
+    on_axis.push_back(0);
+  }
+  const std::size_t np = pts.size();
+  // point tests (np) and gap tests (np - 1), solved in parallel (independent)
+  std::vector<char> st(2 * np - 1, 0);
+  detail::PointSolver proto(qep, options.method);
+  const unsigned T = detail::resolve_threads(options.threads);
+  std::vector<detail::PointSolver> solvers(std::min<std::size_t>(T, 2 * np - 1), proto);
+  detail::parallel_for(2 * np - 1, T, [&](unsigned w, std::size_t k) {
+    const std::size_t i = k / 2;
+    if (k % 2 == 0 && on_axis[i]) return;
+    const double x = k % 2 == 0 ? pts[i] : pts[i] + (pts[i + 1] - pts[i]) / 2;
+    detail::PointData d;
+    solvers[w].solve(x, d, false);
+    bool ok = true;
+    for (Eigen::Index j = 0; j < d.z.size(); ++j)
+      if (!detail::finite(d.z[j]) || !(d.z[j].real() < 0)) ok = false;
+    st[k] = ok;
+  });
+  std::vector<StableInterval> out;
+  bool open = false;
+  StableInterval cur{0, 0, false, false};
+  for (std::size_t k = 0; k < 2 * np - 1; ++k) {
+    const std::size_t i = k / 2;
+    const bool point = k % 2 == 0;
+    if (st[k]) {
+      if (!open) {
+        cur = point ? StableInterval{pts[i], pts[i], true, true}
+                    : StableInterval{pts[i], pts[i + 1], false, false};
+        open = true;
+      } else {
+        cur.upper = point ? pts[i] : pts[i + 1];
+        cur.upper_closed = point;
+      }
+    } else if (open) {
+      out.push_back(cur);
+      open = false;
+    }
+  }
+  if (open) out.push_back(cur);
+  return out;
+}
+
+/// (C4): the p intervals in [pmin, pmax] where every root has Re z < 0.
+inline std::vector<StableInterval> stable_intervals(const AffineQep& qep, double pmin, double pmax,
+                                                    const LocusOptions& options = {}) {
+  const auto cr = imaginary_axis_crossings(qep, pmin, pmax, options);
+  return stable_intervals(qep, pmin, pmax, cr, options);
+}
+
+}  // namespace walker::locus

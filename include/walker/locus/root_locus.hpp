@@ -1,0 +1,438 @@
+// walker/locus/root_locus.hpp — root locus of an affine QEP family (locus/affine_qep.hpp) on a
+// given grid p_0 < p_1 < ... (or strictly decreasing), with the roots sorted into BRANCHES: column
+// b of RootLocus::roots is one root followed continuously in p.
+//
+// Method
+//  * Per grid point: the 2n roots with right and left eigenvectors (linalg::QuadraticEigenSolver,
+//    one solver per thread) and the first-order sensitivities dz/dp of (L1)
+//      dz/dp = −vᴴ(z² M1 + z D1 + K1)u / vᴴ(2zM + D)u.
+//    A sensitivity is declared unreliable (stored as NaN) when |vᴴ(2zM + D)u| <=
+//    kSlopeGuard (2|z| ||M|| + ||D||) (unit u, v: a (near-)multiple eigenvalue, whose left vector
+//    is not unique) or for an infinite root.
+//  * Predictor (T1): z_pred,b = z_b(p_{i-1}) + (p_i − p_{i-1}) dz_b/dp, the secant of the last
+//    step when the sensitivity is unreliable, 0 (constant predictor) at the first step.
+//  * Corrector (T2): optimal assignment (linalg::optimal_assignment, Hungarian; never greedy) of
+//    branches to the new roots with the cost
+//      c(b, j) = |w_j − z_pred,b| / (|z_pred,b| + s0) + vector_weight (1 − |u_bᴴ û_j|),
+//    u_b the branch's previous (unit) right eigenvector, û_j the new ones, s0 = 1e-8 max|w| + tiny
+//    (relative distance: roots of very different size do not compete; the eigenvector term
+//    separates crossing roots of decoupled modes, where the positions alone are ambiguous).
+//    Infinite roots are matched among themselves (finite-infinite pairs cost kBigCost).
+//  * (Near-)multiple roots (T4): a root within kMultipleTol (|z_j| + |z_k|) of another one
+//    (an exact crossing met at a grid point, a collision, the repeated redistribution roots of
+//    hexapod.md §5.1) has no unique eigenvector and (L1) does not apply: its sensitivity is
+//    NaN (the predictor takes the secant of the branch's last step) and the branch keeps the
+//    eigenvector of its last simple point.
+//  * Predictor error (T3): RootLocus::predictor_error(i, b) = |z_pred,b − z_b(p_i)|, and per
+//    column max_i of it / (1 + |z_b(p_i)|) (the adaptive step criterion, locus/adaptive.hpp).
+//  * Parallelism: the eigenproblems are solved in chunks on a std::thread pool
+//    (LocusOptions::threads, 0 = std::thread::hardware_concurrency()), each thread with its own
+//    solver; the tracking pass is sequential afterwards. Every point is solved by the same
+//    deterministic code from the same inputs, so the result is bit-for-bit independent of the
+//    thread count (tested).
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/linalg/assignment.hpp>
+#include <walker/linalg/quadratic_eigen.hpp>
+#include <walker/locus/affine_qep.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <exception>
+#include <limits>
+#include <thread>
+#include <vector>
+
+namespace walker::locus {
+
+/// Options of root_locus(), root_locus_adaptive() and the crossing/stability functions.
+struct LocusOptions {
+  /// Worker threads for the eigenproblems of a grid (and the crossing refinements);
+  /// 0 = std::thread::hardware_concurrency(). Results do not depend on it.
+  unsigned threads = 0;
+  /// Weight of the eigenvector term (1 − |u_prevᴴ u|) in the assignment cost (T2); >= 0.
+  double vector_weight = 1.0;
+  /// QEP method per point (linalg::QepMethod).
+  linalg::QepMethod method = linalg::QepMethod::Auto;
+  // ---- adaptive sweep (locus/adaptive.hpp); 0 = default, given as a fraction of |pmax − pmin|
+  double initial_step = 0;  ///< first step; default span / 64
+  double max_step = 0;      ///< largest step; default span / 8
+  double min_step = 0;      ///< smallest step (accepted even above tolerance); default 1e-10 span
+  double event_step = 0;    ///< steps with a Re z sign change or a real-axis collision are
+                            ///< halved down to this width; default 1e-3 span
+  std::size_t max_points = 200000;  ///< adaptive: NumericalError beyond this many points
+  // ---- crossings (locus/crossings.hpp)
+  double sweep_tol = 1e-4;       ///< tolerance of the adaptive sweep that brackets crossings
+  double crossing_rtol = 1e-12;  ///< |Δp| <= crossing_rtol max(|p|, 1e-3 span) at the end
+  int max_refine_iterations = 200;
+};
+
+/// Branches of the roots on a grid.
+struct RootLocus {
+  Eigen::VectorXd p;                    ///< the grid (n_p)
+  Eigen::MatrixXcd roots;               ///< n_p x 2n; column b = branch b (continuous in p)
+  Eigen::MatrixXcd slope;               ///< dz/dp by (L1) per root; NaN where unreliable
+  Eigen::MatrixXd predictor_error;      ///< |z_pred − z| per step (T3); row 0 is 0
+  Eigen::VectorXd max_predictor_error;  ///< per column: max_i predictor_error / (1 + |z|)
+  /// adaptive only: steps accepted at min_step although above tolerance (0 for a grid).
+  Eigen::Index forced_steps = 0;
+  /// adaptive only: rejected trial steps (tolerance or event refinement).
+  Eigen::Index rejected_steps = 0;
+};
+
+namespace detail {
+
+using Complex = std::complex<double>;
+inline constexpr double kSlopeGuard = 1e-8;
+inline constexpr double kBigCost = 1e12;
+inline constexpr double kDistCap = 1e9;
+inline constexpr double kMultipleTol = 1e-7;
+
+inline bool finite(const Complex& z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
+inline Complex complex_nan() {
+  return Complex(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+}
+
+/// One solved point: roots (solver order), sensitivities (L1), unit right eigenvectors, and
+/// which roots are (near-)multiple (T4).
+struct PointData {
+  double p = 0;
+  Eigen::VectorXcd z, slope;
+  Eigen::MatrixXcd U;
+  std::vector<char> multiple;
+};
+
+/// Solves Q(·; p) with vectors and sensitivities. One per thread.
+class PointSolver {
+ public:
+  PointSolver(const AffineQep& q, linalg::QepMethod method)
+      : q_(&q), fixed_(has_fixed_mass_damping(q)) {
+    opts_.method = method;
+    opts_.eigenvectors = true;
+    opts_.left_eigenvectors = true;
+    vopts_.method = method;
+  }
+
+  /// Roots at p; with vectors: also U and the sensitivities (L1).
+  void solve(double p, PointData& out, bool vectors = true) {
+    const AffineQep& q = *q_;
+    const linalg::QepOptions& o = vectors ? opts_ : vopts_;
+    K_ = q.K0 + p * q.K1;
+    const linalg::QepResult* r;
+    if (fixed_) {
+      if (!md_set_) {
+        solver_.set_mass_damping(q.M0, q.D0);
+        md_set_ = true;
+      }
+      r = &solver_.compute_stiffness(K_, o);
+    } else {
+      M_ = q.M0 + p * q.M1;
+      D_ = q.D0 + p * q.D1;
+      r = &solver_.compute(M_, D_, K_, o);
+    }
+    out.p = p;
+    out.z = r->values;
+    if (!vectors) return;
+    out.U = r->right;
+    const Eigen::MatrixXd& M = fixed_ ? q.M0 : M_;
+    const Eigen::MatrixXd& D = fixed_ ? q.D0 : D_;
+    const Eigen::Index N = out.z.size();
+    out.slope.resize(N);
+    MU_.noalias() = M.cast<Complex>() * out.U;
+    DU_.noalias() = D.cast<Complex>() * out.U;
+    K1U_.noalias() = q.K1.cast<Complex>() * out.U;
+    if (!fixed_) {
+      M1U_.noalias() = q.M1.cast<Complex>() * out.U;
+      D1U_.noalias() = q.D1.cast<Complex>() * out.U;
+    }
+    const double nM = M.norm(), nD = D.norm();
+    out.multiple.assign(static_cast<std::size_t>(N), 0);
+    for (Eigen::Index j = 0; j < N; ++j)  // (T4)
+      for (Eigen::Index k = j + 1; k < N; ++k)
+        if (finite(out.z[j]) && finite(out.z[k]) &&
+            std::abs(out.z[j] - out.z[k]) <=
+                kMultipleTol * (std::abs(out.z[j]) + std::abs(out.z[k])) + 1e-300) {
+          out.multiple[static_cast<std::size_t>(j)] = 1;
+          out.multiple[static_cast<std::size_t>(k)] = 1;
+        }
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const Complex z = out.z[j];
+      if (out.multiple[static_cast<std::size_t>(j)]) {
+        out.slope[j] = complex_nan();
+        continue;
+      }
+      if (j > 0 && z.imag() < 0 && z == std::conj(out.z[j - 1])) {  // exact conjugate partner
+        out.slope[j] = std::conj(out.slope[j - 1]);
+        continue;
+      }
+      if (!finite(z)) {
+        out.slope[j] = complex_nan();
+        continue;
+      }
+      const auto v = r->left.col(j);
+      const Complex den = v.dot((2.0 * z) * MU_.col(j) + DU_.col(j));  // vᴴ(2zM + D)u
+      Complex num = v.dot(K1U_.col(j));                                 // vᴴ(z²M1 + zD1 + K1)u
+      if (!fixed_) num += v.dot((z * z) * M1U_.col(j) + z * D1U_.col(j));
+      const double guard = kSlopeGuard * (2.0 * std::abs(z) * nM + nD);
+      const Complex s = -num / den;
+      out.slope[j] = (std::abs(den) > guard && finite(s)) ? s : complex_nan();
+    }
+  }
+
+ private:
+  const AffineQep* q_;
+  bool fixed_;
+  bool md_set_ = false;
+  linalg::QepOptions opts_, vopts_;
+  linalg::QuadraticEigenSolver solver_;
+  Eigen::MatrixXd M_, D_, K_;
+  Eigen::MatrixXcd MU_, DU_, K1U_, M1U_, D1U_;
+};
+
+/// Branch state and the predictor–corrector step (T1)–(T3).
+class Tracker {
+ public:
+  explicit Tracker(double vector_weight = 1.0) : vw_(vector_weight) {}
+
+  /// Branches = the roots of d in solver order.
+  void start(const PointData& d) {
+    p_ = d.p;
+    z_ = d.z;
+    s_ = d.slope;
+    U_ = d.U;
+    has_prev_ = false;
+  }
+
+  const Eigen::VectorXcd& values() const { return z_; }
+  const Eigen::VectorXcd& slopes() const { return s_; }
+  double p() const { return p_; }
+
+  /// Predicted branch values at p_new (T1).
+  void predict(double p_new, Eigen::VectorXcd& zp) const {
+    const double h = p_new - p_;
+    const Eigen::Index N = z_.size();
+    zp.resize(N);
+    for (Eigen::Index b = 0; b < N; ++b) {
+      Complex s = s_[b];
+      if (!finite(s)) s = (has_prev_ && finite(z_[b]) && finite(zprev_[b]))
+                              ? (z_[b] - zprev_[b]) / (p_ - pprev_)
+                              : Complex(0.0, 0.0);
+      zp[b] = finite(z_[b]) ? z_[b] + h * s : z_[b];
+    }
+  }
+
+  /// Corrector (T2): perm[b] = index in d of branch b; err[b] = |z_pred − z| (T3), 0 for
+  /// infinite–infinite. Returns max_b err[b] / (1 + |z_b|) over finite branches.
+  double assign(const PointData& d, std::vector<Eigen::Index>& perm, Eigen::VectorXd& err) {
+    const Eigen::Index N = z_.size();
+    require<DimensionError>(d.z.size() == N, "locus tracking: the number of roots changed (",
+                            N, " -> ", d.z.size(), ")");
+    predict(d.p, zp_);
+    double wmax = 0;
+    for (Eigen::Index j = 0; j < N; ++j)
+      if (finite(d.z[j])) wmax = std::max(wmax, std::abs(d.z[j]));
+    const double s0 = 1e-8 * wmax + 1e-300;
+    corr_.noalias() = U_.adjoint() * d.U;  // u_bᴴ û_j (unit vectors)
+    cost_.resize(N, N);
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const bool fj = finite(d.z[j]);
+      for (Eigen::Index b = 0; b < N; ++b) {
+        const bool fb = finite(zp_[b]);
+        const double vec = vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j)));
+        if (fb && fj) {
+          const double dist = std::abs(d.z[j] - zp_[b]) / (std::abs(zp_[b]) + s0);
+          cost_(b, j) = std::min(dist, kDistCap) + vec;
+        } else if (!fb && !fj) {
+          cost_(b, j) = vec;
+        } else {
+          cost_(b, j) = kBigCost;
+        }
+      }
+    }
+    perm = linalg::optimal_assignment(cost_);
+    err.resize(N);
+    double emax = 0;
+    for (Eigen::Index b = 0; b < N; ++b) {
+      const Complex w = d.z[perm[static_cast<std::size_t>(b)]];
+      if (finite(w) && finite(zp_[b])) {
+        err[b] = std::abs(w - zp_[b]);
+        emax = std::max(emax, err[b] / (1.0 + std::abs(w)));
+      } else {
+        err[b] = finite(w) == finite(zp_[b]) ? 0.0 : std::numeric_limits<double>::infinity();
+        if (!(err[b] == 0)) emax = std::numeric_limits<double>::infinity();
+      }
+    }
+    return emax;
+  }
+
+  /// Move the branches to d with the assignment perm.
+  void advance(const PointData& d, const std::vector<Eigen::Index>& perm) {
+    zprev_ = z_;
+    pprev_ = p_;
+    has_prev_ = true;
+    const Eigen::Index N = z_.size();
+    for (Eigen::Index b = 0; b < N; ++b) {
+      const Eigen::Index j = perm[static_cast<std::size_t>(b)];
+      z_[b] = d.z[j];
+      s_[b] = d.slope[j];
+      if (!d.multiple[static_cast<std::size_t>(j)]) U_.col(b) = d.U.col(j);  // (T4)
+    }
+    p_ = d.p;
+  }
+
+ private:
+  double vw_;
+  double p_ = 0, pprev_ = 0;
+  bool has_prev_ = false;
+  Eigen::VectorXcd z_, s_, zprev_, zp_;
+  Eigen::MatrixXcd U_, corr_;
+  Eigen::MatrixXd cost_;
+};
+
+inline unsigned resolve_threads(unsigned threads) {
+  if (threads == 0) threads = std::thread::hardware_concurrency();
+  return threads == 0 ? 1u : threads;
+}
+
+/// f(worker, i) for i in [0, n) on `threads` workers (worker ids 0..threads-1; worker 0 is the
+/// calling thread). The exception of the lowest failing index is rethrown (deterministic).
+template <class F>
+void parallel_for(std::size_t n, unsigned threads, F&& f) {
+  if (n == 0) return;
+  const unsigned T = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  if (T <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(0u, i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::vector<std::exception_ptr> errs(n);
+  auto work = [&](unsigned w) {
+    for (;;) {
+      if (stop.load()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= n) return;
+      try {
+        f(w, i);
+      } catch (...) {
+        errs[i] = std::current_exception();
+        stop.store(true);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(T - 1);
+  for (unsigned w = 1; w < T; ++w) pool.emplace_back(work, w);
+  work(0u);
+  for (auto& t : pool) t.join();
+  for (auto& e : errs)
+    if (e) std::rethrow_exception(e);
+}
+
+/// The grid must be finite, non-empty and strictly monotone.
+inline void check_grid(const Eigen::VectorXd& ps, const char* where) {
+  require<DimensionError>(ps.size() >= 1, arg_context(where, "ps"), "is empty");
+  require_finite(ps, where, "ps");
+  if (ps.size() < 2) return;
+  const bool up = ps[1] > ps[0];
+  for (Eigen::Index i = 1; i < ps.size(); ++i)
+    require(up ? ps[i] > ps[i - 1] : ps[i] < ps[i - 1], arg_context(where, "ps"),
+            "must be strictly monotone, but ps[", i - 1, "] = ", ps[i - 1], " and ps[", i,
+            "] = ", ps[i]);
+}
+
+inline void check_options(const LocusOptions& o, const char* where) {
+  require(std::isfinite(o.vector_weight) && o.vector_weight >= 0,
+          arg_context(where, "options.vector_weight"), "must be finite and >= 0, got ",
+          o.vector_weight);
+}
+
+/// Initialise the output arrays for n_p points and N roots.
+inline void init_locus(RootLocus& L, Eigen::Index np, Eigen::Index N) {
+  L.p.resize(np);
+  L.roots.resize(np, N);
+  L.slope.resize(np, N);
+  L.predictor_error.setZero(np, N);
+  L.max_predictor_error.setZero(N);
+}
+
+inline void store_row(RootLocus& L, Eigen::Index i, const Tracker& t, const Eigen::VectorXd* err) {
+  L.p[i] = t.p();
+  L.roots.row(i) = t.values().transpose();
+  L.slope.row(i) = t.slopes().transpose();
+  if (err) {
+    L.predictor_error.row(i) = err->transpose();
+    for (Eigen::Index b = 0; b < err->size(); ++b) {
+      const Complex z = t.values()[b];
+      const double rel = finite(z) ? (*err)[b] / (1.0 + std::abs(z)) : (*err)[b];
+      L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
+    }
+  }
+}
+
+}  // namespace detail
+
+/// Root locus of the family on the grid ps (strictly monotone, finite): all 2n roots per point
+/// as branches (columns), with sensitivities and predictor errors (file header). Columns at
+/// ps[0] are in linalg::quadratic_eigen's order. Throws DimensionError / InvalidArgument for bad
+/// input (naming the argument), NumericalError from the eigensolver.
+inline RootLocus root_locus(const AffineQep& qep, const Eigen::VectorXd& ps,
+                            const LocusOptions& options = {}) {
+  constexpr const char* where = "root_locus";
+  const Eigen::Index n = validate(qep, where);
+  detail::check_grid(ps, where);
+  detail::check_options(options, where);
+  const Eigen::Index np = ps.size(), N = 2 * n;
+  const unsigned T = detail::resolve_threads(options.threads);
+  std::vector<detail::PointSolver> solvers;
+  solvers.reserve(T);
+  for (unsigned w = 0; w < T; ++w) solvers.emplace_back(qep, options.method);
+
+  RootLocus L;
+  detail::init_locus(L, np, N);
+  detail::Tracker tracker(options.vector_weight);
+  std::vector<Eigen::Index> perm;
+  Eigen::VectorXd err;
+  // chunks bound the memory of the stored eigenvectors; the solves inside are independent
+  const Eigen::Index chunk = std::max<Eigen::Index>(32, 8 * static_cast<Eigen::Index>(T));
+  std::vector<detail::PointData> pts(static_cast<std::size_t>(std::min(chunk, np)));
+  for (Eigen::Index c0 = 0; c0 < np; c0 += chunk) {
+    const Eigen::Index m = std::min(chunk, np - c0);
+    detail::parallel_for(static_cast<std::size_t>(m), T, [&](unsigned w, std::size_t i) {
+      solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i]);
+    });
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const detail::PointData& d = pts[static_cast<std::size_t>(i)];
+      if (c0 + i == 0) {
+        tracker.start(d);
+        detail::store_row(L, 0, tracker, nullptr);
+        continue;
+      }
+      tracker.assign(d, perm, err);
+      tracker.advance(d, perm);
+      detail::store_row(L, c0 + i, tracker, &err);
+    }
+  }
+  return L;
+}
+
+/// Convenience: a uniform grid of `count` >= 2 points on [pmin, pmax].
+inline Eigen::VectorXd uniform_grid(double pmin, double pmax, Eigen::Index count) {
+  constexpr const char* where = "uniform_grid";
+  require(std::isfinite(pmin) && std::isfinite(pmax) && pmin < pmax, arg_context(where, "pmin"),
+          "needs finite pmin < pmax, got [", pmin, ", ", pmax, "]");
+  require(count >= 2, arg_context(where, "count"), "must be >= 2, got ", count);
+  Eigen::VectorXd ps(count);
+  for (Eigen::Index i = 0; i < count; ++i)
+    ps[i] = pmin + (pmax - pmin) * static_cast<double>(i) / static_cast<double>(count - 1);
+  ps[count - 1] = pmax;
+  return ps;
+}
+
+}  // namespace walker::locus

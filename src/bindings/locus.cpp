@@ -1,0 +1,211 @@
+// walker._core.locus: root-locus sweeps over an affine parameter (walker/locus/): tracked
+// branches on a grid or adaptively, imaginary-axis crossings refined by Newton, stable
+// intervals, power-law asymptotics. Computations release the GIL and use C++ threads.
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "walker/error.hpp"
+#include "walker/hexapod/small_motion_model.hpp"
+#include "walker/locus/adaptive.hpp"
+#include "walker/locus/affine_qep.hpp"
+#include "walker/locus/asymptotics.hpp"
+#include "walker/locus/crossings.hpp"
+#include "walker/locus/gain_family.hpp"
+#include "walker/locus/root_locus.hpp"
+
+namespace py = pybind11;
+namespace wl = walker::locus;
+
+namespace walker::bindings {
+namespace {
+
+wl::LocusOptions locus_options(const char* where, int threads, double vector_weight, const std::string& method) {
+  require(threads >= 0, arg_context(where, "threads"), "must be >= 0, got ", threads);
+  wl::LocusOptions o;
+  o.threads = static_cast<unsigned>(threads);
+  o.vector_weight = vector_weight;
+  if (method == "auto") o.method = linalg::QepMethod::Auto;
+  else if (method == "companion") o.method = linalg::QepMethod::Companion;
+  else if (method == "qz") o.method = linalg::QepMethod::QZ;
+  else fail<InvalidArgument>(arg_context(where, "method"), "must be 'auto', 'companion' or 'qz', got '", method, "'");
+  return o;
+}
+
+/// A family from an AffineQep or a SmallMotionModel (gain k, symmetric form).
+wl::AffineQep family(py::handle obj, const char* where) {
+  if (py::isinstance<wl::AffineQep>(obj)) return obj.cast<wl::AffineQep>();
+  if (py::isinstance<hexapod::SmallMotionModel>(obj)) return wl::gain_family(obj.cast<const hexapod::SmallMotionModel&>());
+  fail<InvalidArgument>(arg_context(where, "family"),
+                        "must be a walker.locus.AffineQep or a walker.hexapod.SmallMotionModel (swept in k)");
+}
+
+py::dict crossing_dict(const wl::Crossing& c) {
+  py::dict d;
+  d["p"] = c.p;
+  d["omega"] = c.omega;
+  d["branch"] = c.branch;
+  d["direction"] = c.direction == wl::CrossingDirection::Destabilising ? "destabilising" : "stabilising";
+  d["z"] = c.z;
+  d["dre_dp"] = c.dre_dp;
+  d["multiplicity"] = c.multiplicity;
+  d["iterations"] = c.iterations;
+  return d;
+}
+
+}  // namespace
+
+void bind_locus(py::module_& m) {
+  py::class_<wl::AffineQep>(m, "AffineQep",
+                            "Q(z; p) = z²(M0 + p M1) + z(D0 + p D1) + (K0 + p K1): any parameter that enters "
+                            "the mass, damping and stiffness affinely (k, a damping scale, a stiffness scale).")
+      .def(py::init([](py::handle M0, py::handle D0, py::handle K0, py::handle M1, py::handle D1, py::handle K1) {
+             constexpr const char* w = "AffineQep";
+             wl::AffineQep q;
+             q.M0 = as_matrix(M0, w, "M0");
+             q.D0 = as_matrix(D0, w, "D0");
+             q.K0 = as_matrix(K0, w, "K0");
+             const Eigen::Index n = q.M0.rows();
+             auto opt = [&](py::handle h, const char* name) {
+               return h.is_none() ? Eigen::MatrixXd(Eigen::MatrixXd::Zero(n, n)) : as_matrix(h, w, name);
+             };
+             q.M1 = opt(M1, "M1");
+             q.D1 = opt(D1, "D1");
+             q.K1 = opt(K1, "K1");
+             wl::validate(q, w);
+             return q;
+           }),
+           py::arg("M0"), py::arg("D0"), py::arg("K0"), py::kw_only(), py::arg("M1") = py::none(),
+           py::arg("D1") = py::none(), py::arg("K1") = py::none())
+      .def_readonly("M0", &wl::AffineQep::M0)
+      .def_readonly("M1", &wl::AffineQep::M1)
+      .def_readonly("D0", &wl::AffineQep::D0)
+      .def_readonly("D1", &wl::AffineQep::D1)
+      .def_readonly("K0", &wl::AffineQep::K0)
+      .def_readonly("K1", &wl::AffineQep::K1)
+      .def(py::pickle(
+          [](const wl::AffineQep& q) { return py::make_tuple(q.M0, q.M1, q.D0, q.D1, q.K0, q.K1); },
+          [](const py::tuple& t) {
+            wl::AffineQep q{t[0].cast<Eigen::MatrixXd>(), t[1].cast<Eigen::MatrixXd>(), t[2].cast<Eigen::MatrixXd>(),
+                            t[3].cast<Eigen::MatrixXd>(), t[4].cast<Eigen::MatrixXd>(), t[5].cast<Eigen::MatrixXd>()};
+            wl::validate(q, "AffineQep");
+            return q;
+          }));
+
+  m.def("gain_family", [](const hexapod::SmallMotionModel& model) { return wl::gain_family(model); }, py::arg("model"),
+        "The model swept in the force-feedback gain: M, D fixed, K(k) = K0 + k K1 (symmetric form).");
+
+  py::class_<wl::RootLocus>(m, "RootLocus",
+                            "Tracked branches: roots[i, b] is branch b at p[i] (columns continuous in p).")
+      .def_property_readonly("p", [](const wl::RootLocus& L) { return Eigen::VectorXd(L.p); })
+      .def_property_readonly("roots", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.roots); })
+      .def_property_readonly("slope", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.slope); })
+      .def_property_readonly("predictor_error", [](const wl::RootLocus& L) { return Eigen::MatrixXd(L.predictor_error); })
+      .def_property_readonly("max_predictor_error",
+                             [](const wl::RootLocus& L) { return Eigen::VectorXd(L.max_predictor_error); })
+      .def_readonly("forced_steps", &wl::RootLocus::forced_steps)
+      .def_readonly("rejected_steps", &wl::RootLocus::rejected_steps)
+      .def(py::pickle(
+          [](const wl::RootLocus& L) {
+            return py::make_tuple(L.p, L.roots, L.slope, L.predictor_error, L.max_predictor_error, L.forced_steps,
+                                  L.rejected_steps);
+          },
+          [](const py::tuple& t) {
+            wl::RootLocus L;
+            L.p = t[0].cast<Eigen::VectorXd>();
+            L.roots = t[1].cast<Eigen::MatrixXcd>();
+            L.slope = t[2].cast<Eigen::MatrixXcd>();
+            L.predictor_error = t[3].cast<Eigen::MatrixXd>();
+            L.max_predictor_error = t[4].cast<Eigen::VectorXd>();
+            L.forced_steps = t[5].cast<Eigen::Index>();
+            L.rejected_steps = t[6].cast<Eigen::Index>();
+            return L;
+          }));
+
+  m.def(
+      "root_locus",
+      [](py::handle fam, py::handle ps, double tol, int threads, double vector_weight, const std::string& method) {
+        constexpr const char* w = "root_locus";
+        const wl::AffineQep q = family(fam, w);
+        const wl::LocusOptions o = locus_options(w, threads, vector_weight, method);
+        const Eigen::VectorXd grid = as_vector(ps, w, "ps");
+        py::gil_scoped_release release;
+        if (grid.size() == 2 && tol > 0) return wl::root_locus_adaptive(q, grid[0], grid[1], tol, o);
+        return wl::root_locus(q, grid, o);
+      },
+      py::arg("family"), py::arg("ps"), py::kw_only(), py::arg("tol") = 0.0, py::arg("threads") = 0,
+      py::arg("vector_weight") = 1.0, py::arg("method") = "auto",
+      "Root locus with tracked branches. `ps` a grid of parameter values, or (pmin, pmax) with "
+      "tol > 0 for the adaptive sweep (the points it used are in .p). Tracking: first-order "
+      "predictor from the left/right eigenvectors plus optimal assignment with an eigenvector "
+      "correlation term (never greedy). Eigenproblems on `threads` C++ threads (0: all cores); "
+      "results do not depend on the thread count.");
+
+  m.def(
+      "imaginary_axis_crossings",
+      [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid) {
+        constexpr const char* w = "imaginary_axis_crossings";
+        const wl::AffineQep q = family(fam, w);
+        wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
+        o.crossing_rtol = crossing_rtol;
+        require(grid == 0 || grid >= 2, arg_context(w, "grid"), "must be 0 (adaptive sweep) or >= 2 points, got ", grid);
+        std::vector<wl::Crossing> cr;
+        {
+          py::gil_scoped_release release;
+          if (grid > 0) {
+            require(std::isfinite(pmin) && std::isfinite(pmax) && pmin < pmax, arg_context(w, "pmin"),
+                    "must be finite and < pmax, got pmin = ", pmin, ", pmax = ", pmax);
+            cr = wl::imaginary_axis_crossings(q, wl::root_locus(q, wl::uniform_grid(pmin, pmax, grid), o), o);
+          } else {
+            cr = wl::imaginary_axis_crossings(q, pmin, pmax, o);
+          }
+        }
+        py::list out;
+        for (const auto& c : cr) out.append(crossing_dict(c));
+        return out;
+      },
+      py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
+      py::arg("crossing_rtol") = 1e-12, py::arg("grid") = 0,
+      "Every p in [pmin, pmax] where a tracked branch crosses the imaginary axis, bracketed on the "
+      "adaptive sweep and refined by Newton on the critical eigenvalue (dRe z/dp from the QEP "
+      "eigenvalue derivative, bisection safeguard): dicts with p, omega (crossing frequency), "
+      "branch, direction, z, dre_dp, multiplicity. grid > 0: bracket on a uniform grid of that many "
+      "points instead of the adaptive sweep (which can be slow on models with many repeated real roots, "
+      "e.g. the symmetric MSU hexapod; known limitation).");
+
+  m.def(
+      "stable_intervals",
+      [](py::handle fam, double pmin, double pmax, int threads) {
+        constexpr const char* w = "stable_intervals";
+        const wl::AffineQep q = family(fam, w);
+        const wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
+        std::vector<wl::StableInterval> iv;
+        {
+          py::gil_scoped_release release;
+          iv = wl::stable_intervals(q, pmin, pmax, o);
+        }
+        py::list out;
+        for (const auto& s : iv) out.append(py::make_tuple(s.lower, s.upper, s.lower_closed, s.upper_closed));
+        return out;
+      },
+      py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
+      "The p intervals in [pmin, pmax] where every root has Re z < 0: (lower, upper, lower_closed, upper_closed).");
+
+  m.def(
+      "branch_power_fits",
+      [](const wl::RootLocus& L, double p_from) {
+        py::list out;
+        for (const auto& f : wl::branch_power_fits(L, p_from)) out.append(py::make_tuple(f.exponent, f.coefficient, f.residual));
+        return out;
+      },
+      py::arg("locus"), py::arg("p_from"),
+      "Per branch |z| ≈ c p^e fitted over p >= p_from: (exponent, coefficient, residual) (the fast roots grow like √k).");
+}
+
+}  // namespace walker::bindings

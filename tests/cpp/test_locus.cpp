@@ -1,0 +1,659 @@
+// Tests of walker/locus (root_locus.hpp, adaptive.hpp, crossings.hpp): branch continuity against
+// closed-form root sets (a block-diagonal family with exact crossings and collisions, the
+// isotropic model of hexapod.md §5) with a greedy nearest-neighbour baseline that swaps, the
+// sensitivities (L1) against the closed form, the adaptive sweep against a dense grid, the
+// crossings against walker::poly's exact gain intervals, against dense bisection and against a
+// crossing built by a spectral shift, thread-count independence (bit for bit), bad input.
+#include "hexapod_model_util.hpp"
+
+#include "catch.hpp"
+
+#include <walker/linalg/quadratic_eigen.hpp>
+#include <walker/locus/adaptive.hpp>
+#include <walker/locus/asymptotics.hpp>
+#include <walker/locus/crossings.hpp>
+#include <walker/locus/gain_family.hpp>
+#include <walker/locus/root_locus.hpp>
+#include <walker/poly/gain_intervals.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace walker_test;
+using walker::locus::AffineQep;
+using walker::locus::Crossing;
+using walker::locus::LocusOptions;
+using walker::locus::RootLocus;
+using cd = std::complex<double>;
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+
+namespace {
+
+MatrixXd random_orthogonal(std::mt19937& g, Eigen::Index n) {
+  std::normal_distribution<double> N;
+  MatrixXd X(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) X(i, j) = N(g);
+  Eigen::HouseholderQR<MatrixXd> qr(X);
+  return qr.householderQ() * MatrixXd::Identity(n, n);
+}
+
+/// Label of z: index of the root set holding the nearest exact root; -1 if two sets are within
+/// `amb` (relative) of each other there (a crossing point: either label is right).
+int label_of(cd z, const std::vector<std::vector<cd>>& sets, double amb = 1e-6) {
+  double best = std::numeric_limits<double>::infinity(), second = best;
+  int lb = -1;
+  for (std::size_t m = 0; m < sets.size(); ++m) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const cd& r : sets[m]) d = std::min(d, std::abs(z - r));
+    if (d < best) {
+      second = best;
+      best = d;
+      lb = static_cast<int>(m);
+    } else if (d < second) {
+      second = d;
+    }
+  }
+  if (second - best <= amb * (1 + std::abs(z))) return -1;
+  return lb;
+}
+
+/// Number of label changes along the columns of `roots` (rows = grid points); also the largest
+/// distance of a root to its labelled set.
+struct SwapCount {
+  int swaps = 0;
+  double max_dist = 0;
+};
+template <class Sets>
+SwapCount count_swaps(const Eigen::MatrixXcd& roots, const VectorXd& ps, Sets&& sets_at) {
+  SwapCount sc;
+  std::vector<int> last(static_cast<std::size_t>(roots.cols()), -1);
+  for (Eigen::Index i = 0; i < roots.rows(); ++i) {
+    const auto sets = sets_at(ps[i]);
+    for (Eigen::Index b = 0; b < roots.cols(); ++b) {
+      const cd z = roots(i, b);
+      const int l = label_of(z, sets);
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& s : sets)
+        for (const cd& r : s) d = std::min(d, std::abs(z - r));
+      sc.max_dist = std::max(sc.max_dist, d / (1 + std::abs(z)));
+      if (l < 0) continue;
+      auto& lb = last[static_cast<std::size_t>(b)];
+      if (lb >= 0 && lb != l) ++sc.swaps;
+      lb = l;
+    }
+  }
+  return sc;
+}
+
+/// Greedy nearest-neighbour baseline: column order of the first row, then each column in turn
+/// takes the nearest unused root of the next row (the naive tracker).
+Eigen::MatrixXcd greedy_track(const Eigen::MatrixXcd& sorted_rows) {
+  Eigen::MatrixXcd out = sorted_rows;
+  const Eigen::Index N = sorted_rows.cols();
+  for (Eigen::Index i = 1; i < sorted_rows.rows(); ++i) {
+    std::vector<char> used(static_cast<std::size_t>(N), 0);
+    for (Eigen::Index b = 0; b < N; ++b) {
+      Eigen::Index best = -1;
+      double bd = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < N; ++j) {
+        if (used[static_cast<std::size_t>(j)]) continue;
+        const double d = std::abs(sorted_rows(i, j) - out(i - 1, b));
+        if (d < bd) {
+          bd = d;
+          best = j;
+        }
+      }
+      used[static_cast<std::size_t>(best)] = 1;
+      out(i, b) = sorted_rows(i, best);
+    }
+  }
+  return out;
+}
+
+/// Solver-ordered roots per grid point (the raw input of any tracker).
+Eigen::MatrixXcd raw_rows(const AffineQep& q, const VectorXd& ps) {
+  const Eigen::Index n = q.M0.rows();
+  Eigen::MatrixXcd rows(ps.size(), 2 * n);
+  for (Eigen::Index i = 0; i < ps.size(); ++i) {
+    const double p = ps[i];
+    rows.row(i) = walker::linalg::quadratic_eigen(q.M0 + p * q.M1, q.D0 + p * q.D1, q.K0 + p * q.K1)
+                      .values.transpose();
+  }
+  return rows;
+}
+
+/// Block family z² + d_j z + (a_j + p b_j), rotated by a random orthogonal Q (M = E).
+struct Blocks {
+  std::vector<double> d, a, b;
+  AffineQep qep(std::mt19937& g) const {
+    const auto n = static_cast<Eigen::Index>(d.size());
+    const MatrixXd Q = random_orthogonal(g, n);
+    auto rot = [&](const std::vector<double>& v) {
+      VectorXd x(n);
+      for (Eigen::Index i = 0; i < n; ++i) x[i] = v[static_cast<std::size_t>(i)];
+      MatrixXd R = Q * x.asDiagonal() * Q.transpose();
+      return MatrixXd((R + R.transpose()) / 2);
+    };
+    return walker::locus::stiffness_family(MatrixXd::Identity(n, n), rot(d), rot(a), rot(b));
+  }
+  std::vector<std::vector<cd>> sets(double p) const {
+    std::vector<std::vector<cd>> s;
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      const cd disc = std::sqrt(cd(d[j] * d[j] / 4 - a[j] - p * b[j], 0.0));
+      s.push_back({-d[j] / 2 + disc, -d[j] / 2 - disc});
+    }
+    return s;
+  }
+};
+
+// three blocks with equal damping whose pairs cross exactly at p = 3, 5 and 7.5; two blocks with
+// real-axis collisions: real -> complex at p = 6, complex -> real at p = 6.875
+const Blocks kBlocks{{1, 1, 1, 4, 3}, {4, 10, 1, 1, 5}, {1, 0.2, 2, 0.5, -0.4}};
+
+/// Exact root sets of the isotropic model at k: the six quartics (3.6) and the pair (5.1).
+std::vector<std::vector<cd>> isotropic_sets(const walker::hexapod::IsotropicModel& m, double k) {
+  std::vector<std::vector<cd>> s;
+  for (const auto& q : m.quartics(k)) {
+    const auto r = walker::poly::roots(q).values;
+    s.emplace_back(r.data(), r.data() + r.size());
+  }
+  const auto r2 = walker::poly::roots(m.redistribution_quadratic(k)).values;
+  s.emplace_back(r2.data(), r2.data() + r2.size());
+  return s;
+}
+
+double max_real_at(const AffineQep& q, double p) {
+  const auto z = walker::linalg::quadratic_eigen(q.M0 + p * q.M1, q.D0 + p * q.D1, q.K0 + p * q.K1).values;
+  return max_real(z);
+}
+
+/// base with its roots shifted by -s, s = Re of its rightmost root at p = kstar (Q(z + s) =
+/// z² M + z (D + 2sM) + (K + sD + s² M)): that root lies on the imaginary axis at kstar.
+/// Returns the rightmost root of base at kstar through `top`.
+AffineQep shifted_family(const AffineQep& base, double kstar, cd& top) {
+  const auto z = walker::linalg::quadratic_eigen(base.M0, base.D0, base.K0 + kstar * base.K1).values;
+  top = z[0];  // rightmost root (documented order)
+  const double s = top.real();
+  AffineQep q = base;
+  q.D0 = base.D0 + 2 * s * base.M0;
+  q.K0 = base.K0 + s * base.D0 + s * s * base.M0;
+  return q;
+}
+
+/// Quadratic companion form of the degree-2n family p0 + k p1 (ASCENDING coefficients):
+/// rows 0..n-2 [.. z², −1 ..], last row r_j = c_{2j} + c_{2j+1} z, r_{n-1} adds c_{2n} z²;
+/// det Q(z; k) = p0(z) + k p1(z).
+AffineQep companion_family(const VectorXd& a, const VectorXd& b) {
+  const Eigen::Index n = (a.size() - 1) / 2;
+  AffineQep q;
+  for (MatrixXd* X : {&q.M0, &q.M1, &q.D0, &q.D1, &q.K0, &q.K1}) X->setZero(n, n);
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    q.M0(i, i) = 1;
+    q.K0(i, i + 1) = -1;
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    q.K0(n - 1, j) = a[2 * j];
+    q.K1(n - 1, j) = b[2 * j];
+    q.D0(n - 1, j) = a[2 * j + 1];
+    q.D1(n - 1, j) = b[2 * j + 1];
+  }
+  q.M0(n - 1, n - 1) = a[2 * n];
+  q.M1(n - 1, n - 1) = b[2 * n];
+  return q;
+}
+
+/// Real monic polynomial (ASCENDING) with the given conjugate-closed roots.
+VectorXd poly_from_roots(const std::vector<cd>& r) {
+  std::vector<cd> c{1.0};
+  for (const cd& z : r) {
+    std::vector<cd> nc(c.size() + 1, 0.0);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      nc[i + 1] += c[i];
+      nc[i] -= c[i] * z;
+    }
+    c = nc;
+  }
+  VectorXd v(static_cast<Eigen::Index>(c.size()));
+  for (std::size_t i = 0; i < c.size(); ++i) v[static_cast<Eigen::Index>(i)] = c[i].real();
+  return v;
+}
+
+bool bitwise_equal(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& B) {
+  if (A.rows() != B.rows() || A.cols() != B.cols()) return false;
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      const cd x = A(i, j), y = B(i, j);
+      const bool nx = std::isnan(x.real()) || std::isnan(x.imag());
+      const bool ny = std::isnan(y.real()) || std::isnan(y.imag());
+      if (nx != ny || (!nx && !(x == y))) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("root_locus: block family with exact crossings and real-axis collisions, every column "
+          "stays in one block's closed-form root set and the sensitivities equal -b/(2z+d), a "
+          "greedy nearest-neighbour tracker swaps (closed form)",
+          "[locus]") {
+  std::mt19937 g(7001);
+  const AffineQep q = kBlocks.qep(g);
+  auto sets = [](double p) { return kBlocks.sets(p); };
+  // grid B: the crossings fall inside steps; grid A (h = 0.25): exactly on grid points (T4)
+  const VectorXd psB = walker::locus::uniform_grid(0, 10, 40);
+  const RootLocus LB = walker::locus::root_locus(q, psB);
+  const SwapCount trackedB = count_swaps(LB.roots, psB, sets);
+  const SwapCount greedyB = count_swaps(greedy_track(raw_rows(q, psB)), psB, sets);
+  const VectorXd ps = walker::locus::uniform_grid(0, 10, 41);
+  const RootLocus L = walker::locus::root_locus(q, ps);
+  REQUIRE(L.roots.rows() == 41);
+  REQUIRE(L.roots.cols() == 10);
+  const SwapCount tracked = count_swaps(L.roots, ps, sets);
+  const SwapCount greedy = count_swaps(greedy_track(raw_rows(q, ps)), ps, sets);
+  std::printf("[locus] blocks: grid B tracked swaps %d (max dist %.2e), greedy swaps %d; grid A "
+              "(crossings on grid points) tracked swaps %d (max dist %.2e), greedy swaps %d; max "
+              "rel predictor error %.3e\n",
+              trackedB.swaps, trackedB.max_dist, greedyB.swaps, tracked.swaps, tracked.max_dist,
+              greedy.swaps, L.max_predictor_error.maxCoeff());
+  CHECK(trackedB.swaps == 0);
+  CHECK(trackedB.max_dist <= 1e-8);
+  CHECK(greedyB.swaps > 0);
+  CHECK(tracked.swaps == 0);
+  // grid A holds the collision p = 6 itself: a defective double root, computed to ~sqrt(eps)
+  CHECK(tracked.max_dist <= 1e-7);
+  // (L1) against the closed form dz/dp = -b/(2z + d) of the labelled block (away from collisions)
+  double worst = 0;
+  for (Eigen::Index i = 0; i < L.roots.rows(); ++i) {
+    const auto s = kBlocks.sets(ps[i]);
+    for (Eigen::Index b = 0; b < L.roots.cols(); ++b) {
+      const int l = label_of(L.roots(i, b), s);
+      if (l < 0) continue;
+      const auto u = static_cast<std::size_t>(l);
+      const cd den = 2.0 * L.roots(i, b) + kBlocks.d[u];
+      if (std::abs(den) < 0.2) continue;  // near a collision (derivative unbounded)
+      const cd exact = -kBlocks.b[u] / den;
+      const cd got = L.slope(i, b);
+      if (std::isnan(got.real())) continue;
+      worst = std::max(worst, std::abs(got - exact) / (1 + std::abs(exact)));
+    }
+  }
+  std::printf("[locus] blocks: max |dz/dp - closed form| / (1 + |.|) = %.3e\n", worst);
+  CHECK(worst <= 1e-9);
+}
+
+TEST_CASE("root_locus: isotropic model (hexapod.md §5), every tracked column stays within one "
+          "exact mode's root set (quartic (3.6) or pair (5.1)) for every k, a greedy "
+          "nearest-neighbour baseline on the same grid swaps",
+          "[locus]") {
+  std::mt19937 g(7002);
+  const walker::hexapod::IsotropicModel model = random_isotropic_model(g, 3, moderate_leg());
+  const AffineQep q = walker::locus::gain_family(model.to_small_motion_model());
+  const VectorXd ps = walker::locus::uniform_grid(0, 40, 81);
+  const RootLocus L = walker::locus::root_locus(q, ps);
+  auto sets = [&](double k) { return isotropic_sets(model, k); };
+  const SwapCount tracked = count_swaps(L.roots, ps, sets);
+  const SwapCount greedy = count_swaps(greedy_track(raw_rows(q, ps)), ps, sets);
+  std::printf("[locus] isotropic N=3: tracked swaps %d (max dist %.2e), greedy swaps %d, max rel "
+              "predictor error %.3e\n",
+              tracked.swaps, tracked.max_dist, greedy.swaps, L.max_predictor_error.maxCoeff());
+  CHECK(tracked.swaps == 0);
+  CHECK(tracked.max_dist <= 1e-8);
+  CHECK(greedy.swaps > 0);
+}
+
+TEST_CASE("root_locus and crossings: results are bit for bit identical for 1, 2, 3 and "
+          "hardware threads (random hexapod model)",
+          "[locus]") {
+  std::mt19937 g(7003);
+  cd top;  // a crossing at k = 12 (shifted_family), so that crossings are compared too
+  const AffineQep q = shifted_family(walker::locus::gain_family(random_model(g)), 12, top);
+  const VectorXd ps = walker::locus::uniform_grid(0, 30, 97);
+  LocusOptions o1;
+  o1.threads = 1;
+  const RootLocus ref = walker::locus::root_locus(q, ps, o1);
+  const auto cref = walker::locus::imaginary_axis_crossings(q, 0, 30, o1);
+  std::printf("[locus] threads: %ld points x %ld roots, %zu crossings compared bit for bit\n",
+              static_cast<long>(ref.roots.rows()), static_cast<long>(ref.roots.cols()), cref.size());
+  REQUIRE_FALSE(cref.empty());
+  for (unsigned t : {2u, 3u, 0u}) {
+    LocusOptions o;
+    o.threads = t;
+    const RootLocus L = walker::locus::root_locus(q, ps, o);
+    CHECK(bitwise_equal(L.roots, ref.roots));
+    CHECK(bitwise_equal(L.slope, ref.slope));
+    CHECK(bitwise_equal(L.predictor_error.cast<cd>(), ref.predictor_error.cast<cd>()));
+    const auto c = walker::locus::imaginary_axis_crossings(q, 0, 30, o);
+    REQUIRE(c.size() == cref.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      CHECK(c[i].p == cref[i].p);
+      CHECK(c[i].z == cref[i].z);
+      CHECK(c[i].branch == cref[i].branch);
+    }
+  }
+}
+
+TEST_CASE("root_locus_adaptive: reaches the predictor tolerance and matches a dense reference "
+          "grid (linear interpolation of the branches) with far fewer points (random hexapod "
+          "model)",
+          "[locus]") {
+  std::mt19937 g(7004);
+  RandomModelSpec spec;
+  spec.legs = 3;
+  const AffineQep q = walker::locus::gain_family(random_model(g, spec));
+  const double tol = 1e-4;
+  const RootLocus A = walker::locus::root_locus_adaptive(q, 0, 20, tol);
+  const VectorXd dense = walker::locus::uniform_grid(0, 20, 4001);
+  const Eigen::MatrixXcd ref = raw_rows(q, dense);
+  double worst = 0;
+  Eigen::Index seg = 0;
+  for (Eigen::Index i = 0; i < dense.size(); ++i) {
+    const double p = dense[i];
+    while (seg + 2 < A.p.size() && A.p[seg + 1] < p) ++seg;
+    const double t = (p - A.p[seg]) / (A.p[seg + 1] - A.p[seg]);
+    const VectorXcd zi = ((1 - t) * A.roots.row(seg) + t * A.roots.row(seg + 1)).transpose();
+    const VectorXcd zr = ref.row(i).transpose();
+    const auto m = walker::linalg::match_roots(zi, zr);
+    for (Eigen::Index b = 0; b < zi.size(); ++b)
+      worst = std::max(worst, m.error[b] / (1 + std::abs(zr[m.index[static_cast<std::size_t>(b)]])));
+  }
+  std::printf("[locus] adaptive tol %.0e: %ld points (dense reference %ld), rejected %ld, forced "
+              "%ld, max rel predictor error %.3e, max interpolation error vs dense %.3e\n",
+              tol, static_cast<long>(A.p.size()), static_cast<long>(dense.size()),
+              static_cast<long>(A.rejected_steps), static_cast<long>(A.forced_steps),
+              A.max_predictor_error.maxCoeff(), worst);
+  CHECK(A.p[0] == 0);
+  CHECK(A.p[A.p.size() - 1] == 20);
+  CHECK(A.forced_steps == 0);
+  CHECK(A.max_predictor_error.maxCoeff() <= tol);
+  CHECK(worst <= tol);
+  CHECK(A.p.size() * 10 < dense.size());
+}
+
+TEST_CASE("imaginary_axis_crossings: isotropic model over negative k, crossings equal "
+          "walker::poly::stable_gain_intervals of the six quartics (3.6) and the pair (5.1) "
+          "(k and omega), stable_intervals equal the exact stable set",
+          "[locus]") {
+  std::mt19937 g(7005);
+  const walker::hexapod::IsotropicModel model = random_isotropic_model(g, 3, moderate_leg());
+  const AffineQep q = walker::locus::gain_family(model.to_small_motion_model());
+  const double kmax = 3;
+  // exact: union of the crossings of the seven polynomial families (each quartic crosses once,
+  // where its Hurwitz determinant a1a2a3 - a1²a4 - a0a3², linear in k, vanishes: §5.3)
+  std::vector<walker::poly::GainCrossing> exact;
+  std::vector<std::vector<walker::poly::GainInterval>> stable_sets;
+  auto exact_on = [&](double lo) {
+    exact.clear();
+    stable_sets.clear();
+    for (const auto& f : model.quartics_affine()) {
+      const auto s = walker::poly::stable_gain_intervals(f.p0, f.p1, lo, kmax);
+      for (const auto& c : s.crossings) exact.push_back(c);
+      stable_sets.push_back(s.intervals);
+    }
+    const auto r0 = model.redistribution_quadratic(0), r1 = model.redistribution_quadratic(1);
+    const walker::poly::Polynomial<double> p1 = r1 - r0;
+    const auto s = walker::poly::stable_gain_intervals(r0, p1, lo, kmax);
+    for (const auto& c : s.crossings) exact.push_back(c);
+    stable_sets.push_back(s.intervals);
+  };
+  exact_on(-1e3);
+  double kmin = 0;
+  for (const auto& c : exact) kmin = std::min(kmin, 1.1 * c.k);
+  exact_on(kmin);
+  std::sort(exact.begin(), exact.end(),
+            [](const walker::poly::GainCrossing& a, const walker::poly::GainCrossing& b) {
+              return a.k < b.k;
+            });
+  const auto got = walker::locus::imaginary_axis_crossings(q, kmin, kmax);
+  std::printf("[locus] isotropic crossings on [%.2f, %.0f]: %zu exact (poly), %zu found\n", kmin,
+              kmax, exact.size(), got.size());
+  REQUIRE(exact.size() == 7);
+  REQUIRE(got.size() == exact.size());
+  double dk = 0, dw = 0;
+  int mult = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    dk = std::max(dk, std::abs(got[i].p - exact[i].k) / (1 + std::abs(exact[i].k)));
+    dw = std::max(dw, std::abs(got[i].omega - exact[i].omega) / (1 + exact[i].omega));
+    mult = std::max(mult, got[i].multiplicity);
+    CHECK(got[i].direction == walker::locus::CrossingDirection::Stabilising);
+  }
+  std::printf("[locus] isotropic crossings: max |dk|/(1+|k|) = %.3e, max |domega|/(1+omega) = "
+              "%.3e, largest multiplicity %d (3N - 6 = 3 redistribution copies)\n",
+              dk, dw, mult);
+  CHECK(mult == 3);
+  CHECK(dk <= 1e-9);
+  CHECK(dw <= 1e-8);
+  // stable set: the intersection of the seven; here (k*, kmax] with k* the largest crossing
+  const auto st = walker::locus::stable_intervals(q, kmin, kmax);
+  REQUIRE(st.size() == 1);
+  CHECK(std::abs(st[0].lower - exact.back().k) <= 1e-9 * (1 + std::abs(exact.back().k)));
+  CHECK_FALSE(st[0].lower_closed);
+  CHECK(st[0].upper == kmax);
+  CHECK(st[0].upper_closed);
+  for (const auto& s : stable_sets) {
+    REQUIRE_FALSE(s.empty());
+    CHECK(s.back().upper == kmax);
+    CHECK(s.back().lower <= st[0].lower + 1e-9);
+  }
+}
+
+TEST_CASE("imaginary_axis_crossings: random affine polynomial families p0 + k p1 of degree 4 and "
+          "6 as quadratic companion QEPs (M1, D1, K1 != 0) equal walker::poly::"
+          "stable_gain_intervals (k, omega, stable intervals)",
+          "[locus]") {
+  std::mt19937 g(7006);
+  std::normal_distribution<double> N;
+  std::uniform_real_distribution<double> U(0.2, 2.0);
+  int total = 0, iters = 0;
+  double dk = 0, dw = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = trial % 2 == 0 ? 2 : 3;
+    std::vector<cd> r;
+    for (int j = 0; j < n; ++j) {
+      const double re = -U(g) * 0.5, im = U(g);
+      r.push_back({re, im});
+      r.push_back({re, -im});
+    }
+    const VectorXd a = poly_from_roots(r);  // Hurwitz at k = 0, monic
+    VectorXd b(2 * n + 1);
+    for (int j = 0; j < 2 * n; ++j) b[j] = N(g);
+    b[2 * n] = 0.05 * std::clamp(N(g), -1.0, 1.0);  // leading coefficient 1 + k b stays > 0
+    const AffineQep q = companion_family(a, b);
+    const double kmin = -4, kmax = 4;
+    const auto ex = walker::poly::stable_gain_intervals(walker::poly::Polynomial<double>(a),
+                                                        walker::poly::Polynomial<double>(b), kmin, kmax);
+    std::vector<walker::poly::GainCrossing> exact;
+    for (const auto& c : ex.crossings)
+      if (c.kind != 2) exact.push_back(c);
+    const auto got = walker::locus::imaginary_axis_crossings(q, kmin, kmax);
+    INFO("trial " << trial);
+    REQUIRE(got.size() == exact.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      dk = std::max(dk, std::abs(got[i].p - exact[i].k) / (1 + std::abs(exact[i].k)));
+      dw = std::max(dw, std::abs(got[i].omega - exact[i].omega) / (1 + exact[i].omega));
+    }
+    total += static_cast<int>(got.size());
+    for (const auto& c : got) iters += c.iterations;
+    const auto st = walker::locus::stable_intervals(q, kmin, kmax);
+    REQUIRE(st.size() == ex.intervals.size());
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      CHECK(std::abs(st[i].lower - ex.intervals[i].lower) <= 1e-9 * (1 + std::abs(st[i].lower)));
+      CHECK(std::abs(st[i].upper - ex.intervals[i].upper) <= 1e-9 * (1 + std::abs(st[i].upper)));
+      CHECK(st[i].lower_closed == ex.intervals[i].lower_closed);
+      CHECK(st[i].upper_closed == ex.intervals[i].upper_closed);
+    }
+  }
+  std::printf("[locus] companion families: %d crossings (%.1f eigenproblems each in the "
+              "refinement), max |dk|/(1+|k|) = %.3e, max |domega|/(1+omega) = %.3e\n",
+              total, static_cast<double>(iters) / std::max(total, 1), dk, dw);
+  CHECK(total >= 8);
+  CHECK(dk <= 1e-9);
+  CHECK(dw <= 1e-8);
+}
+
+TEST_CASE("stable_intervals: random hexapod models, the interval ends equal dense bisection on "
+          "max Re z (independent of tracking)",
+          "[locus]") {
+  std::mt19937 g(7007);
+  int boundaries = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    RandomModelSpec spec;
+    spec.legs = trial % 2 == 0 ? 3 : 6;
+    spec.a_star_scale = 0.3;
+    const AffineQep q = walker::locus::gain_family(random_model(g, spec));
+    const double kmax = 200;
+    // reference: sign changes of max Re z on a dense grid, bisected to 1e-14 relative
+    const VectorXd grid = walker::locus::uniform_grid(0, kmax, 801);
+    std::vector<double> ref;
+    double prev = max_real_at(q, grid[0]);
+    for (Eigen::Index i = 1; i < grid.size(); ++i) {
+      const double cur = max_real_at(q, grid[i]);
+      if ((prev < 0) != (cur < 0)) {
+        double a = grid[i - 1], b = grid[i];
+        const bool a_neg = prev < 0;
+        while (b - a > 1e-14 * std::max(1.0, std::abs(a))) {
+          const double m = a + (b - a) / 2;
+          if ((max_real_at(q, m) < 0) == a_neg) a = m;
+          else b = m;
+        }
+        ref.push_back(a + (b - a) / 2);
+      }
+      prev = cur;
+    }
+    const auto st = walker::locus::stable_intervals(q, 0, kmax);
+    std::vector<double> ends;
+    for (const auto& s : st) {
+      if (s.lower > 0) ends.push_back(s.lower);
+      if (s.upper < kmax) ends.push_back(s.upper);
+    }
+    INFO("trial " << trial);
+    REQUIRE(ends.size() == ref.size());
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      worst = std::max(worst, std::abs(ends[i] - ref[i]) / (1 + std::abs(ref[i])));
+    boundaries += static_cast<int>(ref.size());
+    REQUIRE_FALSE(st.empty());
+    CHECK(st[0].lower == 0);  // stable at k = 0 (hexapod.md §3)
+    CHECK(st[0].lower_closed);
+  }
+  std::printf("[locus] random models: %d stability boundaries, max |dk|/(1+k) vs bisection = %.3e\n",
+              boundaries, worst);
+  CHECK(worst <= 1e-9);
+}
+
+TEST_CASE("imaginary_axis_crossings: a random model shifted so that its rightmost root lies on "
+          "the imaginary axis at a chosen k (z -> z + s) crosses exactly there with omega = Im z "
+          "(closed form)",
+          "[locus]") {
+  std::mt19937 g(7008);
+  double dk = 0, dw = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const AffineQep base = walker::locus::gain_family(random_model(g));
+    const double kstar = 1.0 + 3.7 * trial;
+    cd top;
+    const AffineQep q = shifted_family(base, kstar, top);
+    const auto cr = walker::locus::imaginary_axis_crossings(q, 0, 2 * kstar + 2);
+    const Crossing* best = nullptr;
+    for (const auto& c : cr)
+      if (!best || std::abs(c.p - kstar) < std::abs(best->p - kstar)) best = &c;
+    INFO("trial " << trial);
+    REQUIRE(best != nullptr);
+    dk = std::max(dk, std::abs(best->p - kstar) / kstar);
+    dw = std::max(dw, std::abs(best->omega - std::abs(top.imag())) / (1 + std::abs(top.imag())));
+  }
+  std::printf("[locus] shifted roots: max |dk|/k = %.3e, max |domega|/(1+omega) = %.3e\n", dk, dw);
+  CHECK(dk <= 1e-9);
+  CHECK(dw <= 1e-9);
+}
+
+TEST_CASE("branch_power_fits: isotropic model for k -> infinity, 6N branches fit |z| ~ k^(1/2) and "
+          "12 fit |z| ~ k^(-1/2), the slow ones with coefficient (gamma/M_n)^(1/2) (hexapod.md "
+          "§4, §5.4)",
+          "[locus]") {
+  std::mt19937 g(7010);
+  const int legs = 3;
+  const walker::hexapod::IsotropicModel model = random_isotropic_model(g, legs, moderate_leg());
+  const AffineQep q = walker::locus::gain_family(model.to_small_motion_model());
+  VectorXd ps(41);
+  for (Eigen::Index i = 0; i < ps.size(); ++i) ps[i] = std::pow(10.0, 4.0 + 2.0 * i / 40.0);
+  const RootLocus L = walker::locus::root_locus(q, ps);
+  const auto fits = walker::locus::branch_power_fits(L, 1e5);
+  int fast = 0, slow = 0;
+  double worst = 0;
+  std::vector<double> slow_coeffs;
+  for (const auto& f : fits) {
+    if (std::abs(f.exponent - 0.5) <= 0.01) ++fast;
+    if (std::abs(f.exponent + 0.5) <= 0.01) {
+      ++slow;
+      slow_coeffs.push_back(f.coefficient);
+    }
+    worst = std::max(worst, std::min(std::abs(f.exponent - 0.5), std::abs(f.exponent + 0.5)));
+  }
+  std::printf("[locus] power fits k in [1e5, 1e6]: %d fast (1/2), %d slow (-1/2), max |alpha "
+              "-+ 1/2| = %.2e\n",
+              fast, slow, worst);
+  CHECK(fast == 6 * legs);
+  CHECK(slow == 12);
+  // slow coefficients: (γ/M_n)^{1/2}, each twice (a conjugate pair)
+  std::sort(slow_coeffs.begin(), slow_coeffs.end());
+  std::vector<double> expect;
+  for (int n = 0; n < 6; ++n) {
+    const double c = std::sqrt(moderate_leg().gamma / model.normal_modes().Mn[n]);
+    expect.push_back(c);
+    expect.push_back(c);
+  }
+  std::sort(expect.begin(), expect.end());
+  REQUIRE(slow_coeffs.size() == expect.size());
+  for (std::size_t i = 0; i < expect.size(); ++i)
+    CHECK(std::abs(slow_coeffs[i] - expect[i]) <= 1e-2 * expect[i]);
+  CHECK_THROWS_AS(walker::locus::branch_power_fits(L, 0), walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::branch_power_fits(L, 1e7), walker::InvalidArgument);
+}
+
+TEST_CASE("locus: bad input raises (sizes, NaN, non-monotone grid, bad range, tolerance and "
+          "options)",
+          "[locus]") {
+  std::mt19937 g(7009);
+  const AffineQep good = kBlocks.qep(g);
+  const VectorXd ps = walker::locus::uniform_grid(0, 1, 5);
+  AffineQep bad = good;
+  bad.K1 = MatrixXd::Zero(4, 4);
+  CHECK_THROWS_AS(walker::locus::root_locus(bad, ps), walker::DimensionError);
+  bad = good;
+  bad.M0 = MatrixXd::Zero(5, 4);
+  CHECK_THROWS_AS(walker::locus::root_locus(bad, ps), walker::DimensionError);
+  bad = good;
+  bad.D1(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(walker::locus::root_locus(bad, ps), walker::InvalidArgument);
+  VectorXd back = ps;
+  back[3] = back[1];
+  CHECK_THROWS_AS(walker::locus::root_locus(good, back), walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::root_locus(good, VectorXd()), walker::DimensionError);
+  VectorXd nan_grid = ps;
+  nan_grid[2] = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(walker::locus::root_locus(good, nan_grid), walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::root_locus_adaptive(good, 1, 0, 1e-3), walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::root_locus_adaptive(good, 0, 1, 0), walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::root_locus_adaptive(good, 0, 1, -1), walker::InvalidArgument);
+  LocusOptions o;
+  o.vector_weight = -1;
+  CHECK_THROWS_AS(walker::locus::root_locus(good, ps, o), walker::InvalidArgument);
+  o = {};
+  o.max_points = 3;
+  CHECK_THROWS_AS(walker::locus::root_locus_adaptive(good, 0, 10, 1e-12, o), walker::NumericalError);
+  CHECK_THROWS_AS(walker::locus::imaginary_axis_crossings(good, 0,
+                                                          std::numeric_limits<double>::quiet_NaN()),
+                  walker::InvalidArgument);
+  CHECK_THROWS_AS(walker::locus::stable_intervals(good, 2, 2), walker::InvalidArgument);
+  CHECK_THROWS_WITH(walker::locus::root_locus(bad, ps), Catch::Contains("qep.D1"));
+}
