@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import time
 import warnings
 from typing import Callable, Optional
@@ -45,7 +44,7 @@ import scipy
 import scipy.integrate
 import scipy.optimize
 
-from bench_common import emit, environment, fmt, load_google_benchmark, median_time
+from bench_common import emit, environment, fmt, google_benchmark_table, load_google_benchmark, median_time
 from walker import biped
 
 N0, N1, K0 = 1.0, 1.0, 2.0
@@ -253,18 +252,7 @@ def main(argv: Optional[list[str]] = None) -> int:
             out.append(f"| {what} | {fmt(t_py)} | {fmt(t_cpp)} | {fmt(t_py - t_cpp)} |")
 
     for path in args.cpp_json:
-        out.append("")
-        out.append(f"C++ (google-benchmark, `{os.path.basename(path)}`), time per iteration "
-                   "(no binding):")
-        out.append("")
-        out.append("| C++ benchmark | time | counters |")
-        out.append("|---|---:|---|")
-        entries = load_google_benchmark(path)
-        if not entries:
-            out.append(f"| (no entries in {path}) | | |")
-        for name, tc, extra in entries:
-            ex = ", ".join(f"{k}={v:.3g}" for k, v in extra.items())
-            out.append(f"| `{name}` | {fmt(tc)} | {ex} |")
+        out.extend(google_benchmark_table(path, "time per iteration (no binding)"))
 
     out.append("")
     out.append(f"time / walker > 1 means walker is faster. Total benchmark time: "

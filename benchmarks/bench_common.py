@@ -105,3 +105,19 @@ def emit(lines: list[str], out: Optional[str]) -> None:
     if out:
         with open(out, "w") as f:
             f.write(text)
+
+
+def google_benchmark_table(path: str, heading: str) -> list[str]:
+    """Markdown lines: `heading`, then one row per google-benchmark entry of the JSON file
+    (time per iteration and the counters)."""
+    import os
+
+    out = ["", f"C++ (google-benchmark, `{os.path.basename(path)}`), {heading}:", "",
+           "| C++ benchmark | time | counters |", "|---|---:|---|"]
+    entries = load_google_benchmark(path)
+    if not entries:
+        out.append(f"| (no entries in {path}) | | |")
+    for name, tc, extra in entries:
+        ex = ", ".join(f"{k}={v:.3g}" for k, v in extra.items())
+        out.append(f"| `{name}` | {fmt(tc)} | {ex} |")
+    return out

@@ -31,13 +31,12 @@ repeats (timeit style). The whole script takes well under 2 minutes.
 from __future__ import annotations
 
 import argparse
-import os
 import time
 from typing import Optional
 
 import numpy as np
 
-from bench_common import blas_limiter, emit, environment, fmt, load_google_benchmark, median_time
+from bench_common import blas_limiter, emit, environment, fmt, google_benchmark_table, load_google_benchmark, median_time
 from walker import hexapod, linalg
 
 EPS = float(np.finfo(np.float64).eps)
@@ -286,17 +285,7 @@ def main(argv: Optional[list[str]] = None) -> int:
             out.append(f"| {what} | {target} | {value:.2f} |")
 
         for path in args.cpp_json:
-            out.append("")
-            out.append(f"C++ (google-benchmark, `{os.path.basename(path)}`), time per iteration:")
-            out.append("")
-            out.append("| C++ benchmark | time | counters |")
-            out.append("|---|---:|---|")
-            entries = load_google_benchmark(path)
-            if not entries:
-                out.append(f"| (no entries in {path}) | | |")
-            for name, tc, extra in entries:
-                ex = ", ".join(f"{k}={v:.3g}" for k, v in extra.items())
-                out.append(f"| `{name}` | {fmt(tc)} | {ex} |")
+            out.extend(google_benchmark_table(path, "time per iteration"))
 
         out.append("")
         out.append(f"peer / walker > 1 means walker is faster. walker and scipy eigenvalues "
