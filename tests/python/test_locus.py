@@ -28,7 +28,7 @@ def test_scalar_family_crossing_closed_form():
     assert len(iv) == 1 and iv[0][0] == 0.0 and abs(iv[0][1] - 1.0) < 1e-12
 
 
-def test_root_locus_columns_are_the_scipy_roots_and_continuous(random_model_data=None):
+def test_root_locus_columns_are_the_scipy_roots_and_continuous():
     rng = np.random.default_rng(3)
     n = 4
     X = rng.normal(size=(n, n))
