@@ -424,7 +424,7 @@ def locus_report(kmax: float = 1000.0):
     for label, stance in (("six legs", None), ("tripod", list(msu.tripod))):
         model = hexapod.build_model(msu, *LOCUS_STANCE, stance)["model"]
         L = locus.root_locus(model, np.linspace(0.0, kmax, 401))
-        cr = locus.imaginary_axis_crossings(model, 0.0, kmax, grid=2001)
+        cr = locus.imaginary_axis_crossings(model, 0.0, kmax)
         loci[label] = (L, cr)
         bounds = ", ".join(f"k = {c['p']:.10g} (ω = {c['omega']:.4g} rad/s, {c['direction']})" for c in cr) or "none"
         edges = [0.0] + [c["p"] for c in cr] + [kmax]
@@ -434,8 +434,8 @@ def locus_report(kmax: float = 1000.0):
     text = (
         "## Hexapod: root locus over the force-feedback gain\n\n"
         f"MSU machine (τ = 0.6 s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
-        f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on a "
-        "2001-point grid and refined by Newton to 1e-12 relative in k.\n\n"
+        f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on the "
+        "adaptive sweep and refined by Newton to 1e-12 relative in k.\n\n"
         "| stance | legs | roots | sweep points | stability boundaries | stable for k in |\n|---|---|---|---|---|---|\n"
         + "\n".join(rows) + "\n"
     )

@@ -7,6 +7,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -130,30 +132,40 @@ void bind_locus(py::module_& m) {
 
   m.def(
       "root_locus",
-      [](py::handle fam, py::handle ps, double tol, int threads, double vector_weight, const std::string& method) {
+      [](py::handle fam, py::handle ps, double tol, int threads, double vector_weight, const std::string& method,
+         bool vectors, std::size_t max_points) {
         constexpr const char* w = "root_locus";
         const wl::AffineQep q = family(fam, w);
-        const wl::LocusOptions o = locus_options(w, threads, vector_weight, method);
+        wl::LocusOptions o = locus_options(w, threads, vector_weight, method);
+        o.vectors = vectors;
+        require(max_points >= 2, arg_context(w, "max_points"), "must be >= 2, got ", max_points);
+        o.max_points = max_points;
         const Eigen::VectorXd grid = as_vector(ps, w, "ps");
         py::gil_scoped_release release;
         if (grid.size() == 2 && tol > 0) return wl::root_locus_adaptive(q, grid[0], grid[1], tol, o);
         return wl::root_locus(q, grid, o);
       },
       py::arg("family"), py::arg("ps"), py::kw_only(), py::arg("tol") = 0.0, py::arg("threads") = 0,
-      py::arg("vector_weight") = 1.0, py::arg("method") = "auto",
+      py::arg("vector_weight") = 1.0, py::arg("method") = "auto", py::arg("vectors") = false,
+      py::arg("max_points") = 200000,
       "Root locus with tracked branches. `ps` a grid of parameter values, or (pmin, pmax) with "
-      "tol > 0 for the adaptive sweep (the points it used are in .p). Tracking: first-order "
-      "predictor from the left/right eigenvectors plus optimal assignment with an eigenvector "
-      "correlation term (never greedy). Eigenproblems on `threads` C++ threads (0: all cores); "
+      "tol > 0 for the adaptive sweep (the points it used are in .p; RuntimeError beyond max_points). "
+      "Tracking: first-order predictor from the left/right eigenvectors plus optimal assignment with an "
+      "eigenvector correlation term (never greedy). On a grid, steps that are unambiguous by a 4x distance "
+      "margin to a quadratic extrapolation (then provably the optimal assignment) skip the eigenvectors "
+      "unless vectors=True (.slope is NaN there). Eigenproblems on `threads` C++ threads (0: all cores); "
       "results do not depend on the thread count.");
 
   m.def(
       "imaginary_axis_crossings",
-      [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid) {
+      [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid, double sweep_tol) {
         constexpr const char* w = "imaginary_axis_crossings";
         const wl::AffineQep q = family(fam, w);
         wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
         o.crossing_rtol = crossing_rtol;
+        require(std::isfinite(sweep_tol) && sweep_tol > 0, arg_context(w, "sweep_tol"), "must be finite and > 0, got ",
+                sweep_tol);
+        o.sweep_tol = sweep_tol;
         require(grid == 0 || grid >= 2, arg_context(w, "grid"), "must be 0 (adaptive sweep) or >= 2 points, got ", grid);
         std::vector<wl::Crossing> cr;
         {
@@ -171,13 +183,13 @@ void bind_locus(py::module_& m) {
         return out;
       },
       py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
-      py::arg("crossing_rtol") = 1e-12, py::arg("grid") = 0,
+      py::arg("crossing_rtol") = 1e-12, py::arg("grid") = 0, py::arg("sweep_tol") = 1e-2,
       "Every p in [pmin, pmax] where a tracked branch crosses the imaginary axis, bracketed on the "
-      "adaptive sweep and refined by Newton on the critical eigenvalue (dRe z/dp from the QEP "
-      "eigenvalue derivative, bisection safeguard): dicts with p, omega (crossing frequency), "
+      "adaptive sweep (tolerance sweep_tol; steps with a sign change of Re z, or two hidden in a cubic "
+      "Hermite interpolant, are split) and refined by Newton on the critical eigenvalue (dRe z/dp from "
+      "the QEP eigenvalue derivative, bisection safeguard): dicts with p, omega (crossing frequency), "
       "branch, direction, z, dre_dp, multiplicity. grid > 0: bracket on a uniform grid of that many "
-      "points instead of the adaptive sweep (which can be slow on models with many repeated real roots, "
-      "e.g. the symmetric MSU hexapod; known limitation).");
+      "points instead of the adaptive sweep.");
 
   m.def(
       "stable_intervals",

@@ -272,23 +272,38 @@ TEST_CASE("root_locus: block family with exact crossings and real-axis collision
   CHECK(tracked.swaps == 0);
   // grid A holds the collision p = 6 itself: a defective double root, computed to ~sqrt(eps)
   CHECK(tracked.max_dist <= 1e-7);
+  // with eigenvectors at every point (LocusOptions::vectors): the same branches as the fast
+  // step (T6), and (L1) everywhere
+  LocusOptions ov;
+  ov.vectors = true;
+  const RootLocus LV = walker::locus::root_locus(q, ps, ov);
+  CHECK(count_swaps(LV.roots, ps, sets).swaps == 0);
+  const double fast_vs_vectors =
+      ((L.roots - LV.roots).cwiseAbs().array() / (1.0 + LV.roots.cwiseAbs().array())).maxCoeff();
+  std::printf("[locus] blocks: fast step vs vectors everywhere, max |dz| / (1 + |z|) = %.3e\n",
+              fast_vs_vectors);
+  CHECK(fast_vs_vectors <= 1e-7);  // (the defective double root at p = 6: ~sqrt(eps))
   // (L1) against the closed form dz/dp = -b/(2z + d) of the labelled block (away from collisions)
   double worst = 0;
-  for (Eigen::Index i = 0; i < L.roots.rows(); ++i) {
+  long compared = 0;
+  for (Eigen::Index i = 0; i < LV.roots.rows(); ++i) {
     const auto s = kBlocks.sets(ps[i]);
-    for (Eigen::Index b = 0; b < L.roots.cols(); ++b) {
-      const int l = label_of(L.roots(i, b), s);
+    for (Eigen::Index b = 0; b < LV.roots.cols(); ++b) {
+      const int l = label_of(LV.roots(i, b), s);
       if (l < 0) continue;
       const auto u = static_cast<std::size_t>(l);
-      const cd den = 2.0 * L.roots(i, b) + kBlocks.d[u];
+      const cd den = 2.0 * LV.roots(i, b) + kBlocks.d[u];
       if (std::abs(den) < 0.2) continue;  // near a collision (derivative unbounded)
       const cd exact = -kBlocks.b[u] / den;
-      const cd got = L.slope(i, b);
+      const cd got = LV.slope(i, b);
       if (std::isnan(got.real())) continue;
       worst = std::max(worst, std::abs(got - exact) / (1 + std::abs(exact)));
+      ++compared;
     }
   }
-  std::printf("[locus] blocks: max |dz/dp - closed form| / (1 + |.|) = %.3e\n", worst);
+  std::printf("[locus] blocks: max |dz/dp - closed form| / (1 + |.|) = %.3e over %ld roots\n",
+              worst, compared);
+  CHECK(compared >= 300);
   CHECK(worst <= 1e-9);
 }
 
@@ -308,6 +323,11 @@ TEST_CASE("root_locus: isotropic model (hexapod.md §5), every tracked column st
               "predictor error %.3e\n",
               tracked.swaps, tracked.max_dist, greedy.swaps, L.max_predictor_error.maxCoeff());
   CHECK(tracked.swaps == 0);
+  LocusOptions ov;
+  ov.vectors = true;  // the (T1)-(T5) step at every point tracks the same exact branches
+  const SwapCount trackedV = count_swaps(walker::locus::root_locus(q, ps, ov).roots, ps, sets);
+  CHECK(trackedV.swaps == 0);
+  CHECK(trackedV.max_dist <= 1e-10);
   CHECK(tracked.max_dist <= 1e-8);
   CHECK(greedy.swaps > 0);
 }
@@ -326,9 +346,17 @@ TEST_CASE("root_locus and crossings: results are bit for bit identical for 1, 2,
   std::printf("[locus] threads: %ld points x %ld roots, %zu crossings compared bit for bit\n",
               static_cast<long>(ref.roots.rows()), static_cast<long>(ref.roots.cols()), cref.size());
   REQUIRE_FALSE(cref.empty());
+  LocusOptions ov1 = o1;
+  ov1.vectors = true;
+  const RootLocus refv = walker::locus::root_locus(q, ps, ov1);
   for (unsigned t : {2u, 3u, 0u}) {
     LocusOptions o;
     o.threads = t;
+    LocusOptions ov = o;
+    ov.vectors = true;
+    const RootLocus LV = walker::locus::root_locus(q, ps, ov);
+    CHECK(bitwise_equal(LV.roots, refv.roots));
+    CHECK(bitwise_equal(LV.slope, refv.slope));
     const RootLocus L = walker::locus::root_locus(q, ps, o);
     CHECK(bitwise_equal(L.roots, ref.roots));
     CHECK(bitwise_equal(L.slope, ref.slope));

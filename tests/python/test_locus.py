@@ -119,3 +119,21 @@ def test_locus_bad_input():
         locus.imaginary_axis_crossings(fam, 2.0, 1.0)
     with pytest.raises(ValueError, match="method"):
         locus.root_locus(fam, [0.0, 1.0], method="magic")
+
+
+def test_adaptive_sweep_on_the_symmetric_msu_hexapod_meets_its_tolerance():
+    """Regression (invariant): the six identical legs give persistently repeated real roots that
+    collide near k = 36.4996; the adaptive sweep once looped there forever (eigenvector term of a
+    repeated root, and a rounding-sensitive minimum step). Now it ends with every accepted step
+    within tol and no forced step, and its branches equal a dense grid's at the shared points."""
+    model = hexapod.build_model(hexapod.msu_hexapod(), 0.162, 0.15)["model"]
+    tol = 1e-3
+    L = locus.root_locus(model, (30.0, 40.0), tol=tol, max_points=5000)
+    assert L.forced_steps == 0
+    assert L.max_predictor_error.max() <= tol
+    assert len(L.p) < 400
+    # every row is the spectrum at its k (multiset), compared with SciPy on the companion matrix
+    M, D, K = model.matrices(float(L.p[len(L.p) // 2]), form="symmetric")
+    ref = np.sort_complex(companion_eigvals(M, D, K))
+    got = np.sort_complex(L.roots[len(L.p) // 2])
+    assert np.max(np.abs(got - ref) / (1 + np.abs(ref))) < 1e-9

@@ -2,14 +2,18 @@
 //
 // From an accepted point p with branches z_b (locus/root_locus.hpp, (T1)–(T3)) a trial step
 // h gives p' = p + h, the roots at p' and the assignment. The step is
-//   * rejected and halved if   max_b |z_pred,b − z_b(p')| > tol (1 + |z_b(p')|)            (A1)
+//   * rejected if   e = max_b |z_pred,b − z_b(p')| / (1 + |z_b(p')|) > tol                   (A1)
 //     (the first-order predictor error is ~ |z''| h²/2: it is the local error estimate), unless
-//     h <= min_step (then accepted and counted in RootLocus::forced_steps);
+//     h <= min_step (then accepted and counted in RootLocus::forced_steps); retried with
+//     h · clamp(0.8 sqrt(tol / e), 0.2, 0.5);
 //   * rejected and halved while h > event_step if an event lies inside it: the sign of Re z
 //     changes on a branch (an imaginary-axis crossing, locus/crossings.hpp) or the number of
 //     real roots changes (a collision on the real axis, where dz/dp is unbounded);      (A2)
-//   * accepted otherwise; after an easy step (error <= tol/4) the next h is doubled, up to
-//     max_step (the error grows ~4x per doubling).                                      (A3)
+//   * accepted otherwise; the next step is h · clamp(0.8 sqrt(tol / e), 0.5, 2), within
+//     [min_step, max_step].                                                             (A3)
+//   * (A4) as (A2) when the cubic Hermite interpolant of Re z_b on the step (end values and
+//     sensitivities (L1)) reaches the other side of the imaginary axis inside the step while
+//     both ends are on the same side: two crossings hidden in one step are split apart.
 // The last point is exactly pmax. Sequential (each step depends on the last); one solver.
 #pragma once
 
@@ -32,12 +36,42 @@ inline Eigen::Index real_root_count(const Eigen::VectorXcd& z) {
                                                                               // real multiples)
   return c;
 }
-/// (A2): an axis crossing on a branch, or a real-axis collision, between the two states.
-inline bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& w,
+/// (A1)/(A3): the step factor 0.8 sqrt(tol / e) (the predictor error grows like h²), clamped
+/// to [lo, hi]; hi when e = 0 (a linear branch), lo when e is not finite.
+inline double step_factor(double e, double tol, double lo, double hi) {
+  if (!(e == e) || std::isinf(e)) return lo;
+  if (e <= 0) return hi;
+  return std::clamp(0.8 * std::sqrt(tol / e), lo, hi);
+}
+/// (A4): the cubic Hermite interpolant of Re z on a step (end values f0, f1, end slopes times
+/// the step m0, m1) has an extremum inside on the other side of the axis than both ends (an
+/// even number of crossings hidden inside the step).
+inline bool hidden_crossing(double f0, double f1, double m0, double m1) {
+  if ((f0 < 0) != (f1 < 0)) return false;
+  const double a = 2 * (f0 - f1) + m0 + m1, b = 3 * (f1 - f0) - 2 * m0 - m1, c = m0;
+  auto f = [&](double t) { return ((a * t + b) * t + c) * t + f0; };
+  auto other_side = [&](double t) { return t > 0 && t < 1 && ((f(t) < 0) != (f0 < 0)); };
+  const double A = 3 * a, B = 2 * b;  // f'(t) = A t² + B t + c
+  if (A == 0) return B != 0 && other_side(-c / B);
+  const double disc = B * B - 4 * A * c;
+  if (disc < 0) return false;
+  const double sq = std::sqrt(disc);
+  return other_side((-B - sq) / (2 * A)) || other_side((-B + sq) / (2 * A));
+}
+
+/// (A2) and (A4): an axis crossing on a branch, a hidden double crossing, or a real-axis
+/// collision, between the two states (step h; slopes NaN where unreliable).
+inline bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& s0,
+                      const Eigen::VectorXcd& w, const Eigen::VectorXcd& sw, double h,
                       const std::vector<Eigen::Index>& perm) {
   for (Eigen::Index b = 0; b < z0.size(); ++b) {
-    const Complex a = z0[b], c = w[perm[static_cast<std::size_t>(b)]];
-    if (finite(a) && finite(c) && ((a.real() < 0) != (c.real() < 0))) return true;
+    const auto j = perm[static_cast<std::size_t>(b)];
+    const Complex a = z0[b], c = w[j];
+    if (!finite(a) || !finite(c)) continue;
+    if ((a.real() < 0) != (c.real() < 0)) return true;
+    if (finite(s0[b]) && finite(sw[j]) &&
+        hidden_crossing(a.real(), c.real(), h * s0[b].real(), h * sw[j].real()))
+      return true;
   }
   return real_root_count(z0) != real_root_count(w);
 }
@@ -92,13 +126,16 @@ inline RootLocus root_locus_adaptive(const AffineQep& qep, double pmin, double p
     const double hh = pn - p;
     solver.solve(pn, d);
     const double e = tracker.assign(d, perm, err);
-    const bool small = hh <= h_min * (1 + 1e-12);
+    // h is exactly h_min after a halving that reached it; hh = pn − p may differ from h by
+    // rounding, so it is tested separately (only the last, shortened step has hh < h)
+    const bool small = h <= h_min || hh <= h_min;
     if (!(e <= tol) && !small) {  // (A1)
-      h = std::max(hh / 2, h_min);
+      h = std::max(hh * detail::step_factor(e, tol, 0.2, 0.5), h_min);
       ++rejected;
       continue;
     }
-    if (hh > h_evt && detail::has_event(tracker.values(), d.z, perm)) {  // (A2)
+    if (hh > h_evt &&
+        detail::has_event(tracker.values(), tracker.slopes(), d.z, d.slope, hh, perm)) {  // (A2)
       h = std::max(hh / 2, h_min);
       ++rejected;
       continue;
@@ -110,7 +147,7 @@ inline RootLocus root_locus_adaptive(const AffineQep& qep, double pmin, double p
     zs.push_back(tracker.values());
     ss.push_back(tracker.slopes());
     es.push_back(err);
-    h = (e <= tol / 4) ? std::min(2 * hh, h_max) : hh;  // (A3)
+    h = std::clamp(hh * detail::step_factor(e, tol, 0.5, 2.0), h_min, h_max);  // (A3)
     if (last) break;
   }
 

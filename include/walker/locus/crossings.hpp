@@ -2,9 +2,9 @@
 // QEP family and the p intervals of asymptotic stability (all roots Re z < 0).
 //
 // Method
-//  (C1) Sweep: root_locus_adaptive() on [pmin, pmax] with options.sweep_tol; its event rule
-//       (A2) leaves every sign change of Re z on a tracked branch inside a step of width
-//       <= event_step. A bracket is a step whose end values of Re z_b have different signs
+//  (C1) Sweep: root_locus_adaptive() on [pmin, pmax] with options.sweep_tol; its event rules
+//       (A2), (A4) leave every sign change of Re z on a tracked branch inside a step of width
+//       <= event_step, and split steps in which a branch crosses twice. A bracket is a step whose end values of Re z_b have different signs
 //       (Re z < 0 versus Re z >= 0). For a conjugate pair only the branch with Im z >= 0 is
 //       refined (the other one mirrors it exactly).
 //  (C2) Refinement on the single critical eigenvalue: f(p) = Re z_b(p), where z_b(p) is the

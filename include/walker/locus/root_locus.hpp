@@ -17,6 +17,11 @@
 //    u_b the branch's previous (unit) right eigenvector, û_j the new ones, s0 = 1e-8 max|w| + tiny
 //    (relative distance: roots of very different size do not compete; the eigenvector term
 //    separates crossing roots of decoupled modes, where the positions alone are ambiguous).
+//    The eigenvector term is dropped (T5) where a vector is not determined by its root: for a
+//    new root j that is (near-)multiple, and for a branch whose stored vector is older than its
+//    previous point (multiple for two points or more: a persistently repeated root, e.g. of
+//    symmetric legs, whose vectors are an arbitrary basis of the eigenspace and near a collision
+//    may correlate better with the other root's than with its own).
 //    Infinite roots are matched among themselves (finite-infinite pairs cost kBigCost).
 //  * (Near-)multiple roots (T4): a root within kMultipleTol (|z_j| + |z_k|) of another one
 //    (an exact crossing met at a grid point, a collision, the repeated redistribution roots of
@@ -25,6 +30,16 @@
 //    eigenvector of its last simple point.
 //  * Predictor error (T3): RootLocus::predictor_error(i, b) = |z_pred,b − z_b(p_i)|, and per
 //    column max_i of it / (1 + |z_b(p_i)|) (the adaptive step criterion, locus/adaptive.hpp).
+//  * Fast step on grids (T6; LocusOptions::vectors = false): the points are solved for their
+//    values only; the predictor extrapolates each branch through its last three points
+//    (quadratic; linear or constant at the start) and each branch takes its nearest new root.
+//    The step is accepted only when these choices are a permutation and every branch's root is
+//    at least kMarginFast times nearer to its prediction than any other root not (near-)equal
+//    to it: then every cost is individually minimal, so the choice IS the optimal assignment
+//    (T2) of the distance cost, and no eigenvector could change it. Otherwise (crossings,
+//    collisions, coarse grids) the step is redone with vectors: both ends re-solved with
+//    eigenvectors, the old end matched to the branches, then (T1)–(T5). RootLocus::slope is
+//    NaN at points solved without vectors.
 //  * Parallelism: the eigenproblems are solved in chunks on a std::thread pool
 //    (LocusOptions::threads, 0 = std::thread::hardware_concurrency()), each thread with its own
 //    solver; the tracking pass is sequential afterwards. Every point is solved by the same
@@ -60,6 +75,10 @@ struct LocusOptions {
   double vector_weight = 1.0;
   /// QEP method per point (linalg::QepMethod).
   linalg::QepMethod method = linalg::QepMethod::Auto;
+  /// Grid sweeps: eigenvectors and sensitivities (L1) at every point (tracking by (T1)–(T5) at
+  /// every step, RootLocus::slope everywhere). Default: values only, with the fast step (T6)
+  /// and the vector step wherever (T6) is not conclusive.
+  bool vectors = false;
   // ---- adaptive sweep (locus/adaptive.hpp); 0 = default, given as a fraction of |pmax − pmin|
   double initial_step = 0;  ///< first step; default span / 64
   double max_step = 0;      ///< largest step; default span / 8
@@ -68,7 +87,8 @@ struct LocusOptions {
                             ///< halved down to this width; default 1e-3 span
   std::size_t max_points = 200000;  ///< adaptive: NumericalError beyond this many points
   // ---- crossings (locus/crossings.hpp)
-  double sweep_tol = 1e-4;       ///< tolerance of the adaptive sweep that brackets crossings
+  double sweep_tol = 1e-2;       ///< tolerance of the adaptive sweep that brackets crossings
+                                 ///< (its events (A2), (A4) split every bracket apart)
   double crossing_rtol = 1e-12;  ///< |Δp| <= crossing_rtol max(|p|, 1e-3 span) at the end
   int max_refine_iterations = 200;
 };
@@ -93,6 +113,7 @@ inline constexpr double kSlopeGuard = 1e-8;
 inline constexpr double kBigCost = 1e12;
 inline constexpr double kDistCap = 1e9;
 inline constexpr double kMultipleTol = 1e-7;
+inline constexpr double kMarginFast = 4.0;
 
 inline bool finite(const Complex& z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 inline Complex complex_nan() {
@@ -206,7 +227,17 @@ class Tracker {
     z_ = d.z;
     s_ = d.slope;
     U_ = d.U;
+    age_.assign(static_cast<std::size_t>(d.z.size()), 0);
+    for (std::size_t b = 0; b < age_.size(); ++b)
+      if (d.multiple[b]) age_[b] = 2;  // never seen simple (T5)
     has_prev_ = false;
+  }
+
+  /// The branch values one point before the current one (the secant predictor's second point).
+  void set_previous(double p, const Eigen::VectorXcd& z) {
+    pprev_ = p;
+    zprev_ = z;
+    has_prev_ = true;
   }
 
   const Eigen::VectorXcd& values() const { return z_; }
@@ -244,7 +275,9 @@ class Tracker {
       const bool fj = finite(d.z[j]);
       for (Eigen::Index b = 0; b < N; ++b) {
         const bool fb = finite(zp_[b]);
-        const double vec = vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j)));
+        const bool vec_ok = !d.multiple[static_cast<std::size_t>(j)] &&
+                            age_[static_cast<std::size_t>(b)] <= 1;  // (T5)
+        const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j))) : 0.0;
         if (fb && fj) {
           const double dist = std::abs(d.z[j] - zp_[b]) / (std::abs(zp_[b]) + s0);
           cost_(b, j) = std::min(dist, kDistCap) + vec;
@@ -281,7 +314,13 @@ class Tracker {
       const Eigen::Index j = perm[static_cast<std::size_t>(b)];
       z_[b] = d.z[j];
       s_[b] = d.slope[j];
-      if (!d.multiple[static_cast<std::size_t>(j)]) U_.col(b) = d.U.col(j);  // (T4)
+      auto& age = age_[static_cast<std::size_t>(b)];
+      if (!d.multiple[static_cast<std::size_t>(j)]) {  // (T4)
+        U_.col(b) = d.U.col(j);
+        age = 0;
+      } else if (age < 2) {
+        ++age;
+      }
     }
     p_ = d.p;
   }
@@ -293,7 +332,128 @@ class Tracker {
   Eigen::VectorXcd z_, s_, zprev_, zp_;
   Eigen::MatrixXcd U_, corr_;
   Eigen::MatrixXd cost_;
+  std::vector<int> age_;  // points since U_.col(b) was refreshed, capped at 2 (T5)
 };
+
+/// (T6): the fast, vector-free grid step. Holds the branch values at the last three points.
+class FastStep {
+ public:
+  void start(double p, const Eigen::VectorXcd& z) {
+    count_ = 1;
+    p_[0] = p;
+    z_[0] = z;
+  }
+  void push(double p, const Eigen::VectorXcd& z) {
+    z_[2].swap(z_[1]);
+    z_[1].swap(z_[0]);
+    p_[2] = p_[1];
+    p_[1] = p_[0];
+    p_[0] = p;
+    z_[0] = z;
+    count_ = std::min(count_ + 1, 3);
+  }
+  double p() const { return p_[0]; }
+  const Eigen::VectorXcd& values() const { return z_[0]; }
+  bool has_previous() const { return count_ >= 2; }
+  double p_previous() const { return p_[1]; }
+  const Eigen::VectorXcd& previous() const { return z_[1]; }
+
+  /// Quadratic (Lagrange) extrapolation through the stored points to x.
+  void predict(double x, Eigen::VectorXcd& zp) const {
+    const Eigen::Index N = z_[0].size();
+    zp.resize(N);
+    double w[3] = {1, 0, 0};
+    if (count_ == 2) {
+      w[0] = (x - p_[1]) / (p_[0] - p_[1]);
+      w[1] = (x - p_[0]) / (p_[1] - p_[0]);
+    } else if (count_ == 3) {
+      w[0] = (x - p_[1]) * (x - p_[2]) / ((p_[0] - p_[1]) * (p_[0] - p_[2]));
+      w[1] = (x - p_[0]) * (x - p_[2]) / ((p_[1] - p_[0]) * (p_[1] - p_[2]));
+      w[2] = (x - p_[0]) * (x - p_[1]) / ((p_[2] - p_[0]) * (p_[2] - p_[1]));
+    }
+    for (Eigen::Index b = 0; b < N; ++b) {
+      Complex z = w[0] * z_[0][b];
+      for (int k = 1; k < count_; ++k) z += w[k] * z_[static_cast<std::size_t>(k)][b];
+      zp[b] = z;
+    }
+  }
+
+  /// One step to the roots w at x. true: perm (branch b -> index in w) and err (|w − z_pred|)
+  /// are set and are the optimal assignment (file header (T6)); false: not conclusive.
+  bool try_step(const Eigen::VectorXcd& w, double x, std::vector<Eigen::Index>& perm,
+                Eigen::VectorXd& err) {
+    predict(x, zp_);
+    const Eigen::Index N = w.size();
+    used_.assign(static_cast<std::size_t>(N), 0);
+    perm.assign(static_cast<std::size_t>(N), -1);
+    err.resize(N);
+    auto same = [&](Eigen::Index i, Eigen::Index j) {
+      return std::abs(w[i] - w[j]) <= kMultipleTol * (std::abs(w[i]) + std::abs(w[j])) + 1e-300;
+    };
+    for (Eigen::Index j = 0; j < N; ++j)
+      if (!finite(w[j])) return false;
+    for (Eigen::Index b = 0; b < N; ++b) {
+      const Complex zp = zp_[b];
+      if (!finite(zp)) return false;
+      Eigen::Index best = -1;
+      double d1 = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < N; ++j) {
+        const double dist = std::abs(w[j] - zp);
+        if (dist < d1) {
+          d1 = dist;
+          best = j;
+        }
+      }
+      double d2 = std::numeric_limits<double>::infinity();
+      Eigen::Index pick = -1;  // an unused member of best's (near-)multiple cluster
+      for (Eigen::Index j = 0; j < N; ++j) {
+        if (same(j, best)) {
+          if (pick < 0 && !used_[static_cast<std::size_t>(j)]) pick = j;
+        } else {
+          d2 = std::min(d2, std::abs(w[j] - zp));
+        }
+      }
+      if (pick < 0 || !(kMarginFast * d1 < d2 || (d1 == 0 && d2 > 0))) return false;
+      used_[static_cast<std::size_t>(pick)] = 1;
+      perm[static_cast<std::size_t>(b)] = pick;
+      err[b] = std::abs(w[pick] - zp);
+    }
+    return true;
+  }
+
+ private:
+  int count_ = 0;
+  double p_[3] = {0, 0, 0};
+  Eigen::VectorXcd z_[3], zp_;
+  std::vector<char> used_;
+};
+
+/// (T6) fallback: d re-ordered so that root b is branch b of the values z (same p; the two
+/// solves agree to rounding, matched by optimal assignment on the distance).
+inline void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost,
+                       PointData& out) {
+  const Eigen::Index N = z.size();
+  cost.resize(N, N);
+  for (Eigen::Index b = 0; b < N; ++b)
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const bool fb = finite(z[b]), fj = finite(d.z[j]);
+      cost(b, j) = (fb && fj) ? std::min(std::abs(z[b] - d.z[j]), kDistCap)
+                              : (fb == fj ? 0.0 : kBigCost);
+    }
+  const std::vector<Eigen::Index> perm = linalg::optimal_assignment(cost);
+  out.p = d.p;
+  out.z.resize(N);
+  out.slope.resize(N);
+  out.U.resize(d.U.rows(), N);
+  out.multiple.assign(static_cast<std::size_t>(N), 0);
+  for (Eigen::Index b = 0; b < N; ++b) {
+    const Eigen::Index j = perm[static_cast<std::size_t>(b)];
+    out.z[b] = d.z[j];
+    out.slope[b] = d.slope[j];
+    out.U.col(b) = d.U.col(j);
+    out.multiple[static_cast<std::size_t>(b)] = d.multiple[static_cast<std::size_t>(j)];
+  }
+}
 
 inline unsigned resolve_threads(unsigned threads) {
   if (threads == 0) threads = std::thread::hardware_concurrency();
@@ -396,27 +556,69 @@ inline RootLocus root_locus(const AffineQep& qep, const Eigen::VectorXd& ps,
 
   RootLocus L;
   detail::init_locus(L, np, N);
+  const bool all_vectors = options.vectors;
   detail::Tracker tracker(options.vector_weight);
+  detail::FastStep fast;
+  detail::PointData dprev, dord, dnew;
+  Eigen::MatrixXd cost;
+  Eigen::VectorXcd znew(N);
+  const Eigen::VectorXcd no_slope = Eigen::VectorXcd::Constant(N, detail::complex_nan());
   std::vector<Eigen::Index> perm;
   Eigen::VectorXd err;
-  // chunks bound the memory of the stored eigenvectors; the solves inside are independent
+  // chunks bound the memory of the stored points; the solves inside are independent
   const Eigen::Index chunk = std::max<Eigen::Index>(32, 8 * static_cast<Eigen::Index>(T));
   std::vector<detail::PointData> pts(static_cast<std::size_t>(std::min(chunk, np)));
   for (Eigen::Index c0 = 0; c0 < np; c0 += chunk) {
     const Eigen::Index m = std::min(chunk, np - c0);
     detail::parallel_for(static_cast<std::size_t>(m), T, [&](unsigned w, std::size_t i) {
-      solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i]);
+      solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i], all_vectors);
     });
     for (Eigen::Index i = 0; i < m; ++i) {
       const detail::PointData& d = pts[static_cast<std::size_t>(i)];
-      if (c0 + i == 0) {
-        tracker.start(d);
-        detail::store_row(L, 0, tracker, nullptr);
+      const Eigen::Index row = c0 + i;
+      if (all_vectors) {
+        if (row == 0) {
+          tracker.start(d);
+          detail::store_row(L, 0, tracker, nullptr);
+          continue;
+        }
+        tracker.assign(d, perm, err);
+        tracker.advance(d, perm);
+        detail::store_row(L, row, tracker, &err);
         continue;
       }
-      tracker.assign(d, perm, err);
-      tracker.advance(d, perm);
-      detail::store_row(L, c0 + i, tracker, &err);
+      // (T6), sequential: the same steps whatever the thread count
+      if (row == 0) {
+        fast.start(d.p, d.z);
+        L.p[0] = d.p;
+        L.roots.row(0) = d.z.transpose();
+        L.slope.row(0) = no_slope.transpose();
+        continue;
+      }
+      const Eigen::VectorXcd* slope = &no_slope;
+      if (fast.try_step(d.z, d.p, perm, err)) {
+        for (Eigen::Index b = 0; b < N; ++b) znew[b] = d.z[perm[static_cast<std::size_t>(b)]];
+      } else {  // the vector step on both ends
+        solvers[0].solve(fast.p(), dprev, true);
+        detail::order_like(fast.values(), dprev, cost, dord);
+        tracker.start(dord);
+        if (fast.has_previous()) tracker.set_previous(fast.p_previous(), fast.previous());
+        solvers[0].solve(d.p, dnew, true);
+        tracker.assign(dnew, perm, err);
+        tracker.advance(dnew, perm);
+        znew = tracker.values();
+        slope = &tracker.slopes();
+      }
+      fast.push(d.p, znew);
+      L.p[row] = d.p;
+      L.roots.row(row) = znew.transpose();
+      L.slope.row(row) = slope->transpose();
+      L.predictor_error.row(row) = err.transpose();
+      for (Eigen::Index b = 0; b < N; ++b) {
+        const detail::Complex z = znew[b];
+        const double rel = detail::finite(z) ? err[b] / (1.0 + std::abs(z)) : err[b];
+        L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
+      }
     }
   }
   return L;
