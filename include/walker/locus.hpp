@@ -5,6 +5,7 @@
 #include <walker/locus/adaptive.hpp>
 #include <walker/locus/affine_qep.hpp>
 #include <walker/locus/asymptotics.hpp>
+#include <walker/locus/batch.hpp>
 #include <walker/locus/crossings.hpp>
 #include <walker/locus/gain_family.hpp>
 #include <walker/locus/root_locus.hpp>

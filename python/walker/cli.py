@@ -407,7 +407,45 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
             root_locus_figure(L, name, crossings=cr, title=f"MSU hexapod, {label}, k in [0, 1000]",
                               xlim=(-60, 5))
             print(f"root locus written to {name}")
+    if args.stance_grid > 0:
+        from . import locus
+        from .plots import stance_boundary_figure
+
+        msu = hexapod.msu_hexapod()
+        n = args.stance_grid
+        sb = locus.stance_boundaries(msu, np.linspace(0.10, 0.24, n), np.linspace(0.06, 0.22, n),
+                                     STANCE_K[0], STANCE_K[1], progress=_progress_line("stance grid"))
+        table = stance_boundary_report(sb)
+        print(table)
+        if out is not None:
+            with (out / "report.md").open("a", encoding="utf-8") as f:
+                f.write("\n" + table)
+            name = out / "stance_boundary_six_legs.png"
+            stance_boundary_figure(sb, name, l2=msu.legs[0].l2,
+                                   title=f"MSU hexapod, six legs: stability boundary in k over the stance grid")
+            print(f"stance-grid boundary written to {name}")
     return 0
+
+
+STANCE_K = (-50.0, 1000.0)   # the k range of the stance-grid boundary
+
+
+def stance_boundary_report(sb) -> str:
+    ws = sb.workspace
+    low = sb.lower_boundary[ws]
+    up = sb.upper_boundary[ws]
+    lo_txt = (f"from {np.nanmin(low):.6g} to {np.nanmax(low):.6g}" if np.isfinite(low).any() else "none")
+    up_txt = (f"from {np.nanmin(up):.6g} to {np.nanmax(up):.6g}" if np.isfinite(up).any()
+              else f"none in (0, {sb.kmax:g}]")
+    return (
+        "## Hexapod: stability boundary over the stance grid\n\n"
+        f"Six legs, {len(sb.reaches)} × {len(sb.depths)} stances (reach {sb.reaches[0]:g}–{sb.reaches[-1]:g} m, depth "
+        f"{sb.depths[0]:g}–{sb.depths[-1]:g} m), {int(ws.sum())} inside the workspace, every imaginary-axis crossing for "
+        f"k in [{sb.kmin:g}, {sb.kmax:g}] (walker.locus.stance_boundaries, C++ batch):\n\n"
+        f"- stable at k = 0: {int(sb.stable_at_ref[ws].sum())} of {int(ws.sum())} stances\n"
+        f"- nearest boundary below k = 0 (positive feedback): {lo_txt}\n"
+        f"- nearest boundary above k = 0: {up_txt}\n"
+    )
 
 
 LOCUS_STANCE = (0.162, 0.15)   # reach, depth [m]: mid-workspace
@@ -430,13 +468,20 @@ def locus_report(kmax: float = 1000.0):
         edges = [0.0] + [c["p"] for c in cr] + [kmax]
         stable = "; ".join(f"[{a:.6g}, {b:.6g}]" for a, b in zip(edges[:-1], edges[1:])
                            if hexapod.stability_degree(model, 0.5 * (a + b)) > 0)
-        rows.append(f"| {label} | {model.num_legs} | {L.roots.shape[1]} | {len(L.p)} | {bounds} | {stable or 'nowhere'} |")
+        fits = locus.branch_power_fits(locus.root_locus(model, np.geomspace(1e3, 1e7, 81)), 1e6)
+        e = np.array([f[0] for f in fits])
+        n_fast = int(np.sum(np.abs(e - 0.5) <= 0.05))
+        n_slow = int(np.sum(np.abs(e + 0.5) <= 0.05))
+        rows.append(f"| {label} | {model.num_legs} | {L.roots.shape[1]} | {len(L.p)} | {bounds} | {stable or 'nowhere'} "
+                    f"| {n_fast} ~ k^(1/2), {n_slow} ~ k^(-1/2), {len(e) - n_fast - n_slow} other |")
     text = (
         "## Hexapod: root locus over the force-feedback gain\n\n"
         f"MSU machine (τ = 0.6 s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
         f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on the "
         "adaptive sweep and refined by Newton to 1e-12 relative in k.\n\n"
-        "| stance | legs | roots | sweep points | stability boundaries | stable for k in |\n|---|---|---|---|---|---|\n"
+        "The last column: power laws |z| ≈ c k^e fitted per branch over k in [1e6, 1e7] (exponent within 0.05): "
+        "the fast roots grow like √k (hexapod.md §3), and some decay like 1/√k.\n\n"
+        "| stance | legs | roots | sweep points | stability boundaries | stable for k in | k → ∞ |\n|---|---|---|---|---|---|---|\n"
         + "\n".join(rows) + "\n"
     )
     return text, loci
@@ -542,6 +587,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     rep.add_argument("--no-section5", dest="section5", action="store_false",
                      help="skip the section-5 stability maps of the MSU hexapod")
+    rep.add_argument("--stance-grid", dest="stance_grid", type=int, default=7,
+                     help="stances per axis of the stability-boundary grid (0: skip; default 7)")
     rep.add_argument("--grid", type=int, default=24,
                      help="section-5 map resolution per axis (default 24)")
     rep.set_defaults(func=cmd_reproduce)

@@ -13,17 +13,33 @@ A family Q(z; p) = z²M(p) + zD(p) + K(p) with M, D, K affine in p (:class:`Affi
   the tracked branches and refined by Newton on the critical eigenvalue to 1e-12 relative in
   p, with the crossing frequency and direction; :func:`stable_intervals`.
 * :func:`branch_power_fits` — |z| ≈ c pᵉ per branch for large p (the fast roots grow like √k).
-
-:class:`AffineQep` and :class:`RootLocus` pickle as plain arrays, so sweeps over many models
-can run on any :class:`concurrent.futures.Executor` (processes, dask, Ray).
+* Many families in one call: :func:`root_locus_batch`, :func:`imaginary_axis_crossings_batch`
+  (C++ threads, one family per worker), or :func:`crossings_over` / :func:`loci_over` with any
+  :class:`concurrent.futures.Executor` — a process pool, a ``dask.distributed`` client's
+  ``client.get_executor()``, Ray's executor: :class:`AffineQep`, the hexapod models and
+  :class:`RootLocus` pickle as plain arrays. :func:`stance_boundaries` sweeps the physical
+  hexapod over a grid of stances.
 """
+from __future__ import annotations
+
+from dataclasses import dataclass as _dataclass, field as _field
+from typing import TYPE_CHECKING as _TYPE_CHECKING
+
+if _TYPE_CHECKING:  # annotations only (strings at run time: the module's public names stay its own)
+    from concurrent.futures import Executor
+    from typing import Any, Callable, Dict, List, Optional, Sequence
+
+import numpy as np
+
 from ._core.locus import (  # noqa: F401
     AffineQep,
     RootLocus,
     branch_power_fits,
     gain_family,
     imaginary_axis_crossings,
+    imaginary_axis_crossings_batch,
     root_locus,
+    root_locus_batch,
     stable_intervals,
 )
 
@@ -32,7 +48,156 @@ __all__ = [
     "RootLocus",
     "gain_family",
     "root_locus",
+    "root_locus_batch",
     "imaginary_axis_crossings",
+    "imaginary_axis_crossings_batch",
     "stable_intervals",
     "branch_power_fits",
+    "crossings_over",
+    "loci_over",
+    "StanceBoundaries",
+    "stance_boundaries",
 ]
+
+
+
+# ------------------------------------------------------------------ executor tasks (module level:
+# they pickle by reference, so any process-based executor or cluster worker can run them)
+
+def _crossings_task(args):
+    family, pmin, pmax, kw = args
+    return imaginary_axis_crossings(family, pmin, pmax, threads=1, **kw)
+
+
+def _locus_task(args):
+    family, ps, kw = args
+    return root_locus(family, ps, threads=1, **kw)
+
+
+def _stance_task(args):
+    machine, reach, depth, stance_legs, kmin, kmax, kw = args
+    from . import hexapod
+    try:
+        model = hexapod.build_model(machine, reach, depth, stance_legs)["model"]
+    except ValueError:  # unreachable or near-singular stance: outside the workspace
+        return None
+    return imaginary_axis_crossings(model, kmin, kmax, threads=1, **kw)
+
+
+def _run(task, items: Sequence, executor: Optional[Executor], progress: Optional[Callable[[int, int], None]]) -> list:
+    if executor is None:
+        out = []
+        for i, it in enumerate(items):
+            out.append(task(it))
+            if progress is not None:
+                progress(i + 1, len(items))
+        return out
+    out = []
+    for i, r in enumerate(executor.map(task, items)):  # results in input order
+        out.append(r)
+        if progress is not None:
+            progress(i + 1, len(items))
+    return out
+
+
+def crossings_over(families: Sequence, pmin: float, pmax: float, *, executor: Optional[Executor] = None,
+                   threads: int = 0, progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[List[Dict[str, Any]]]:
+    """:func:`imaginary_axis_crossings` of every family on [pmin, pmax], in input order.
+    executor=None: :func:`imaginary_axis_crossings_batch` on ``threads`` C++ threads (GIL released);
+    otherwise one task per family on the executor (e.g. ``dask.distributed.Client(...).get_executor()``).
+    The results are the same either way (each family's computation is deterministic)."""
+    families = list(families)
+    if executor is None and progress is None:
+        return imaginary_axis_crossings_batch(families, pmin, pmax, threads=threads, **kw)
+    return _run(_crossings_task, [(f, pmin, pmax, kw) for f in families], executor, progress)
+
+
+def loci_over(families: Sequence, ps, *, executor: Optional[Executor] = None, threads: int = 0,
+              progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[RootLocus]:
+    """:func:`root_locus` of every family (grid ``ps``, or (pmin, pmax) with ``tol=``), in input order;
+    executor=None: :func:`root_locus_batch` on C++ threads, otherwise one task per family."""
+    families = list(families)
+    if executor is None and progress is None:
+        return root_locus_batch(families, ps, threads=threads, **kw)
+    return _run(_locus_task, [(f, ps, kw) for f in families], executor, progress)
+
+
+@_dataclass
+class StanceBoundaries:
+    """Stability boundaries in k of the physical hexapod over a stance grid (every foot at reach ρ,
+    depth h): the stable k-interval around ``k_ref`` (k = 0: no force feedback) ends at
+    ``lower_boundary`` and ``upper_boundary`` — the nearest imaginary-axis crossings below and
+    above k_ref (NaN: none in [kmin, kmax]). Arrays are (len(depths), len(reaches)); outside the
+    workspace workspace is False, n_crossings -1 and the boundaries NaN."""
+    reaches: np.ndarray
+    depths: np.ndarray
+    kmin: float
+    kmax: float
+    k_ref: float
+    crossings: List[List[Optional[List[Dict[str, Any]]]]] = _field(repr=False)
+    workspace: np.ndarray = _field(repr=False)        # bool
+    n_crossings: np.ndarray = _field(repr=False)      # int, -1 outside
+    stable_at_ref: np.ndarray = _field(repr=False)    # bool (False outside)
+    lower_boundary: np.ndarray = _field(repr=False)   # NaN: none in [kmin, k_ref) or unstable at k_ref
+    upper_boundary: np.ndarray = _field(repr=False)   # NaN: none in (k_ref, kmax] or unstable at k_ref
+
+
+def stance_boundaries(machine, reaches, depths, kmin: float, kmax: float, *, k_ref: float = 0.0,
+                      stance_legs=None, executor: Optional[Executor] = None, threads: int = 0,
+                      progress: Optional[Callable[[int, int], None]] = None, **kw) -> StanceBoundaries:
+    """Every imaginary-axis crossing in [kmin, kmax] of the machine's small-motion model at each
+    stance of the reach × depth grid (``walker.hexapod.build_model``; stances outside the workspace
+    are marked), and the stable interval around k_ref (in [kmin, kmax]). executor=None: the models
+    are built here and swept by the C++ batch on ``threads`` threads; otherwise one task per stance
+    on the executor (the machine pickles). ``progress(done, total)`` is called as results arrive."""
+    from . import hexapod
+    if not (np.isfinite(kmin) and np.isfinite(kmax) and kmin < kmax):
+        raise ValueError(f"stance_boundaries: needs finite kmin < kmax, got [{kmin}, {kmax}]")
+    if not (kmin <= k_ref <= kmax):
+        raise ValueError(f"stance_boundaries: k_ref = {k_ref} is outside [{kmin}, {kmax}]")
+    reaches = np.asarray(reaches, dtype=float).ravel()
+    depths = np.asarray(depths, dtype=float).ravel()
+    grid = [(r, h) for h in depths for r in reaches]
+    if executor is None:
+        models, where = [], []
+        for i, (r, h) in enumerate(grid):
+            try:
+                models.append(hexapod.build_model(machine, r, h, stance_legs)["model"])
+                where.append(i)
+            except ValueError:  # unreachable or near-singular stance: outside the workspace
+                pass
+        flat: List[Optional[list]] = [None] * len(grid)
+        step = len(models) if progress is None else max(1, len(models) // 20)
+        done = 0
+        for c0 in range(0, len(models), step):
+            part = imaginary_axis_crossings_batch(models[c0:c0 + step], kmin, kmax, threads=threads, **kw)
+            for i, cr in zip(where[c0:c0 + step], part):
+                flat[i] = cr
+            done += len(part)
+            if progress is not None:
+                progress(done, len(models))
+    else:
+        flat = _run(_stance_task, [(machine, r, h, stance_legs, kmin, kmax, kw) for r, h in grid],
+                    executor, progress)
+    shape = (len(depths), len(reaches))
+    nr = len(reaches)
+    crossings = [[flat[i * nr + j] for j in range(nr)] for i in range(len(depths))]
+    ws = np.array([c is not None for c in flat]).reshape(shape)
+    ncr = np.array([len(c) if c is not None else -1 for c in flat]).reshape(shape)
+    stable = np.zeros(shape, dtype=bool)
+    lower = np.full(shape, np.nan)
+    upper = np.full(shape, np.nan)
+    for idx, c in enumerate(flat):
+        if c is None:
+            continue
+        i, j = divmod(idx, nr)
+        model = hexapod.build_model(machine, grid[idx][0], grid[idx][1], stance_legs)["model"]
+        stable[i, j] = bool(hexapod.is_stable(model, k_ref))  # one eigenproblem
+        if not stable[i, j]:
+            continue
+        below = [x["p"] for x in c if x["p"] < k_ref]
+        above = [x["p"] for x in c if x["p"] > k_ref]
+        lower[i, j] = max(below) if below else np.nan
+        upper[i, j] = min(above) if above else np.nan
+    return StanceBoundaries(reaches, depths, float(kmin), float(kmax), float(k_ref), crossings, ws, ncr,
+                            stable, lower, upper)

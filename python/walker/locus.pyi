@@ -1,13 +1,16 @@
 """Type stubs of walker.locus."""
-from typing import Any, Dict, List, Optional, Tuple, Union
+from concurrent.futures import Executor
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 from .hexapod import SmallMotionModel
 
-__all__ = ["AffineQep", "RootLocus", "gain_family", "root_locus", "imaginary_axis_crossings",
-           "stable_intervals", "branch_power_fits"]
+__all__ = ["AffineQep", "RootLocus", "gain_family", "root_locus", "root_locus_batch",
+           "imaginary_axis_crossings", "imaginary_axis_crossings_batch", "stable_intervals",
+           "branch_power_fits", "crossings_over", "loci_over", "StanceBoundaries",
+           "stance_boundaries"]
 
 class AffineQep:
     def __init__(self, M0: npt.ArrayLike, D0: npt.ArrayLike, K0: npt.ArrayLike, *,
@@ -41,3 +44,35 @@ def imaginary_axis_crossings(family: _Family, pmin: float, pmax: float, *, threa
 def stable_intervals(family: _Family, pmin: float, pmax: float, *,
                      threads: int = ...) -> List[Tuple[float, float, bool, bool]]: ...
 def branch_power_fits(locus: RootLocus, p_from: float) -> List[Tuple[float, float, float]]: ...
+
+def root_locus_batch(families: List[_Family], ps: npt.ArrayLike, *, tol: float = ...,
+                     threads: int = ..., vectors: bool = ...) -> List[RootLocus]: ...
+def imaginary_axis_crossings_batch(families: List[_Family], pmin: float, pmax: float, *,
+                                   threads: int = ..., crossing_rtol: float = ...,
+                                   sweep_tol: float = ...) -> List[List[Dict[str, Any]]]: ...
+
+
+def crossings_over(families: List[_Family], pmin: float, pmax: float, *,
+                   executor: Optional[Executor] = ..., threads: int = ...,
+                   progress: Optional[Callable[[int, int], None]] = ..., **kw: Any) -> List[List[Dict[str, Any]]]: ...
+def loci_over(families: List[_Family], ps: npt.ArrayLike, *, executor: Optional[Executor] = ...,
+              threads: int = ..., progress: Optional[Callable[[int, int], None]] = ...,
+              **kw: Any) -> List[RootLocus]: ...
+
+class StanceBoundaries:
+    reaches: npt.NDArray[np.float64]
+    depths: npt.NDArray[np.float64]
+    kmin: float
+    kmax: float
+    k_ref: float
+    crossings: List[List[Optional[List[Dict[str, Any]]]]]
+    workspace: npt.NDArray[np.bool_]
+    n_crossings: npt.NDArray[np.int64]
+    stable_at_ref: npt.NDArray[np.bool_]
+    lower_boundary: npt.NDArray[np.float64]
+    upper_boundary: npt.NDArray[np.float64]
+
+def stance_boundaries(machine: Any, reaches: npt.ArrayLike, depths: npt.ArrayLike, kmin: float,
+                      kmax: float, *, k_ref: float = ..., stance_legs: Optional[List[int]] = ...,
+                      executor: Optional[Executor] = ..., threads: int = ...,
+                      progress: Optional[Callable[[int, int], None]] = ..., **kw: Any) -> StanceBoundaries: ...

@@ -170,3 +170,44 @@ def root_locus_figure(locus: "object", out: Path, *, crossings: Optional[Sequenc
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return int(z.shape[1])
+
+
+def stance_boundary_figure(sb: "object", out: Path, *, l2: Optional[float] = None,
+                           title: Optional[str] = None) -> dict:
+    """The stability boundary in k over a stance grid (:func:`walker.locus.stance_boundaries`):
+    left the nearest crossing below k_ref (the positive-feedback gain margin), right the nearest
+    above, each masked outside the workspace, white where no crossing lies in [kmin, kmax],
+    hatched where the model is unstable at k_ref. Axes: reach and depth (in units of l2 when
+    given). Writes `out`; returns {"lower": (min, max), "upper": (min, max)} of the drawn values."""
+    plt = _pyplot()
+    unit = l2 if l2 is not None else 1.0
+    R, H = np.meshgrid(np.asarray(sb.reaches) / unit, np.asarray(sb.depths) / unit)
+    fig, axes = plt.subplots(1, 2, figsize=(9.6, 4.0), squeeze=False)
+    ranges = {}
+    for ax, name, data, label in ((axes[0][0], "lower", sb.lower_boundary, f"nearest crossing below k = {sb.k_ref:g}"),
+                                  (axes[0][1], "upper", sb.upper_boundary, f"nearest crossing above k = {sb.k_ref:g}")):
+        vals = np.where(sb.workspace, data, np.nan)
+        finite = vals[np.isfinite(vals)]
+        ranges[name] = (float(finite.min()), float(finite.max())) if finite.size else (np.nan, np.nan)
+        if finite.size:
+            pc = ax.pcolormesh(R, H, vals, shading="nearest", cmap="viridis")
+            fig.colorbar(pc, ax=ax, label="k")
+        none_in_range = sb.workspace & sb.stable_at_ref & ~np.isfinite(data)
+        if none_in_range.any():
+            ax.contourf(R, H, none_in_range.astype(float), levels=[0.5, 1.5], colors="none", hatches=[".."])
+        unstable = sb.workspace & ~sb.stable_at_ref
+        if unstable.any():
+            ax.contourf(R, H, unstable.astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
+        ax.contour(R, H, sb.workspace.astype(float), levels=[0.5], colors="k", linewidths=1.5)
+        ax.set_title(label + ("" if finite.size else f": none in [{sb.kmin:g}, {sb.kmax:g}]"), fontsize=9)
+        ax.set_xlabel("reach" + (" / l2" if l2 is not None else " [m]"))
+        ax.set_ylabel("depth" + (" / l2" if l2 is not None else " [m]"))
+    handles = [plt.Line2D([], [], color="k", lw=1.5, label="workspace"),
+               plt.Rectangle((0, 0), 1, 1, fill=False, hatch="..", label=f"no crossing in [{sb.kmin:g}, {sb.kmax:g}]"),
+               plt.Rectangle((0, 0), 1, 1, fill=False, hatch="//", label=f"unstable at k = {sb.k_ref:g}")]
+    fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8)
+    fig.suptitle(title or "stability boundary in k over the stance grid", fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return ranges

@@ -213,6 +213,26 @@ void bind_small_motion(py::module_& m) {
       .def_readonly("B0", &wh::Leg::B0)
       .def_readonly("C", &wh::Leg::C)
       .def_readonly("G", &wh::Leg::G)
+      .def(py::pickle(
+          [](const wh::Leg& g) {
+            return py::make_tuple(g.has_L, Eigen::Vector3d(g.r), Eigen::Matrix<double, 3, 6>(g.L), g.A, g.A0,
+                                  g.A_star, g.B, g.B0, g.C, g.G);
+          },
+          [](const py::tuple& t) {
+            require<DimensionError>(t.size() == 10, "Leg: bad pickle state (", t.size(), " fields)");
+            wh::Leg g;
+            g.has_L = t[0].cast<bool>();
+            g.r = t[1].cast<Eigen::Vector3d>();
+            g.L = t[2].cast<Eigen::Matrix<double, 3, 6>>();
+            g.A = t[3].cast<Eigen::Matrix3d>();
+            g.A0 = t[4].cast<Eigen::Matrix3d>();
+            g.A_star = t[5].cast<Eigen::Matrix<double, 3, 6>>();
+            g.B = t[6].cast<Eigen::Matrix3d>();
+            g.B0 = t[7].cast<Eigen::Matrix3d>();
+            g.C = t[8].cast<Eigen::Matrix3d>();
+            g.G = t[9].cast<Eigen::Matrix3d>();
+            return g;
+          }))
       .def("__repr__", [](const wh::Leg& g) {
         std::ostringstream os;
         if (g.has_L)
@@ -243,6 +263,19 @@ void bind_small_motion(py::module_& m) {
            "symmetry_tol: relative symmetry tolerance ||X - X'||_F <= tol ||X||_F (also the\n"
            "A_i >= 0 tolerance); rank_tol: the feet are accepted if lambda_min(L) > rank_tol *\n"
            "lambda_max(L), L = sum L_i'L_i.")
+      .def(py::pickle(  // plain data: A, the legs and the tolerances; validated again on load
+          [](const wh::SmallMotionModel& s) {
+            return py::make_tuple(Eigen::Matrix<double, 6, 6>(s.A()), s.legs(), s.tolerances().symmetry,
+                                  s.tolerances().rank);
+          },
+          [](const py::tuple& t) {
+            require<DimensionError>(t.size() == 4, "SmallMotionModel: bad pickle state (", t.size(), " fields)");
+            wh::ModelTolerances tol;
+            tol.symmetry = t[2].cast<double>();
+            tol.rank = t[3].cast<double>();
+            return wh::SmallMotionModel(t[0].cast<Eigen::Matrix<double, 6, 6>>(), t[1].cast<std::vector<wh::Leg>>(),
+                                        tol);
+          }))
       .def_property_readonly("A", &wh::SmallMotionModel::A, "The body inertia A (6x6, symmetrised).")
       .def_property_readonly("legs", &wh::SmallMotionModel::legs,
                              "The legs as stored (symmetric matrices symmetrised), a new list.")

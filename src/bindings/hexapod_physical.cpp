@@ -80,6 +80,33 @@ py::dict stance_dict(const wh::LegStance& s) {
   return d;
 }
 
+py::tuple leg_state(const wh::PhysicalLeg& l) {
+  return py::make_tuple(Eigen::Vector3d(l.suspension), l.side, l.l0, l.l1, l.l2, l.m1, l.m2, l.m3, l.M1, l.M2, l.M3,
+                        Eigen::Vector3d(l.gear), l.rotor_inertia, l.gamma0, l.b0, l.l0_elevation);
+}
+
+wh::PhysicalLeg leg_from_state(const py::tuple& t) {
+  require<DimensionError>(t.size() == 16, "PhysicalLeg: bad pickle state (", t.size(), " fields)");
+  wh::PhysicalLeg l;
+  l.suspension = t[0].cast<Eigen::Vector3d>();
+  l.side = t[1].cast<double>();
+  l.l0 = t[2].cast<double>();
+  l.l1 = t[3].cast<double>();
+  l.l2 = t[4].cast<double>();
+  l.m1 = t[5].cast<double>();
+  l.m2 = t[6].cast<double>();
+  l.m3 = t[7].cast<double>();
+  l.M1 = t[8].cast<double>();
+  l.M2 = t[9].cast<double>();
+  l.M3 = t[10].cast<double>();
+  l.gear = t[11].cast<Eigen::Vector3d>();
+  l.rotor_inertia = t[12].cast<double>();
+  l.gamma0 = t[13].cast<double>();
+  l.b0 = t[14].cast<double>();
+  l.l0_elevation = t[15].cast<double>();
+  return l;
+}
+
 }  // namespace
 
 void bind_hexapod_physical(py::module_& m) {
@@ -99,7 +126,9 @@ void bind_hexapod_physical(py::module_& m) {
       .def_readonly("rotor_inertia", &wh::PhysicalLeg::rotor_inertia)
       .def_readonly("gamma0", &wh::PhysicalLeg::gamma0)
       .def_readonly("b0", &wh::PhysicalLeg::b0)
-      .def_readonly("l0_elevation", &wh::PhysicalLeg::l0_elevation);
+      .def_readonly("l0_elevation", &wh::PhysicalLeg::l0_elevation)
+      .def(py::pickle([](const wh::PhysicalLeg& l) { return leg_state(l); },
+                      [](const py::tuple& t) { return leg_from_state(t); }));
 
   py::class_<wh::PhysicalHexapod>(m, "PhysicalHexapod",
                                   "A walking machine described physically (hexapod.md §6): body, legs with "
@@ -120,6 +149,35 @@ void bind_hexapod_physical(py::module_& m) {
       .def_property_readonly("knee", [](const wh::PhysicalHexapod& h) { return knee_name(h.knee); })
       .def_readonly("length_unit", &wh::PhysicalHexapod::length_unit)
       .def_readonly("tripod", &wh::PhysicalHexapod::tripod)
+      .def(py::pickle(  // plain data; validated again on load
+          [](const wh::PhysicalHexapod& h) {
+            py::list legs;
+            for (const auto& l : h.legs) legs.append(leg_state(l));
+            return py::make_tuple(h.body.mass, Eigen::Vector3d(h.body.com), Eigen::Matrix3d(h.body.inertia), legs,
+                                  static_cast<int>(h.sensor.model), h.sensor.c_axial, h.sensor.c_lateral,
+                                  h.sensor.joint_stiffness, h.sensor.tau, static_cast<int>(h.knee), h.length_unit,
+                                  h.tripod);
+          },
+          [](const py::tuple& t) {
+            require<DimensionError>(t.size() == 12, "PhysicalHexapod: bad pickle state (", t.size(), " fields)");
+            wh::PhysicalHexapod h;
+            h.body.mass = t[0].cast<double>();
+            h.body.com = t[1].cast<Eigen::Vector3d>();
+            h.body.inertia = t[2].cast<Eigen::Matrix3d>();
+            for (auto item : t[3].cast<py::list>()) h.legs.push_back(leg_from_state(item.cast<py::tuple>()));
+            h.sensor.model = t[4].cast<int>() == static_cast<int>(wh::SensorModel::ShankDiagonal)
+                                 ? wh::SensorModel::ShankDiagonal
+                                 : wh::SensorModel::JointCompliance;
+            h.sensor.c_axial = t[5].cast<double>();
+            h.sensor.c_lateral = t[6].cast<double>();
+            h.sensor.joint_stiffness = t[7].cast<double>();
+            h.sensor.tau = t[8].cast<double>();
+            h.knee = t[9].cast<int>() == static_cast<int>(wh::KneeBranch::Up) ? wh::KneeBranch::Up : wh::KneeBranch::Down;
+            h.length_unit = t[10].cast<double>();
+            h.tripod = t[11].cast<std::vector<int>>();
+            wh::validate(h);
+            return h;
+          }))
       .def("__repr__", [](const wh::PhysicalHexapod& h) {
         return "PhysicalHexapod(" + std::to_string(h.legs.size()) + " legs, knee " + knee_name(h.knee) + ", tau " +
                std::to_string(h.sensor.tau) + " s)";

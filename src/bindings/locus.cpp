@@ -18,6 +18,7 @@
 #include "walker/locus/adaptive.hpp"
 #include "walker/locus/affine_qep.hpp"
 #include "walker/locus/asymptotics.hpp"
+#include "walker/locus/batch.hpp"
 #include "walker/locus/crossings.hpp"
 #include "walker/locus/gain_family.hpp"
 #include "walker/locus/root_locus.hpp"
@@ -59,6 +60,14 @@ py::dict crossing_dict(const wl::Crossing& c) {
   d["multiplicity"] = c.multiplicity;
   d["iterations"] = c.iterations;
   return d;
+}
+
+std::vector<wl::AffineQep> families(py::handle objs, const char* where) {
+  require(py::isinstance<py::sequence>(objs) && !py::isinstance<py::str>(objs), arg_context(where, "families"),
+          "must be a sequence of AffineQep / SmallMotionModel");
+  std::vector<wl::AffineQep> out;
+  for (py::handle h : objs) out.push_back(family(h, where));
+  return out;
 }
 
 }  // namespace
@@ -155,6 +164,53 @@ void bind_locus(py::module_& m) {
       "margin to a quadratic extrapolation (then provably the optimal assignment) skip the eigenvectors "
       "unless vectors=True (.slope is NaN there). Eigenproblems on `threads` C++ threads (0: all cores); "
       "results do not depend on the thread count.");
+
+  m.def(
+      "root_locus_batch",
+      [](py::handle fams, py::handle ps, double tol, int threads, bool vectors) {
+        constexpr const char* w = "root_locus_batch";
+        const std::vector<wl::AffineQep> qs = families(fams, w);
+        wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
+        o.vectors = vectors;
+        const Eigen::VectorXd grid = as_vector(ps, w, "ps");
+        py::gil_scoped_release release;
+        if (grid.size() == 2 && tol > 0) return wl::root_locus_adaptive_batch(qs, grid[0], grid[1], tol, o);
+        return wl::root_locus_batch(qs, grid, o);
+      },
+      py::arg("families"), py::arg("ps"), py::kw_only(), py::arg("tol") = 0.0, py::arg("threads") = 0,
+      py::arg("vectors") = false,
+      "root_locus of every family (same ps / tol) in one call: the families are spread over `threads` C++ "
+      "threads (each swept on one); every result equals the one-by-one call. A list in input order.");
+
+  m.def(
+      "imaginary_axis_crossings_batch",
+      [](py::handle fams, double pmin, double pmax, int threads, double crossing_rtol, double sweep_tol) {
+        constexpr const char* w = "imaginary_axis_crossings_batch";
+        const std::vector<wl::AffineQep> qs = families(fams, w);
+        wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
+        require(std::isfinite(crossing_rtol) && crossing_rtol > 0, arg_context(w, "crossing_rtol"),
+                "must be finite and > 0, got ", crossing_rtol);
+        require(std::isfinite(sweep_tol) && sweep_tol > 0, arg_context(w, "sweep_tol"), "must be finite and > 0, got ",
+                sweep_tol);
+        o.crossing_rtol = crossing_rtol;
+        o.sweep_tol = sweep_tol;
+        std::vector<std::vector<wl::Crossing>> all;
+        {
+          py::gil_scoped_release release;
+          all = wl::imaginary_axis_crossings_batch(qs, pmin, pmax, o);
+        }
+        py::list out;
+        for (const auto& cr : all) {
+          py::list one;
+          for (const auto& c : cr) one.append(crossing_dict(c));
+          out.append(one);
+        }
+        return out;
+      },
+      py::arg("families"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
+      py::arg("crossing_rtol") = 1e-12, py::arg("sweep_tol") = 1e-2,
+      "imaginary_axis_crossings of every family in one call (families spread over C++ threads): a list of "
+      "crossing lists in input order, each equal to the one-by-one call.");
 
   m.def(
       "imaginary_axis_crossings",

@@ -11,6 +11,7 @@
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/locus/adaptive.hpp>
 #include <walker/locus/asymptotics.hpp>
+#include <walker/locus/batch.hpp>
 #include <walker/locus/crossings.hpp>
 #include <walker/locus/gain_family.hpp>
 #include <walker/locus/root_locus.hpp>
@@ -684,4 +685,32 @@ TEST_CASE("locus: bad input raises (sizes, NaN, non-monotone grid, bad range, to
                   walker::InvalidArgument);
   CHECK_THROWS_AS(walker::locus::stable_intervals(good, 2, 2), walker::InvalidArgument);
   CHECK_THROWS_WITH(walker::locus::root_locus(bad, ps), Catch::Contains("qep.D1"));
+}
+
+TEST_CASE("locus batches: every family's result equals its one-by-one call, bit for bit "
+          "(invariant; random hexapod models with a crossing each)",
+          "[locus]") {
+  std::mt19937 g(7010);
+  std::vector<AffineQep> qs;
+  for (int i = 0; i < 3; ++i) {
+    cd top;
+    qs.push_back(shifted_family(walker::locus::gain_family(random_model(g)), 5.0 + 4.0 * i, top));
+  }
+  LocusOptions o;
+  o.threads = 2;
+  const VectorXd ps = walker::locus::uniform_grid(0, 20, 41);
+  const auto grid = walker::locus::root_locus_batch(qs, ps, o);
+  const auto adaptive = walker::locus::root_locus_adaptive_batch(qs, 0, 20, 1e-2, o);
+  const auto cross = walker::locus::imaginary_axis_crossings_batch(qs, 0, 20, o);
+  REQUIRE(grid.size() == 3);
+  REQUIRE(cross.size() == 3);
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    CHECK(bitwise_equal(grid[i].roots, walker::locus::root_locus(qs[i], ps).roots));
+    CHECK(bitwise_equal(adaptive[i].roots,
+                        walker::locus::root_locus_adaptive(qs[i], 0, 20, 1e-2).roots));
+    const auto one = walker::locus::imaginary_axis_crossings(qs[i], 0, 20);
+    REQUIRE(cross[i].size() == one.size());
+    REQUIRE_FALSE(one.empty());
+    for (std::size_t c = 0; c < one.size(); ++c) CHECK(cross[i][c].p == one[c].p);
+  }
 }

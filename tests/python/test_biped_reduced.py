@@ -366,7 +366,7 @@ def test_searches_from_several_python_threads_give_the_serial_results() -> None:
 
 
 def test_reproduce_prints_the_biped_table_with_the_library_numbers(capsys, gait) -> None:
-    assert cli.main(["reproduce"]) == 0
+    assert cli.main(["reproduce", "--stance-grid", "0"]) == 0
     out = capsys.readouterr().out
     start = out.index("## Biped")
     assert out.index("## Hexapod") < start  # after the hexapod tables
