@@ -38,6 +38,12 @@ echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 .venv/bin/python benchmarks/bench_hexapod_map.py --out "$out/bench_hexapod_map.md"
 
+# walker.locus (issue 7): a 10^4-gain tracked root locus (1 and 2 threads) against a scipy
+# eigvals loop + python-control's greedy sorting, and locus + all imaginary-axis crossings to
+# 1e-10 against the dense grid + scipy bisection, on the six-leg MSU machine
+echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+.venv/bin/python benchmarks/bench_locus.py --out "$out/bench_locus.md"
+
 # walker.biped: the reduced model (4.7) through the binding against solve_ivp DOP853 at equal
 # achieved accuracy, and the periodic search against scipy root; the C++ times listed beside
 echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
