@@ -8,4 +8,5 @@
 #include <walker/locus/batch.hpp>
 #include <walker/locus/crossings.hpp>
 #include <walker/locus/gain_family.hpp>
+#include <walker/locus/qep_callback.hpp>
 #include <walker/locus/root_locus.hpp>

@@ -214,7 +214,8 @@ void bind_locus(py::module_& m) {
 
   m.def(
       "imaginary_axis_crossings",
-      [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid, double sweep_tol) {
+      [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid, double sweep_tol,
+         const wl::RootLocus* loc) {
         constexpr const char* w = "imaginary_axis_crossings";
         const wl::AffineQep q = family(fam, w);
         wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
@@ -226,7 +227,10 @@ void bind_locus(py::module_& m) {
         std::vector<wl::Crossing> cr;
         {
           py::gil_scoped_release release;
-          if (grid > 0) {
+          if (loc != nullptr) {
+            require(grid == 0, arg_context(w, "grid"), "cannot be combined with 'locus'");
+            cr = wl::imaginary_axis_crossings(q, *loc, o);
+          } else if (grid > 0) {
             require(std::isfinite(pmin) && std::isfinite(pmax) && pmin < pmax, arg_context(w, "pmin"),
                     "must be finite and < pmax, got pmin = ", pmin, ", pmax = ", pmax);
             cr = wl::imaginary_axis_crossings(q, wl::root_locus(q, wl::uniform_grid(pmin, pmax, grid), o), o);
@@ -240,12 +244,14 @@ void bind_locus(py::module_& m) {
       },
       py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
       py::arg("crossing_rtol") = 1e-12, py::arg("grid") = 0, py::arg("sweep_tol") = 1e-2,
+      py::arg("locus") = nullptr,
       "Every p in [pmin, pmax] where a tracked branch crosses the imaginary axis, bracketed on the "
       "adaptive sweep (tolerance sweep_tol; steps with a sign change of Re z, or two hidden in a cubic "
       "Hermite interpolant, are split) and refined by Newton on the critical eigenvalue (dRe z/dp from "
       "the QEP eigenvalue derivative, bisection safeguard): dicts with p, omega (crossing frequency), "
       "branch, direction, z, dre_dp, multiplicity. grid > 0: bracket on a uniform grid of that many "
-      "points instead of the adaptive sweep.");
+      "points instead of the adaptive sweep; locus=L: bracket on the steps of a locus already computed "
+      "for this family (e.g. root_locus(family, (pmin, pmax), tol=...); pmin, pmax are then not used).");
 
   m.def(
       "stable_intervals",

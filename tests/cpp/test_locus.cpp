@@ -687,8 +687,8 @@ TEST_CASE("locus: bad input raises (sizes, NaN, non-monotone grid, bad range, to
   CHECK_THROWS_WITH(walker::locus::root_locus(bad, ps), Catch::Contains("qep.D1"));
 }
 
-TEST_CASE("locus batches: every family's result equals its one-by-one call, bit for bit "
-          "(invariant; random hexapod models with a crossing each)",
+TEST_CASE("locus batches: every family result equals its one-by-one call, bit for bit "
+          "(invariant, random hexapod models with a crossing each)",
           "[locus]") {
   std::mt19937 g(7010);
   std::vector<AffineQep> qs;
@@ -713,4 +713,113 @@ TEST_CASE("locus batches: every family's result equals its one-by-one call, bit 
     REQUIRE_FALSE(one.empty());
     for (std::size_t c = 0; c < one.size(); ++c) CHECK(cross[i][c].p == one[c].p);
   }
+}
+
+TEST_CASE("QepCallback: a non-affine family D(p) = diag(sin p - c_i) crosses at p = asin(c_i) with "
+          "omega = w_i (closed form); exact and central-difference derivatives; an affine family "
+          "as a callback equals its AffineQep",
+          "[locus]") {
+  const double c[3] = {0.3, 0.6, 0.9}, w[3] = {1.0, 2.0, 3.0};
+  walker::locus::QepCallback exact;
+  exact.n = 3;
+  exact.at = [&](double p, walker::locus::QepPoint& pt) {
+    pt.M.setIdentity();
+    pt.D.setZero();
+    pt.K.setZero();
+    pt.dM.setZero();
+    pt.dD.setZero();
+    pt.dK.setZero();
+    for (int i = 0; i < 3; ++i) {
+      pt.D(i, i) = std::sin(p) - c[i];
+      pt.dD(i, i) = std::cos(p);
+      pt.K(i, i) = w[i] * w[i];
+    }
+  };
+  const walker::locus::QepCallback fd = walker::locus::with_central_differences(
+      3, [&](double p, MatrixXd& M, MatrixXd& D, MatrixXd& K) {
+        M.setIdentity();
+        D.setZero();
+        K.setZero();
+        for (int i = 0; i < 3; ++i) {
+          D(i, i) = std::sin(p) - c[i];
+          K(i, i) = w[i] * w[i];
+        }
+      });
+  const walker::locus::QepCallback* fams[2] = {&exact, &fd};
+  for (const walker::locus::QepCallback* f : fams) {
+    const auto cr = walker::locus::imaginary_axis_crossings(*f, 0.0, 1.5);
+    REQUIRE(cr.size() == 3);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(std::abs(cr[static_cast<std::size_t>(i)].p - std::asin(c[i])) <= 1e-12);
+      CHECK(std::abs(cr[static_cast<std::size_t>(i)].omega - w[i]) <= 1e-10);
+      CHECK(cr[static_cast<std::size_t>(i)].direction ==
+            walker::locus::CrossingDirection::Stabilising);
+    }
+    const auto iv = walker::locus::stable_intervals(*f, 0.0, 1.5, cr);
+    REQUIRE(iv.size() == 1);
+    CHECK(iv[0].lower == cr[2].p);
+    CHECK(iv[0].upper == 1.5);
+  }
+  // (L1) with the callback's derivative: dz/dp = -z cos p / (2z + d) for z² + d z + w² = 0
+  LocusOptions ov;
+  ov.vectors = true;
+  const VectorXd ps = walker::locus::uniform_grid(0.05, 1.45, 15);
+  const RootLocus L = walker::locus::root_locus(exact, ps, ov);
+  const RootLocus Lfd = walker::locus::root_locus(fd, ps, ov);
+  double worst = 0, worst_fd = 0;
+  long not_finite = 0;
+  for (Eigen::Index i = 0; i < L.roots.rows(); ++i)
+    for (Eigen::Index b = 0; b < L.roots.cols(); ++b) {
+      const cd z = L.roots(i, b);
+      if (!std::isfinite(std::abs(L.slope(i, b))) || !std::isfinite(std::abs(Lfd.slope(i, b))))
+        ++not_finite;
+      int blk = 0;  // the block whose quadratic z solves
+      for (int k = 1; k < 3; ++k)
+        if (std::abs(z * z + (std::sin(ps[i]) - c[k]) * z + w[k] * w[k]) <
+            std::abs(z * z + (std::sin(ps[i]) - c[blk]) * z + w[blk] * w[blk]))
+          blk = k;
+      const cd exact_slope = -z * std::cos(ps[i]) / (2.0 * z + (std::sin(ps[i]) - c[blk]));
+      worst = std::max(worst, std::abs(L.slope(i, b) - exact_slope) / (1 + std::abs(exact_slope)));
+      worst_fd = std::max(worst_fd, std::abs(Lfd.slope(i, b) - exact_slope) /
+                                        (1 + std::abs(exact_slope)));
+    }
+  std::printf("[locus] callback: dz/dp vs closed form %.2e (exact derivative), %.2e (central "
+              "differences)\n",
+              worst, worst_fd);
+  CHECK(not_finite == 0);
+  CHECK(worst <= 1e-12);
+  CHECK(worst_fd <= 1e-8);
+  // an affine family as a callback: the same roots (to rounding) and crossings
+  std::mt19937 g(7011);
+  cd top;
+  const AffineQep q = shifted_family(walker::locus::gain_family(random_model(g)), 6, top);
+  walker::locus::QepCallback qc;
+  qc.n = q.M0.rows();
+  qc.at = [&](double p, walker::locus::QepPoint& pt) {
+    pt.M = q.M0 + p * q.M1;
+    pt.D = q.D0 + p * q.D1;
+    pt.K = q.K0 + p * q.K1;
+    pt.dM = q.M1;
+    pt.dD = q.D1;
+    pt.dK = q.K1;
+  };
+  const auto ca = walker::locus::imaginary_axis_crossings(q, 0, 12);
+  const auto cc = walker::locus::imaginary_axis_crossings(qc, 0, 12);
+  REQUIRE(ca.size() == cc.size());
+  REQUIRE_FALSE(ca.empty());
+  for (std::size_t i = 0; i < ca.size(); ++i)
+    CHECK(std::abs(ca[i].p - cc[i].p) <= 1e-11 * (1 + std::abs(ca[i].p)));
+  // bad callbacks raise, naming the matrix
+  walker::locus::QepCallback bad = exact;
+  bad.at = [](double, walker::locus::QepPoint& pt) { pt.M.resize(2, 2); };
+  CHECK_THROWS_AS(walker::locus::root_locus(bad, ps), walker::DimensionError);
+  walker::locus::QepCallback nan = exact;
+  nan.at = [&](double p, walker::locus::QepPoint& pt) {
+    exact.at(p, pt);
+    pt.dK(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  };
+  CHECK_THROWS_WITH(walker::locus::root_locus(nan, ps), Catch::Contains("'dK'"));
+  walker::locus::QepCallback empty;
+  empty.n = 3;
+  CHECK_THROWS_AS(walker::locus::root_locus(empty, ps), walker::InvalidArgument);
 }

@@ -137,3 +137,18 @@ def test_adaptive_sweep_on_the_symmetric_msu_hexapod_meets_its_tolerance():
     ref = np.sort_complex(companion_eigvals(M, D, K))
     got = np.sort_complex(L.roots[len(L.p) // 2])
     assert np.max(np.abs(got - ref) / (1 + np.abs(ref))) < 1e-9
+
+
+def test_crossings_on_a_given_adaptive_locus_equal_the_default_sweep():
+    """Invariant: the default crossing search brackets on the adaptive sweep at sweep_tol = 1e-2,
+    so bracketing on that same locus (computed once, also used for plotting) gives the same
+    crossings bit for bit."""
+    msu = hexapod.msu_hexapod()
+    model = hexapod.build_model(msu, 0.16, 0.15, list(msu.tripod))["model"]
+    L = locus.root_locus(model, (-40.0, 10.0), tol=1e-2)
+    a = locus.imaginary_axis_crossings(model, -40.0, 10.0)
+    b = locus.imaginary_axis_crossings(model, -40.0, 10.0, locus=L)
+    assert len(a) == len(b) > 0
+    assert [c["p"] for c in a] == [c["p"] for c in b]
+    with pytest.raises(ValueError, match="locus"):
+        locus.imaginary_axis_crossings(model, -40.0, 10.0, locus=L, grid=11)

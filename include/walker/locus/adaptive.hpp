@@ -77,11 +77,13 @@ inline bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& s0,
 }
 }  // namespace detail
 
-/// Adaptive root locus on [pmin, pmax] (pmin < pmax finite) with predictor tolerance tol > 0
+/// Adaptive root locus of an AffineQep or a QepCallback on [pmin, pmax] (pmin < pmax finite)
+/// with predictor tolerance tol > 0
 /// (file header (A1)–(A3)); RootLocus::p holds the points used. Throws InvalidArgument for bad
 /// input, NumericalError when more than options.max_points points would be needed.
-inline RootLocus root_locus_adaptive(const AffineQep& qep, double pmin, double pmax, double tol,
-                                     const LocusOptions& options = {}) {
+template <class Family>
+RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, double tol,
+                              const LocusOptions& options = {}) {
   constexpr const char* where = "root_locus_adaptive";
   const Eigen::Index n = validate(qep, where);
   require(std::isfinite(pmin), arg_context(where, "pmin"), "is not finite (", pmin, ")");

@@ -20,6 +20,7 @@
 //       not as a whole (roots move continuously and meet the axis only at crossings), decided
 //       by the roots at its midpoint; a crossing point has a root on the axis (never stable);
 //       pmin and pmax are tested directly (closed ends when stable).
+// Every function takes an AffineQep or a QepCallback (locus/qep_callback.hpp).
 // Limitation: a root through infinity (det M(p) = 0, possible only when M1 != 0) is not a
 // crossing here; such families should be split at the real roots of det(M0 + p M1).
 #pragma once
@@ -155,14 +156,15 @@ inline void check_range(double pmin, double pmax, const char* where) {
 
 /// Crossings of a given locus (its steps are the brackets, (C1)–(C3)); the locus should come from
 /// root_locus_adaptive() (event refinement) or a fine grid. Sorted by p, then branch.
-inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, const RootLocus& loc,
-                                                      const LocusOptions& options = {}) {
+template <class Family>
+std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocus& loc,
+                                               const LocusOptions& options = {}) {
   constexpr const char* where = "imaginary_axis_crossings";
-  validate(qep, where);
-  require<DimensionError>(loc.roots.rows() == loc.p.size() && loc.roots.cols() == 2 * qep.M0.rows(),
+  const Eigen::Index n = validate(qep, where);
+  require<DimensionError>(loc.roots.rows() == loc.p.size() && loc.roots.cols() == 2 * n,
                           arg_context(where, "loc"), "does not match the family (",
                           loc.roots.rows(), " x ", loc.roots.cols(), " roots for ", loc.p.size(),
-                          " points, n = ", qep.M0.rows(), ")");
+                          " points, n = ", n, ")");
   require(std::isfinite(options.crossing_rtol) && options.crossing_rtol > 0,
           arg_context(where, "options.crossing_rtol"), "must be finite and > 0, got ",
           options.crossing_rtol);
@@ -213,9 +215,9 @@ inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, cons
 
 /// Exact imaginary-axis crossings on [pmin, pmax]: adaptive sweep (options.sweep_tol), then
 /// (C1)–(C3). Sorted by p.
-inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, double pmin,
-                                                      double pmax,
-                                                      const LocusOptions& options = {}) {
+template <class Family>
+std::vector<Crossing> imaginary_axis_crossings(const Family& qep, double pmin, double pmax,
+                                               const LocusOptions& options = {}) {
   constexpr const char* where = "imaginary_axis_crossings";
   validate(qep, where);
   detail::check_range(pmin, pmax, where);
@@ -224,7 +226,8 @@ inline std::vector<Crossing> imaginary_axis_crossings(const AffineQep& qep, doub
 }
 
 /// All roots at p have Re z < 0 (and are finite).
-inline bool is_stable_at(const AffineQep& qep, double p, const LocusOptions& options = {}) {
+template <class Family>
+bool is_stable_at(const Family& qep, double p, const LocusOptions& options = {}) {
   validate(qep, "is_stable_at");
   require(std::isfinite(p), arg_context("is_stable_at", "p"), "is not finite (", p, ")");
   detail::PointSolver s(qep, options.method);
@@ -236,9 +239,10 @@ inline bool is_stable_at(const AffineQep& qep, double p, const LocusOptions& opt
 }
 
 /// (C4) with given crossings (from imaginary_axis_crossings on the same range).
-inline std::vector<StableInterval> stable_intervals(const AffineQep& qep, double pmin, double pmax,
-                                                    const std::vector<Crossing>& crossings,
-                                                    const LocusOptions& options = {}) {
+template <class Family>
+std::vector<StableInterval> stable_intervals(const Family& qep, double pmin, double pmax,
+                                             const std::vector<Crossing>& crossings,
+                                             const LocusOptions& options = {}) {
   constexpr const char* where = "stable_intervals";
   validate(qep, where);
   detail::check_range(pmin, pmax, where);
@@ -301,8 +305,9 @@ inline std::vector<StableInterval> stable_intervals(const AffineQep& qep, double
 }
 
 /// (C4): the p intervals in [pmin, pmax] where every root has Re z < 0.
-inline std::vector<StableInterval> stable_intervals(const AffineQep& qep, double pmin, double pmax,
-                                                    const LocusOptions& options = {}) {
+template <class Family>
+std::vector<StableInterval> stable_intervals(const Family& qep, double pmin, double pmax,
+                                             const LocusOptions& options = {}) {
   const auto cr = imaginary_axis_crossings(qep, pmin, pmax, options);
   return stable_intervals(qep, pmin, pmax, cr, options);
 }

@@ -51,6 +51,7 @@
 #include <walker/linalg/assignment.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/locus/affine_qep.hpp>
+#include <walker/locus/qep_callback.hpp>
 
 #include <Eigen/Core>
 
@@ -129,48 +130,61 @@ struct PointData {
   std::vector<char> multiple;
 };
 
-/// Solves Q(·; p) with vectors and sensitivities. One per thread.
+/// Solves Q(·; p) with vectors and sensitivities, for an AffineQep or a QepCallback. One per
+/// thread.
 class PointSolver {
  public:
   PointSolver(const AffineQep& q, linalg::QepMethod method)
       : q_(&q), fixed_(has_fixed_mass_damping(q)) {
-    opts_.method = method;
-    opts_.eigenvectors = true;
-    opts_.left_eigenvectors = true;
-    vopts_.method = method;
+    init(method);
+  }
+  PointSolver(const QepCallback& f, linalg::QepMethod method) : f_(&f), fixed_(false) {
+    init(method);
   }
 
   /// Roots at p; with vectors: also U and the sensitivities (L1).
   void solve(double p, PointData& out, bool vectors = true) {
-    const AffineQep& q = *q_;
     const linalg::QepOptions& o = vectors ? opts_ : vopts_;
-    K_ = q.K0 + p * q.K1;
+    const Eigen::MatrixXd *M1 = nullptr, *D1 = nullptr, *K1 = nullptr;
     const linalg::QepResult* r;
-    if (fixed_) {
-      if (!md_set_) {
-        solver_.set_mass_damping(q.M0, q.D0);
-        md_set_ = true;
-      }
-      r = &solver_.compute_stiffness(K_, o);
+    if (f_) {
+      evaluate_callback(p);
+      r = &solver_.compute(pt_.M, pt_.D, pt_.K, o);
+      M1 = &pt_.dM;
+      D1 = &pt_.dD;
+      K1 = &pt_.dK;
     } else {
-      M_ = q.M0 + p * q.M1;
-      D_ = q.D0 + p * q.D1;
-      r = &solver_.compute(M_, D_, K_, o);
+      const AffineQep& q = *q_;
+      K_ = q.K0 + p * q.K1;
+      if (fixed_) {
+        if (!md_set_) {
+          solver_.set_mass_damping(q.M0, q.D0);
+          md_set_ = true;
+        }
+        r = &solver_.compute_stiffness(K_, o);
+      } else {
+        M_ = q.M0 + p * q.M1;
+        D_ = q.D0 + p * q.D1;
+        r = &solver_.compute(M_, D_, K_, o);
+        M1 = &q.M1;
+        D1 = &q.D1;
+      }
+      K1 = &q.K1;
     }
     out.p = p;
     out.z = r->values;
     if (!vectors) return;
     out.U = r->right;
-    const Eigen::MatrixXd& M = fixed_ ? q.M0 : M_;
-    const Eigen::MatrixXd& D = fixed_ ? q.D0 : D_;
+    const Eigen::MatrixXd& M = f_ ? pt_.M : (fixed_ ? q_->M0 : M_);
+    const Eigen::MatrixXd& D = f_ ? pt_.D : (fixed_ ? q_->D0 : D_);
     const Eigen::Index N = out.z.size();
     out.slope.resize(N);
     MU_.noalias() = M.cast<Complex>() * out.U;
     DU_.noalias() = D.cast<Complex>() * out.U;
-    K1U_.noalias() = q.K1.cast<Complex>() * out.U;
-    if (!fixed_) {
-      M1U_.noalias() = q.M1.cast<Complex>() * out.U;
-      D1U_.noalias() = q.D1.cast<Complex>() * out.U;
+    K1U_.noalias() = K1->cast<Complex>() * out.U;
+    if (M1) {
+      M1U_.noalias() = M1->cast<Complex>() * out.U;
+      D1U_.noalias() = D1->cast<Complex>() * out.U;
     }
     const double nM = M.norm(), nD = D.norm();
     out.multiple.assign(static_cast<std::size_t>(N), 0);
@@ -199,7 +213,7 @@ class PointSolver {
       const auto v = r->left.col(j);
       const Complex den = v.dot((2.0 * z) * MU_.col(j) + DU_.col(j));  // vᴴ(2zM + D)u
       Complex num = v.dot(K1U_.col(j));                                 // vᴴ(z²M1 + zD1 + K1)u
-      if (!fixed_) num += v.dot((z * z) * M1U_.col(j) + z * D1U_.col(j));
+      if (M1) num += v.dot((z * z) * M1U_.col(j) + z * D1U_.col(j));
       const double guard = kSlopeGuard * (2.0 * std::abs(z) * nM + nD);
       const Complex s = -num / den;
       out.slope[j] = (std::abs(den) > guard && finite(s)) ? s : complex_nan();
@@ -207,12 +221,26 @@ class PointSolver {
   }
 
  private:
-  const AffineQep* q_;
+  void init(linalg::QepMethod method) {
+    opts_.method = method;
+    opts_.eigenvectors = true;
+    opts_.left_eigenvectors = true;
+    vopts_.method = method;
+  }
+  void evaluate_callback(double p) {
+    const Eigen::Index n = f_->n;
+    for (Eigen::MatrixXd* m : {&pt_.M, &pt_.D, &pt_.K, &pt_.dM, &pt_.dD, &pt_.dK}) m->resize(n, n);
+    evaluate(*f_, p, pt_);
+  }
+
+  const AffineQep* q_ = nullptr;
+  const QepCallback* f_ = nullptr;
   bool fixed_;
   bool md_set_ = false;
   linalg::QepOptions opts_, vopts_;
   linalg::QuadraticEigenSolver solver_;
   Eigen::MatrixXd M_, D_, K_;
+  QepPoint pt_;
   Eigen::MatrixXcd MU_, DU_, K1U_, M1U_, D1U_;
 };
 
@@ -538,12 +566,13 @@ inline void store_row(RootLocus& L, Eigen::Index i, const Tracker& t, const Eige
 
 }  // namespace detail
 
-/// Root locus of the family on the grid ps (strictly monotone, finite): all 2n roots per point
+/// Root locus of the family (an AffineQep or a QepCallback) on the grid ps (strictly monotone,
+/// finite): all 2n roots per point
 /// as branches (columns), with sensitivities and predictor errors (file header). Columns at
 /// ps[0] are in linalg::quadratic_eigen's order. Throws DimensionError / InvalidArgument for bad
 /// input (naming the argument), NumericalError from the eigensolver.
-inline RootLocus root_locus(const AffineQep& qep, const Eigen::VectorXd& ps,
-                            const LocusOptions& options = {}) {
+template <class Family>
+RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOptions& options = {}) {
   constexpr const char* where = "root_locus";
   const Eigen::Index n = validate(qep, where);
   detail::check_grid(ps, where);
