@@ -323,6 +323,19 @@ def main(argv: Optional[list[str]] = None) -> int:
         t_c1 = median_time(lambda: ours2(1), repeat=repeat)
         t_c2 = median_time(lambda: ours2(2), repeat=repeat)
 
+        def ours_one_sweep(threads: int):  # the crossings bracketed on the same locus (locus=L)
+            L = locus.root_locus(fam2, (KMIN, KMAX), tol=TOL, threads=threads)
+            cr = locus.imaginary_axis_crossings(fam2, KMIN, KMAX, threads=threads,
+                                                crossing_rtol=CROSSING_RTOL, locus=L)
+            return L, cr
+
+        _, wc_one = ours_one_sweep(1)
+        one_sweep_same = ([(c["p"], c["multiplicity"]) for c in wc_one]
+                          == [(c["p"], c["multiplicity"]) for c in wc1])
+        one_sweep_dk = max((abs(a["p"] - b["p"]) / abs(b["p"]) for a, b in zip(wc_one, wc1)),
+                           default=0.0)
+        t_c1_one = median_time(lambda: ours_one_sweep(1), repeat=repeat)
+
         pscale = 1e-3 * (KMAX - KMIN)
         ours_cr = [(c["p"], c["z"], c["multiplicity"]) for c in wc1]
         peer_cr = merge(pc_raw, CROSSING_RTOL, pscale)
@@ -400,6 +413,12 @@ def main(argv: Optional[list[str]] = None) -> int:
         f"1e-10, threads=1", t_c1, t_p2, TARGET_CROSS)
     row(f"2. locus (tol {TOL:g}, acc. {e_ours:.1e} vs peer {e_peer:.1e}) + all crossings to "
         f"1e-10, threads=2", t_c2, t_p2, TARGET_CROSS)
+    row(f"2'. same, crossings bracketed on that locus (locus=L, one sweep), threads=1",
+        t_c1_one, t_p2, TARGET_CROSS)
+    out.append("")
+    out.append(f"One-sweep crossings (2'): {len(wc_one)} found, "
+               + ("the same set as 2" if one_sweep_same else "NOT the same set as 2")
+               + f" (max |Δk|/k {one_sweep_dk:.1e} over the pairs in order).")
     out.append("")
     n_o = sum(c[2] for c in ours_cr)
     n_p = sum(c[2] for c in peer_cr)

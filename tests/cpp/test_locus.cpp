@@ -716,7 +716,7 @@ TEST_CASE("locus batches: every family result equals its one-by-one call, bit fo
 }
 
 TEST_CASE("QepCallback: a non-affine family D(p) = diag(sin p - c_i) crosses at p = asin(c_i) with "
-          "omega = w_i (closed form); exact and central-difference derivatives; an affine family "
+          "omega = w_i (closed form), exact and central-difference derivatives, an affine family "
           "as a callback equals its AffineQep",
           "[locus]") {
   const double c[3] = {0.3, 0.6, 0.9}, w[3] = {1.0, 2.0, 3.0};
