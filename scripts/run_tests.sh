@@ -8,7 +8,9 @@
 #             libraries, headers and CMake package inside the PyPI wheel sundials4py)
 #   python    pytest on the package installed in .venv
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
-#             pybind11 and scikit-build-core from PyPI); import walker.poly works
+#             pybind11 and scikit-build-core from PyPI); import walker.poly works. When
+#             setup.sh built that wheel for the current sources (a fresh clone), the stage
+#             installs it instead of compiling the extension a second time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
@@ -76,12 +78,23 @@ for stage in "${stages[@]}"; do
   pip)
     section "pip install . from a clean copy into a fresh venv"
     tmp=$(mktemp -d /tmp/walker-pip.XXXXXX)
-    git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
-    # include uncommitted new files of a developer's tree as well
-    git ls-files -z -o --exclude-standard | xargs -0 -r -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
     base_py=$(.venv/bin/python -c "import sys; print(sys._base_executable)")
     "$base_py" -m venv "$tmp/venv"
-    "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$tmp"
+    # shellcheck source=scripts/src_hash.sh
+    source scripts/src_hash.sh
+    wh=build/wheelhouse
+    if [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
+       compgen -G "$wh/walker-*.whl" >/dev/null; then
+      # setup.sh built this wheel for the current sources exactly as `pip install .` does
+      # (`pip wheel` of a clean copy, build isolation): install that one, do not compile twice
+      echo "installing $(basename "$wh"/walker-*.whl), built by setup.sh from a clean copy with build isolation"
+      "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$wh"/walker-*.whl
+    else
+      git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
+      # include uncommitted new files of a developer's tree as well
+      git ls-files -z -o --exclude-standard | xargs -0 -r -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
+      "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$tmp"
+    fi
     (cd "$tmp" && "$tmp/venv/bin/python" -c "
 import walker, walker.poly, walker.ode
 r = walker.poly.roots([1.0, -3.0, 2.0])

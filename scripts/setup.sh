@@ -72,15 +72,33 @@ fi
 
 # The walker package itself: rebuilt when any tracked source changed. --no-build-isolation
 # reuses the persistent build directory (build/py/...), so rebuilds are incremental.
-src_hash=$( { git ls-files -s -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null;
-              git diff -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null;
-              git ls-files -o --exclude-standard -- include src python cmake 2>/dev/null |
-                xargs -r cat 2>/dev/null; } | sha256sum | cut -d' ' -f1)
+# shellcheck source=scripts/src_hash.sh
+source scripts/src_hash.sh
+src_hash=$(walker_src_hash)
 pkg_stamp="$VENV/.walker-src"
 if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
    ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null; then
-  log "building and installing walker into $VENV"
-  "${PIP[@]}" install --no-build-isolation --no-deps .
+  if ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null &&
+     [ -z "$(git status --porcelain -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null)" ]; then
+    # First install from a clean tree (a fresh clone, as in CI): build the wheel the way
+    # `pip install .` does for a user — from a clean copy of the tracked files, with build
+    # isolation (pybind11 and scikit-build-core from PyPI) — install it here, and keep it with
+    # its source hash for the `pip` test stage (which then installs this same wheel into a
+    # fresh venv instead of compiling the extension a second time).
+    log "first install: building the walker wheel from a clean copy (build isolation)"
+    wh=build/wheelhouse
+    rm -rf "$wh" && mkdir -p "$wh"
+    tmp=$(mktemp -d /tmp/walker-wheel.XXXXXX)
+    git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/
+    "${PIP[@]}" wheel --no-deps -w "$wh" "$tmp"
+    rm -rf "$tmp"
+    "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker-*.whl
+    echo "$src_hash" > "$wh/.walker-src"
+  else
+    # Later builds: incremental, in the persistent build directory (build/py/...).
+    log "building and installing walker into $VENV"
+    "${PIP[@]}" install --no-build-isolation --no-deps .
+  fi
   echo "$src_hash" > "$pkg_stamp"
 else
   log "walker package up to date"
