@@ -157,6 +157,11 @@ def stance_boundaries(machine, reaches, depths, kmin: float, kmax: float, *, k_r
         raise ValueError(f"stance_boundaries: k_ref = {k_ref} is outside [{kmin}, {kmax}]")
     reaches = np.asarray(reaches, dtype=float).ravel()
     depths = np.asarray(depths, dtype=float).ravel()
+    for name, v in (("reaches", reaches), ("depths", depths)):
+        if v.size == 0 or not np.all(np.isfinite(v)):
+            # (a NaN stance would otherwise be reported as "outside the workspace")
+            raise ValueError(f"stance_boundaries: argument '{name}' must be a non-empty array of "
+                             f"finite values, got {v!r}")
     grid = [(r, h) for h in depths for r in reaches]
     if executor is None:
         models, where = [], []

@@ -42,10 +42,10 @@ wl::LocusOptions locus_options(const char* where, int threads, double vector_wei
 }
 
 /// A family from an AffineQep or a SmallMotionModel (gain k, symmetric form).
-wl::AffineQep family(py::handle obj, const char* where) {
+wl::AffineQep family(py::handle obj, const char* where, const std::string& name = "family") {
   if (py::isinstance<wl::AffineQep>(obj)) return obj.cast<wl::AffineQep>();
   if (py::isinstance<hexapod::SmallMotionModel>(obj)) return wl::gain_family(obj.cast<const hexapod::SmallMotionModel&>());
-  fail<InvalidArgument>(arg_context(where, "family"),
+  fail<InvalidArgument>(arg_context(where, name.c_str()),
                         "must be a walker.locus.AffineQep or a walker.hexapod.SmallMotionModel (swept in k)");
 }
 
@@ -66,7 +66,7 @@ std::vector<wl::AffineQep> families(py::handle objs, const char* where) {
   require(py::isinstance<py::sequence>(objs) && !py::isinstance<py::str>(objs), arg_context(where, "families"),
           "must be a sequence of AffineQep / SmallMotionModel");
   std::vector<wl::AffineQep> out;
-  for (py::handle h : objs) out.push_back(family(h, where));
+  for (py::handle h : objs) out.push_back(family(h, where, "families[" + std::to_string(out.size()) + "]"));
   return out;
 }
 

@@ -96,3 +96,9 @@ def test_stance_boundaries_executor_equals_batch_and_boundaries_are_crossings():
             assert not hexapod.is_stable(model, k - 1e-3 * (1 + abs(k)))
     with pytest.raises(ValueError, match="k_ref"):
         locus.stance_boundaries(msu, reaches, depths, 1.0, 2.0)
+    with pytest.raises(ValueError, match="'reaches'"):
+        locus.stance_boundaries(msu, [0.12, float("nan")], depths, KMIN, KMAX)
+    with pytest.raises(ValueError, match="'depths'"):
+        locus.stance_boundaries(msu, reaches, [], KMIN, KMAX)
+    with pytest.raises(ValueError, match=r"families\[0\]"):
+        locus.imaginary_axis_crossings_batch([None], KMIN, KMAX)
