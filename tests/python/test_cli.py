@@ -52,7 +52,7 @@ def test_reproduce_prints_the_table_and_the_misprint_verdict(capsys, tmp_path):
 
 
 def test_reproduce_rejects_negative_sensor_damping_with_a_clear_error(capsys):
-    assert cli.main(["reproduce", "--sensor-damping", "-1"]) == 1
+    assert cli.main(["reproduce", "--sensor-damping", "-1"]) == 2  # bad input
     assert "beta" in capsys.readouterr().err
 
 

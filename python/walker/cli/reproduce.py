@@ -20,7 +20,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from . import __version__, biped, hexapod, poly
+from .. import __version__, biped, hexapod, poly
 
 # Section-4 data (hexapod.md §8). gamma is printed as 1.5e8, a misprint for 1.5e5 (§11.14).
 SECTION4 = dict(c=5e4, m0=1e3, beta0=3e4, gamma=1.5e5, M=10.0)
@@ -387,7 +387,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     text += "\n" + loci[0]
     maps = None
     if args.section5:
-        from . import section5
+        from .. import section5
 
         s5, maps = section5.report(args.grid, progress=_progress_line("walker reproduce"))
         text += "\n" + s5
@@ -400,7 +400,7 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
         if maps is not None:
             for name in _write_section5_maps(maps, out):
                 print(f"map written to {name}")
-        from .plots import root_locus_figure
+        from ..plots import root_locus_figure
 
         for label, (L, cr) in loci[1].items():
             name = out / f"root_locus_{label.replace(' ', '_')}.png"
@@ -408,8 +408,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
                               xlim=(-60, 5))
             print(f"root locus written to {name}")
     if args.stance_grid > 0:
-        from . import locus
-        from .plots import stance_boundary_figure
+        from .. import locus
+        from ..plots import stance_boundary_figure
 
         msu = hexapod.msu_hexapod()
         n = args.stance_grid
@@ -455,7 +455,7 @@ def locus_report(kmax: float = 1000.0):
     """Root loci of the MSU hexapod (six legs and the tripod) over k in [0, kmax] at a
     mid-workspace stance: tracked branches (adaptive sweep) and the imaginary-axis crossings
     (stability boundaries). Returns (markdown, {label: (locus, crossings)})."""
-    from . import locus
+    from .. import locus
 
     msu = hexapod.msu_hexapod()
     rows, loci = [], {}
@@ -501,7 +501,7 @@ def _progress_line(prefix: str):
 
 
 def _write_section5_maps(maps: dict, out: Path) -> List[Path]:
-    from .plots import stability_maps_figure
+    from ..plots import stability_maps_figure
 
     written = []
     six = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(i)|")}
@@ -521,8 +521,8 @@ def _write_section5_maps(maps: dict, out: Path) -> List[Path]:
 
 
 def cmd_plot_maps(args: argparse.Namespace) -> int:
-    from . import section5
-    from .plots import stability_maps_figure
+    from .. import section5
+    from ..plots import stability_maps_figure
 
     stance = None if args.stance == "six" else list(hexapod.msu_hexapod().tripod)
     variants = {}
@@ -557,7 +557,7 @@ def section4_isotropic_model(args: argparse.Namespace) -> "hexapod.IsotropicMode
 
 
 def cmd_plot_transient(args: argparse.Namespace) -> int:
-    from .plots import transient_figure
+    from ..plots import transient_figure
 
     iso = section4_isotropic_model(args)
     out = Path(args.out)
@@ -569,12 +569,8 @@ def cmd_plot_transient(args: argparse.Namespace) -> int:
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="walker", description="Dynamics and stability analysis of walking machines."
-    )
-    parser.add_argument("--version", action="version", version=f"walker {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True)
+def register(sub) -> None:
+    """Add the `reproduce` and `plot` subcommands."""
     rep = sub.add_parser("reproduce", help="compute the papers' printed values and compare")
     rep.add_argument("--out", default=None, help="directory for report.md (default: print only)")
     rep.add_argument(
@@ -622,18 +618,3 @@ def build_parser() -> argparse.ArgumentParser:
     mp.add_argument("--color", choices=["stability_degree", "fast_degree", "slow_degree"], default="fast_degree",
                     help="the filled quantity: stability degree of the full system or of a reduced problem")
     mp.set_defaults(func=cmd_plot_maps)
-    return parser
-
-
-def main(argv: Optional[Sequence[str]] = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    try:
-        return int(args.func(args))
-    except (ValueError, RuntimeError) as exc:
-        print(f"walker: error: {exc}", file=sys.stderr)
-        return 1
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

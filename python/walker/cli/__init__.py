@@ -1,0 +1,69 @@
+"""The ``walker`` command (console script; ``python -m walker`` too).
+
+``walker reproduce`` is the project's main job (``make demo``): it computes the values the two
+papers print and writes the reproduction report. ``walker hexapod ...`` and
+``walker biped ...`` analyse a user's own machine (``--model msu`` or ``--model FILE.toml``),
+``walker plot ...`` draws single figures. Exit codes: 0 ok, 1 the computation failed, 2 bad
+input (the message names the option or the model file key).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Optional, Sequence
+
+from .. import __version__
+from .common import EXIT_BAD_INPUT, EXIT_FAILED, CliError, is_bad_input
+from .reproduce import (  # noqa: F401  (the report's building blocks, used by tests)
+    DEFAULT_LEG_MASS,
+    DEFAULT_SENSOR_TAU,
+    SECTION4,
+    SECTION4_GAINS,
+    biped_report,
+    biped_rows,
+    locus_report,
+    section4_feet,
+    section4_full_model_report,
+    section4_report,
+    section4_rows,
+)
+
+__all__ = ["main", "build_parser", "CliError"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from . import biped_cmd, hexapod_cmd, reproduce
+
+    parser = argparse.ArgumentParser(
+        prog="walker", description="Dynamics and stability analysis of walking machines.",
+        epilog="Ranges: a:b:n (n values from a to b), log:a:b:n (logarithmic), x,y,z (a list). "
+               "Exit codes: 0 ok, 1 computation failed, 2 bad input.")
+    parser.add_argument("--version", action="version", version=f"walker {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    reproduce.register(sub)
+    hexapod_cmd.register(sub)
+    biped_cmd.register(sub)
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Run the command line `argv` (default sys.argv[1:]); returns the exit code."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
+        return int(exc.code or 0)
+    try:
+        return int(args.func(args))
+    except KeyboardInterrupt:
+        print("walker: interrupted", file=sys.stderr)
+        return 130
+    except (ValueError, RuntimeError) as exc:
+        code = EXIT_BAD_INPUT if is_bad_input(exc) else EXIT_FAILED
+        kind = "bad input" if code == EXIT_BAD_INPUT else "computation failed"
+        print(f"walker: {kind}: {exc}", file=sys.stderr)
+        return code
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
