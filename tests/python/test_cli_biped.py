@@ -235,3 +235,25 @@ def test_asymmetric_body_is_bad_input_for_the_reduced_model(capsys, tmp_path):
         "inertia = [22.24908, 22.24908, 11.12454]", "inertia = [22.0, 20.0, 11.0]"))
     code, _, err = run(capsys, "periodic", "--model", str(f))
     assert code == 2 and "body.inertia" in err
+
+
+def test_periodic_ly0_does_not_depend_on_theta0_invariant_spec_10(capsys):
+    doc = run_json(capsys, "periodic", "--theta0=-0.2:0.2:3")
+    ly = [r[doc["columns"].index("ly0")] for r in doc["rows"]]
+    psi0 = [r[doc["columns"].index("psi0")] for r in doc["rows"]]
+    assert max(ly) - min(ly) < 1e-10
+    # sin ψ0 = (n_x/n_y) tan θ0 is odd in θ0, and θ0 = 0 gives ψ0 = 0
+    assert abs(psi0[0] + psi0[2]) < 1e-10 and abs(psi0[1]) < 1e-12 and abs(psi0[0]) > 1e-4
+
+
+def test_periodic_sweep_keeps_failed_points_as_rows_and_a_single_failure_exits_1(capsys):
+    # at n0 = 1, n1 = 20.5 the axis passes the Euler-angle pole θ = ±π/2 (NumericalError)
+    code, out, err = run(capsys, "periodic", "--n0", "1", "--n1", "1,20.5", "--json")
+    assert code == 0 and "1 of 2 points failed" in err
+    doc = json.loads(out)
+    status = [r[-1] for r in doc["rows"]]
+    assert status[0] == "ok" and status[1].startswith("failed: ") and "π/2" in status[1]
+    assert doc["rows"][1][doc["columns"].index("ly0")] is None
+    assert doc["meta"]["failed"] == 1
+    code, _, err = run(capsys, "periodic", "--n0", "1", "--n1", "20.5")
+    assert code == 1 and "computation failed" in err

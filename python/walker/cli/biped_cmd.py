@@ -20,11 +20,12 @@ from __future__ import annotations
 import argparse
 import itertools
 import math
+import sys
 from typing import Any, Dict, List
 
 import numpy as np
 
-from .. import biped
+from .. import NumericalError, SolverError, biped
 from .common import CliError, Progress, Table, add_output_options, emit, parse_range, save_figure
 
 DEFAULT_MODEL = "beletsky"
@@ -151,7 +152,7 @@ def cmd_gait(args: argparse.Namespace) -> int:
 # ------------------------------------------------------------------ periodic
 
 PERIODIC_COLUMNS = ["n0", "n1", "K0", "theta0", "ly0", "psi0", "delta_phi", "iterations", "residual",
-                    "mu1_re", "mu1_im", "mu2_re", "mu2_im", "mu3_re", "mu3_im"]
+                    "mu1_re", "mu1_im", "mu2_re", "mu2_im", "mu3_re", "mu3_im", "status"]
 
 
 def periodic_row(n0: float, n1: float, K0: float, theta0: float, method: str) -> List[Any]:
@@ -159,7 +160,7 @@ def periodic_row(n0: float, n1: float, K0: float, theta0: float, method: str) ->
     g = biped.find_periodic_gait(n0, n1, K0, theta0, method=method)
     mu = _floquet(g)
     return [n0, n1, K0, theta0, g.ly0, g.psi0, g.delta_phi, g.iterations, g.residual,
-            mu[0].real, mu[0].imag, mu[1].real, mu[1].imag, mu[2].real, mu[2].imag]
+            mu[0].real, mu[0].imag, mu[1].real, mu[1].imag, mu[2].real, mu[2].imag, "ok"]
 
 
 def cmd_periodic(args: argparse.Namespace) -> int:
@@ -188,11 +189,28 @@ def cmd_periodic(args: argparse.Namespace) -> int:
         raise CliError(f"the ranges give {len(combos)} combinations (at most 100000)")
     table = Table(columns=list(PERIODIC_COLUMNS),
                   title=f"natural periodic solution of (4.7) (biped.md §10), parameters from {source}")
+    failed = 0
     with Progress("periodic solutions", total=len(combos), unit="solution") as bar:
         for n0, n1, K0, th0 in combos:
-            table.rows.append(periodic_row(float(n0), float(n1), float(K0), float(th0), args.method))
+            point = [float(n0), float(n1), float(K0), float(th0)]
+            try:
+                table.rows.append(periodic_row(*point, args.method))
+            except (NumericalError, SolverError) as exc:
+                if len(combos) == 1:
+                    raise
+                # in a sweep, a point where the solution does not exist or the search fails
+                # is a row of NaNs with the reason; the other points are still computed
+                failed += 1
+                nan = float("nan")
+                table.rows.append(point + [nan] * 11 + [f"failed: {exc}"])
             bar.update(1)
-    table.meta.update({"method": args.method, "solutions": len(combos),
+    if failed == len(combos):
+        raise NumericalError(f"no periodic solution found at any of the {failed} parameter points "
+                             f"(first: {table.rows[0][-1]})")
+    if failed:
+        print(f"walker: {failed} of {len(combos)} points failed (rows with status 'failed: ...')",
+              file=sys.stderr)
+    table.meta.update({"method": args.method, "solutions": len(combos) - failed, "failed": failed,
                        "ly0_first_approximation": "−(2/315) n1² (biped.md §11)"})
     if len(combos) == 1:
         table.meta["ly0_first"] = biped.ly0_first(float(combos[0][1]))
@@ -224,7 +242,7 @@ def cmd_periodic(args: argparse.Namespace) -> int:
             col = PERIODIC_COLUMNS.index(key)
             x = np.array([r[col] for r in table.rows])
             ax = fig.add_subplot(1, 2, 1)
-            ax.plot(x, [r[4] for r in table.rows], "o-")
+            ax.plot(x, [r[4] for r in table.rows], "o-")  # failed points (NaN) leave gaps
             ax.set_xlabel(key)
             ax.set_ylabel("l_y⁰")
             ax.grid(alpha=0.3)
@@ -321,7 +339,8 @@ def register(sub) -> None:
     for k, what in (("n0", "n0 = P V T0³ / A"), ("n1", "n1 = P y0 T0² / A"), ("K0", "K0 = A / C"),
                     ("theta0", "initial pitch θ0 [rad]")):
         q.add_argument(f"--{k}", default=None, metavar="VALUES",
-                       help=f"{what}: a value, a list x,y,z or a range a:b:n (default: the model's)")
+                       help=f"{what}: a value, a list x,y,z or a range a:b:n (default: the model's; "
+                            f"write --{k}=-1:1:5 for a value starting with '-')")
     q.add_argument("--method", default="newton", choices=("newton", "fixed_point"),
                    help="Newton with the exact Jacobian (default) or the paper's fixed-point iteration (4.8)")
     add_output_options(q)
