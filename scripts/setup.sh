@@ -17,7 +17,8 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git
-              libeigen3-dev libsundials-dev catch2 libbenchmark-dev)
+              libeigen3-dev libsundials-dev catch2 libbenchmark-dev
+              chromium)  # headless: the report test loads report.html (tests/python/test_report.py)
 
 PYTHON="${PYTHON:-python3}"
 python_ok() {
@@ -58,7 +59,7 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
 # Tools the project installs from PyPI into .venv (build backend for the incremental
 # developer build; test, plot and benchmark extras).
-REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest matplotlib threadpoolctl pin distributed tqdm"
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen"
 req_stamp="$VENV/.walker-reqs"
 if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
   log "installing Python packages into $VENV: $REQS"

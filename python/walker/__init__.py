@@ -8,6 +8,10 @@ Submodules mirror the C++ namespaces:
 * :mod:`walker.hexapod` small motions of a walking machine with force feedback
 * :mod:`walker.biped`   biped walking: the 3-D balancer, the comfortable gait, the reduced model (4.7)
 * :mod:`walker.locus`   root-locus sweeps: tracked branches, exact stability boundaries
+* :mod:`walker.models`  TOML model files (physical hexapod, matrix model, biped) and the built-in machines
+* :mod:`walker.plot`    the papers' figures as matplotlib Figures (no pyplot state)
+
+The ``walker`` command (:mod:`walker.cli`): ``walker reproduce``, ``walker hexapod ...``, ``walker biped ...``.
 
 Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
 :class:`walker.InvalidArgumentError` (a :class:`ValueError`), numerical failures
@@ -22,6 +26,7 @@ from ._core import (  # noqa: F401
     __version__,
 )
 from . import biped, hexapod, linalg, locus, ode, poly  # noqa: F401,E402
+from . import models, plot  # noqa: F401,E402  (matplotlib is imported only when a figure is drawn)
 
 __all__ = [
     "Error",
@@ -35,5 +40,7 @@ __all__ = [
     "hexapod",
     "biped",
     "locus",
+    "models",
+    "plot",
     "__version__",
 ]

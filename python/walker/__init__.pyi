@@ -3,7 +3,9 @@ from . import biped as biped
 from . import hexapod as hexapod
 from . import linalg as linalg
 from . import locus as locus
+from . import models as models
 from . import ode as ode
+from . import plot as plot
 from . import poly as poly
 
 __all__ = [
@@ -18,6 +20,8 @@ __all__ = [
     "hexapod",
     "biped",
     "locus",
+    "models",
+    "plot",
     "__version__",
 ]
 __version__: str

@@ -172,6 +172,11 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
 def report(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tuple[str, Dict[str, object]]:
     """The section-5 claims as a Markdown table (and the maps for the figures)."""
     rows, maps = claims(n, progress)
+    return table(rows, n), maps
+
+
+def table(rows: List[Claim], n: int) -> str:
+    """The Markdown table of claims computed by :func:`claims` on an n × n grid."""
     m = hexapod.msu_hexapod()
     lines = [
         "## Hexapod, section 5: the MSU machine's stability claims",
@@ -187,4 +192,4 @@ def report(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
     ]
     for r in rows:
         lines.append(f"| {r.label} | {r.printed} | {r.computed} | {r.verdict} |")
-    return "\n".join(lines) + "\n", maps
+    return "\n".join(lines) + "\n"

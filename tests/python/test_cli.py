@@ -40,17 +40,6 @@ def test_section4_quartic_roots_are_stable_and_delta_is_minus_max_real_part(leg)
         assert -max(np.roots(coeffs).real) == pytest.approx(row.delta, rel=1e-10)
 
 
-def test_reproduce_prints_the_table_and_the_misprint_verdict(capsys, tmp_path):
-    assert cli.main(["reproduce", "--out", str(tmp_path), "--stance-grid", "2"]) == 0
-    out = capsys.readouterr().out
-    assert "stability boundary over the stance grid" in out
-    assert (tmp_path / "stance_boundary_six_legs.png").stat().st_size > 10000
-    assert "reproduces (rounded to 1.2)" in out
-    assert "reproduces (rounded to 14)" in out
-    assert "does not reproduce" in out  # the gamma = 1.5e8 misprint
-    assert (tmp_path / "report.md").read_text(encoding="utf-8").startswith("# walker")
-
-
 def test_reproduce_rejects_negative_sensor_damping_with_a_clear_error(capsys):
     assert cli.main(["reproduce", "--sensor-damping", "-1"]) == 2  # bad input
     assert "beta" in capsys.readouterr().err

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 MODULES = ["walker", "walker.poly", "walker.ode", "walker.linalg", "walker.hexapod",
-           "walker.biped", "walker.locus"]
+           "walker.biped", "walker.locus", "walker.models", "walker.plot"]
 
 
 def stub_path(modname: str) -> Path:

@@ -13,7 +13,7 @@ import sys
 from typing import Optional, Sequence
 
 from .. import __version__
-from .common import EXIT_BAD_INPUT, EXIT_FAILED, CliError, is_bad_input
+from .common import EXIT_BAD_INPUT, EXIT_FAILED, CliError, check_figure_path, is_bad_input
 from .reproduce import (  # noqa: F401  (the report's building blocks, used by tests)
     DEFAULT_LEG_MASS,
     DEFAULT_SENSOR_TAU,
@@ -36,7 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="walker", description="Dynamics and stability analysis of walking machines.",
-        epilog="Ranges: a:b:n (n values from a to b), log:a:b:n (logarithmic), x,y,z (a list). "
+        epilog="Ranges: a:b:n (n values from a to b), log:a:b:n (logarithmic), x,y,z (a list); "
+               "a value starting with a minus sign needs the = form, e.g. --k=-3:0:31. "
                "Exit codes: 0 ok, 1 computation failed, 2 bad input.")
     parser.add_argument("--version", action="version", version=f"walker {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -54,6 +55,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except SystemExit as exc:  # argparse: --help/--version (0) or a usage error (2)
         return int(exc.code or 0)
     try:
+        if getattr(args, "plot", None):
+            check_figure_path(args.plot)
         return int(args.func(args))
     except KeyboardInterrupt:
         print("walker: interrupted", file=sys.stderr)
@@ -63,6 +66,15 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         kind = "bad input" if code == EXIT_BAD_INPUT else "computation failed"
         print(f"walker: {kind}: {exc}", file=sys.stderr)
         return code
+    except Exception as exc:  # a bug in walker: say so, exit 1 (WALKER_DEBUG=1 shows the traceback)
+        import os
+        import traceback
+
+        if os.environ.get("WALKER_DEBUG"):
+            traceback.print_exc()
+        print(f"walker: internal error: {type(exc).__name__}: {exc} (please report it; "
+              "WALKER_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":

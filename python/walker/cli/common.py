@@ -171,12 +171,18 @@ def emit(table: Table, args: argparse.Namespace, out=None) -> None:
                 out.write("  ".join("-" * w for w in widths) + "\n")
 
 
-def save_figure(fig, path: str, option: str = "--plot") -> Path:
+def check_figure_path(path: str, option: str = "--plot") -> Path:
+    """A figure file name walker can write (checked before the computation starts)."""
     p = Path(path)
     if p.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise CliError(f"{option}: '{path}' must end in .png, .pdf or .svg")
-    if p.parent and not p.parent.exists():
+    if not p.parent.is_dir():
         raise CliError(f"{option}: directory '{p.parent}' does not exist")
+    return p
+
+
+def save_figure(fig, path: str, option: str = "--plot") -> Path:
+    p = check_figure_path(path, option)
     fig.savefig(p, dpi=120)
     print(f"figure written to {p}", file=sys.stderr)
     return p

@@ -20,7 +20,7 @@ from typing import List, Optional, Sequence
 
 import numpy as np
 
-from .. import __version__, biped, hexapod, poly
+from .. import biped, hexapod, poly
 
 # Section-4 data (hexapod.md §8). gamma is printed as 1.5e8, a misprint for 1.5e5 (§11.14).
 SECTION4 = dict(c=5e4, m0=1e3, beta0=3e4, gamma=1.5e5, M=10.0)
@@ -366,67 +366,6 @@ def biped_report() -> str:
     return "\n".join(lines) + "\n"
 
 
-def cmd_reproduce(args: argparse.Namespace) -> int:
-    leg = hexapod.IsotropicLeg(
-        m=args.leg_mass,
-        m0=SECTION4["m0"],
-        c=SECTION4["c"],
-        beta=args.sensor_damping if args.sensor_damping is not None else DEFAULT_SENSOR_TAU * SECTION4["c"],
-        beta0=SECTION4["beta0"],
-        gamma=SECTION4["gamma"],
-    )
-    text = (
-        f"# walker {__version__}: reproduction report\n\n"
-        + section4_report(leg, SECTION4["M"], SECTION4_GAINS)
-        + "\n"
-        + section4_full_model_report(leg, SECTION4["M"], SECTION4_GAINS)
-        + "\n"
-        + biped_report()
-    )
-    loci = locus_report()
-    text += "\n" + loci[0]
-    maps = None
-    if args.section5:
-        from .. import section5
-
-        s5, maps = section5.report(args.grid, progress=_progress_line("walker reproduce"))
-        text += "\n" + s5
-    print(text)
-    out = Path(args.out) if args.out else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "report.md").write_text(text, encoding="utf-8")
-        print(f"report written to {out / 'report.md'}")
-        if maps is not None:
-            for name in _write_section5_maps(maps, out):
-                print(f"map written to {name}")
-        from ..plots import root_locus_figure
-
-        for label, (L, cr) in loci[1].items():
-            name = out / f"root_locus_{label.replace(' ', '_')}.png"
-            root_locus_figure(L, name, crossings=cr, title=f"MSU hexapod, {label}, k in [0, 1000]",
-                              xlim=(-60, 5))
-            print(f"root locus written to {name}")
-    if args.stance_grid > 0:
-        from .. import locus
-        from ..plots import stance_boundary_figure
-
-        msu = hexapod.msu_hexapod()
-        n = args.stance_grid
-        sb = locus.stance_boundaries(msu, np.linspace(0.10, 0.24, n), np.linspace(0.06, 0.22, n),
-                                     STANCE_K[0], STANCE_K[1], progress=_progress_line("stance grid"))
-        table = stance_boundary_report(sb)
-        print(table)
-        if out is not None:
-            with (out / "report.md").open("a", encoding="utf-8") as f:
-                f.write("\n" + table)
-            name = out / "stance_boundary_six_legs.png"
-            stance_boundary_figure(sb, name, l2=msu.legs[0].l2,
-                                   title=f"MSU hexapod, six legs: stability boundary in k over the stance grid")
-            print(f"stance-grid boundary written to {name}")
-    return 0
-
-
 STANCE_K = (-50.0, 1000.0)   # the k range of the stance-grid boundary
 
 
@@ -500,26 +439,6 @@ def _progress_line(prefix: str):
     return report
 
 
-def _write_section5_maps(maps: dict, out: Path) -> List[Path]:
-    from ..plots import stability_maps_figure
-
-    written = []
-    six = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(i)|")}
-    tri = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(ii)|")}
-    for name, group, title in (("map_six_legs_k40.png", six, "six legs, k = 40: elasticity models"),
-                               ("map_tripod_k240.png", tri, "tripod, k = 240: elasticity models")):
-        if group:
-            stability_maps_figure(group, out / name, title=title, color="fast_degree")
-            written.append(out / name)
-    slow = maps.get("(iii) six legs, k ≤ 1000")
-    if slow is not None:
-        stability_maps_figure({"six legs (shank c_a = c_l)": slow}, out / "map_six_legs_slow.png",
-                              gain_index=len(slow.gains) - 1, title="the slow conditions (2.12), (2.10)",
-                              color="slow_degree")
-        written.append(out / "map_six_legs_slow.png")
-    return written
-
-
 def cmd_plot_maps(args: argparse.Namespace) -> int:
     from .. import section5
     from ..plots import stability_maps_figure
@@ -572,7 +491,8 @@ def cmd_plot_transient(args: argparse.Namespace) -> int:
 def register(sub) -> None:
     """Add the `reproduce` and `plot` subcommands."""
     rep = sub.add_parser("reproduce", help="compute the papers' printed values and compare")
-    rep.add_argument("--out", default=None, help="directory for report.md (default: print only)")
+    rep.add_argument("--out", default=None,
+                     help="directory for report.html, report.md and the figures (default: print the summary only)")
     rep.add_argument(
         "--leg-mass", type=float, default=DEFAULT_LEG_MASS,
         help="isotropic leg mass m [kg] (not printed in the paper; default 16/6)",
@@ -587,6 +507,8 @@ def register(sub) -> None:
                      help="stances per axis of the stability-boundary grid (0: skip; default 7)")
     rep.add_argument("--grid", type=int, default=24,
                      help="section-5 map resolution per axis (default 24)")
+    from .report import cmd_reproduce
+
     rep.set_defaults(func=cmd_reproduce)
 
     plot = sub.add_parser("plot", help="figures of the time-domain results")
