@@ -202,3 +202,20 @@ def test_report_html_in_headless_chromium_images_decode_and_no_console_messages(
     n_img = len(re.findall(r"<img ", (report / "report.html").read_text(encoding="utf-8")))
     assert len(sizes) == n_img > 5
     assert all(isinstance(s, list) and s[0] > 100 and s[1] > 100 and s[2] > 10 for s in sizes), sizes
+
+
+def test_readme_reproduction_table_matches_the_computed_verdicts(verdicts):
+    from walker import section5
+
+    text = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    part = text.split("## What reproduces from the papers", 1)[1].split("\n## ", 1)[0]
+    rows = [r for r in part.splitlines() if r.startswith("| biped |") or r.startswith("| hexapod |")]
+    claims, _ = section5.claims(8)
+    leg = hexapod.IsotropicLeg(m=cli.DEFAULT_LEG_MASS, m0=1e3, c=5e4, beta=50.0, beta0=3e4, gamma=1.5e5)
+    by_quantity = {v.quantity: v for v in verdicts.values()}
+    by_quantity.update({v.quantity: v for v in V.hexapod_verdicts(leg, 10.0, None, claims) if v.key.startswith("section5")})
+    assert len(rows) == len(by_quantity)
+    for r in rows:
+        cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", r)[1:-1]]
+        v = by_quantity[cells[1]]
+        assert (cells[0], cells[4]) == (v.paper, v.verdict), r
