@@ -38,7 +38,11 @@ for stage in "${stages[@]}"; do
     cmake -S . -B build/install -G Ninja -DWALKER_BUILD_TESTS=OFF >/dev/null
     cmake --install build/install --prefix "$prefix" >/dev/null
     rm -rf build/example
-    cmake -S examples/controller -B build/example -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+    # warnings are errors; no build type: -O2 with assertions, which Eigen's
+    # EIGEN_RUNTIME_NO_MALLOC check needs (examples/controller/CMakeLists.txt). The program
+    # exits non-zero if its online loop allocated or disagrees with the allocating path.
+    cmake -S examples/controller -B build/example -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+          -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     cmake --build build/example -j "$JOBS"
     ./build/example/controller
     rm -rf "$prefix"

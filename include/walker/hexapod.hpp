@@ -12,3 +12,4 @@
 #include "walker/hexapod/simulate.hpp"
 #include "walker/hexapod/small_motion_model.hpp"
 #include "walker/hexapod/stability_map.hpp"
+#include "walker/hexapod/stability_workspace.hpp"

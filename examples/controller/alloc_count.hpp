@@ -1,0 +1,15 @@
+// examples/controller/alloc_count.hpp — the program's global operator new / delete are
+// replaced (alloc_count.cpp) by versions that count every call, so a loop can prove that it
+// does not allocate. Eigen's own allocations go through std::malloc (aligned_malloc), which
+// this does not see: for those the program is compiled with EIGEN_RUNTIME_NO_MALLOC and
+// calls Eigen::internal::set_is_malloc_allowed(false) around the loop.
+#pragma once
+
+namespace controller {
+
+/// Number of calls of any global operator new (all variants) since the program started.
+long operator_new_calls();
+/// Number of calls of any global operator delete (all variants, null pointers included).
+long operator_delete_calls();
+
+}  // namespace controller

@@ -1,0 +1,607 @@
+// walker/hexapod/stability_workspace.hpp — the stability degree (hexapod.md §3) and the
+// Metelitsyn margins of the fast (2.7) and slow (2.12) conditions (§4.3), evaluated over and
+// over (a controller's online loop, a sweep) in PREALLOCATED workspaces: once constructed for
+// a number of stance legs N, nothing below allocates on the heap.
+//
+//   SmallMotionMatrices  the matrices of (1.6) for N legs in symmetric form (M_s, D_s,
+//                        K0, K1 of §3) and the aggregates A_q, A_F, B_q, G_q of (2.10);
+//                        assign(model) copies a validated SmallMotionModel into them.
+//   StanceWorkspace      build_model() (§6.2–§6.5) of a physical hexapod for a stance
+//                        (reach, depth) into a SmallMotionMatrices, for a fixed stance set.
+//   MetelitsynWorkspace  the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
+//                        det(𝒜 w² + ℬ w + 𝒫) = 0 (metelitsyn.hpp) for one size n.
+//   StabilityWorkspace   all three per (matrices, k): δ = −max Re z of det(M_s z² + D_s z +
+//                        K_s(k)) (walker::linalg::QuadraticEigenSolver, eigenvalues-only
+//                        companion path), the fast problem (2.4)–(2.5) and (2.7), the slow
+//                        problem (2.10)–(2.11) and (2.12); returns a plain StabilityReport.
+//
+// The numbers are those of the allocating library functions — stability_degree(),
+// fast_metelitsyn(), slow_metelitsyn() on build_model() — computed by the same operations in
+// the same order (the tests compare them to 1e-10, in practice they agree bit for bit). Not
+// computed here: the exact per-eigenvector Metelitsyn test (MetelitsynMargins::exact_margin),
+// which needs the QEP eigenvectors, whose extraction allocates.
+//
+// Allocation (verified by the tests with a counting malloc, and by examples/controller with a
+// counting operator new plus Eigen's EIGEN_RUNTIME_NO_MALLOC check):
+//   * constructors allocate; update(), assign(), evaluate() do not, for matrices of the size
+//     the workspace was made for;
+//   * the QEP of the full system must take the companion path (QepMethod::Auto does when
+//     rcond_1(M_s) > 1e-10: always for a physical machine, M_s being its kinetic energy); the
+//     QZ fallback would allocate;
+//   * errors are thrown only on failure, and messages are built only then (the library's
+//     `require(cond, arg_context(...))` builds its message eagerly, which allocates; the
+//     checks here are written as `if (!cond) fail(...)`). A stance update that fails re-runs
+//     build_model() to throw the library's own exception and message.
+// Not thread-safe: one workspace per thread.
+#pragma once
+
+#include <walker/error.hpp>
+#include <walker/hexapod/physical_model.hpp>
+#include <walker/hexapod/small_motion_model.hpp>
+#include <walker/linalg/quadratic_eigen.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace walker::hexapod {
+
+// ---- the model's matrices in preallocated storage -------------------------------------------
+
+class StanceWorkspace;
+
+/// The matrices of the small-motion model (1.6) for N stance legs, preallocated: the symmetric
+/// form of hexapod.md §3 (M_s, D_s, K_s(k) = K0 + k K1; n = 6 + 3N) and the aggregates of
+/// (2.10) (A_q, A_F, B_q, G_q), with the legs (symmetric matrices symmetrised) and their L_i.
+/// Blocks that are structurally zero are zeroed once and never written.
+class SmallMotionMatrices {
+ public:
+  using Index = Eigen::Index;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  using Matrix36d = Eigen::Matrix<double, 3, 6>;
+
+  /// Storage for num_legs >= 3 stance legs (allocates).
+  explicit SmallMotionMatrices(Index num_legs) {
+    if (num_legs < 3)
+      fail<InvalidArgument>(arg_context("SmallMotionMatrices", "num_legs"),
+                            "at least 3 stance legs are needed, got ", num_legs);
+    N_ = num_legs;
+    const Index n = dimension();
+    legs_.assign(static_cast<std::size_t>(N_), Leg{});
+    L_.assign(static_cast<std::size_t>(N_), Matrix36d::Zero());
+    M_ = Eigen::MatrixXd::Zero(n, n);
+    D_ = Eigen::MatrixXd::Zero(n, n);
+    K0_ = Eigen::MatrixXd::Zero(n, n);
+    K1_ = Eigen::MatrixXd::Zero(n, n);
+    A_.setZero();
+    Lsum_.setZero();
+    Aq_.setZero();
+    AF_.setZero();
+    Bq_.setZero();
+    Gq_.setZero();
+  }
+
+  /// Copy a validated model of the same number of legs (DimensionError otherwise). No allocation.
+  void assign(const SmallMotionModel& model) {
+    if (model.num_legs() != N_)
+      fail<DimensionError>(arg_context("SmallMotionMatrices::assign", "model"), "has ",
+                           model.num_legs(), " stance legs, this workspace is for ", N_);
+    A_ = model.A();
+    for (Index j = 0; j < N_; ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      const Leg& leg = model.legs()[u];
+      legs_[u] = leg;
+      // (not model.L(j): its range check builds its message eagerly, i.e. allocates)
+      L_[u] = leg.has_L ? leg.L : SmallMotionModel::foot_L(leg.r);
+    }
+    Lsum_ = model.foot_inertia();
+    Aq_ = model.A_q();
+    AF_ = model.A_F();
+    Bq_ = model.B_q();
+    Gq_ = model.G_q();
+    assemble_blocks();
+  }
+
+  Index num_legs() const { return N_; }
+  /// n = 6 + 3N.
+  Index dimension() const { return 6 + 3 * N_; }
+  /// Body kinetic-energy matrix A (6x6, symmetrised).
+  const Matrix6d& A() const { return A_; }
+  /// Stance leg j (0-based, in the order of the model / the stance set).
+  const Leg& leg(Index j) const { return legs_[static_cast<std::size_t>(j)]; }
+  /// L_j = [E, -[r_j]x] (1.1) (or the leg's explicit L).
+  const Matrix36d& L(Index j) const { return L_[static_cast<std::size_t>(j)]; }
+  /// Σ L_i'L_i, A_q, A_F, B_q, G_q (2.10) — as SmallMotionModel's accessors.
+  const Matrix6d& foot_inertia() const { return Lsum_; }
+  const Matrix6d& A_q() const { return Aq_; }
+  const Matrix6d& A_F() const { return AF_; }
+  const Matrix6d& B_q() const { return Bq_; }
+  const Matrix6d& G_q() const { return Gq_; }
+  /// M_s, D_s, K0, K1 of the symmetric form (§3): = SmallMotionModel::mass_matrix(),
+  /// damping_matrix(), stiffness() with Form::Symmetric.
+  const Eigen::MatrixXd& M() const { return M_; }
+  const Eigen::MatrixXd& D() const { return D_; }
+  const Eigen::MatrixXd& K0() const { return K0_; }
+  const Eigen::MatrixXd& K1() const { return K1_; }
+
+ private:
+  friend class StanceWorkspace;
+
+  // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's constructor).
+  void aggregate() {
+    Lsum_.setZero();
+    Aq_ = A_;
+    AF_ = A_;
+    Bq_.setZero();
+    Gq_.setZero();
+    for (std::size_t i = 0; i < legs_.size(); ++i) {
+      const Matrix36d& Li = L_[i];
+      const Leg& leg = legs_[i];
+      Lsum_ += Li.transpose() * Li;
+      Aq_ += Li.transpose() * leg.A0 * Li;
+      AF_ += Li.transpose() * leg.A_star;
+      Bq_ += Li.transpose() * leg.B0 * Li;
+      Gq_ += Li.transpose() * leg.G * Li;
+    }
+    symmetrise(Lsum_);
+    symmetrise(Aq_);
+    symmetrise(Bq_);
+    symmetrise(Gq_);
+  }
+  static void symmetrise(Matrix6d& X) {  // X <- sym X = (X + X')/2 (linalg::sym)
+    const Matrix6d S = (X + X.transpose()) / 2.0;
+    X = S;
+  }
+
+  // The nonzero blocks of M_s, D_s, K0, K1 (hexapod.md §3, symmetric-form table).
+  void assemble_blocks() {
+    M_.topLeftCorner<6, 6>() = Aq_;
+    D_.topLeftCorner<6, 6>() = Bq_;
+    K0_.topLeftCorner<6, 6>() = Gq_;
+    for (Index j = 0; j < N_; ++j) {
+      const Leg& leg = legs_[static_cast<std::size_t>(j)];
+      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+      const Index c = 6 + 3 * j;
+      M_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
+      M_.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;  // A_i^* - A_i^0 L_i
+      M_.block<3, 3>(c, c) = leg.A + leg.A0;
+      D_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(-Lj.transpose() * leg.B0);
+      D_.block<3, 6>(c, 0) = -leg.B0 * Lj;  // -B_i^0 L_i
+      D_.block<3, 3>(c, c) = leg.B + leg.B0;
+      K0_.block<6, 3>(0, c) = -Lj.transpose() * leg.G;  // -L_j'(G_j + k C_j)
+      K1_.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
+      K0_.block<3, 6>(c, 0) = -leg.G * Lj;  // -G_i L_i
+      K0_.block<3, 3>(c, c) = leg.C + leg.G;  // (1+k)C_i + G_i
+      K1_.block<3, 3>(c, c) = leg.C;
+    }
+  }
+
+  Index N_ = 0;
+  std::vector<Leg> legs_;
+  std::vector<Matrix36d> L_;
+  Matrix6d A_, Lsum_, Aq_, AF_, Bq_, Gq_;
+  Eigen::MatrixXd M_, D_, K0_, K1_;
+};
+
+// ---- the physical hexapod at a new stance ---------------------------------------------------
+
+namespace detail {
+/// The numbers of leg_stance() (§6.2) into `st`, without allocating; false where leg_stance()
+/// would throw (the caller then calls leg_stance() for the exception).
+inline bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
+                            const StanceOptions& opt, LegStance& st) {
+  if (!(std::isfinite(reach) && std::isfinite(depth))) return false;
+  const double sg = leg.side;
+  const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
+  const double ce = std::cos(leg.l0_elevation), se = std::sin(leg.l0_elevation);
+  st.reach = reach;
+  st.depth = depth;
+  st.p1 = leg.suspension;
+  st.foot = leg.suspension + reach * eo - depth * ez;
+  st.p2 = leg.suspension + leg.l0 * (ce * eo + se * ez);
+  const double u = reach - leg.l0 * ce, v = -depth - leg.l0 * se;
+  st.s = std::hypot(u, v);
+  st.d_axis = reach;
+  st.d_out = leg.l1 + leg.l2 - st.s;
+  st.d_in = st.s - std::abs(leg.l1 - leg.l2);
+  const double tol = opt.min_distance * (leg.l1 + leg.l2);
+  for (double d : {st.d_axis, st.d_out, st.d_in})
+    if (d <= 0 || d < tol) return false;
+  const double psi = std::atan2(v, u);
+  const double cb = std::clamp(
+      (leg.l1 * leg.l1 + st.s * st.s - leg.l2 * leg.l2) / (2 * leg.l1 * st.s), -1.0, 1.0);
+  const double beta = std::acos(cb);
+  const double th2abs = knee == KneeBranch::Up ? psi + beta : psi - beta;
+  st.p3 = st.p2 + leg.l1 * (std::cos(th2abs) * eo + std::sin(th2abs) * ez);
+  const double alpha = std::atan2(v - leg.l1 * std::sin(th2abs), u - leg.l1 * std::cos(th2abs));
+  constexpr double pi = 3.141592653589793238462643383279;
+  const double th3 = std::remainder(alpha - th2abs, 2 * pi);
+  st.theta << 0, std::remainder(th2abs - leg.l0_elevation, 2 * pi), th3;
+  st.Jf.col(0) = ez.cross(st.foot - st.p1);
+  st.Jf.col(1) = n.cross(st.foot - st.p2);
+  st.Jf.col(2) = n.cross(st.foot - st.p3);
+  const double det = st.Jf.determinant();
+  const double scale = leg.l0 + leg.l1 + leg.l2;
+  if (!(std::abs(det) / (scale * scale * scale) >= opt.min_jacobian_det)) return false;
+  st.Jf_inv = st.Jf.inverse();
+  return true;
+}
+}  // namespace detail
+
+/// build_model(machine, reach, depth, stance_legs, opt) (hexapod.md §6.2–§6.5) for a fixed
+/// machine and stance set, into preallocated storage: construct once (validates and
+/// allocates), then update(reach, depth) per stance — every foot at f = s_i + ρ e_o − h e_z,
+/// the other legs swinging rigid with the body, exactly as build_model() — without allocating.
+class StanceWorkspace {
+ public:
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+  /// machine: validated here (validate()); stance_legs: 0-based, distinct, >= 3 (the order is
+  /// the order of the model's legs). InvalidArgument naming the argument otherwise.
+  StanceWorkspace(const PhysicalHexapod& machine, std::vector<int> stance_legs,
+                  const StanceOptions& opt = {})
+      : machine_(machine),
+        stance_(std::move(stance_legs)),
+        opt_(opt),
+        matrices_(static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))),
+        ms_llt_(6 + 3 * static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))) {
+    constexpr const char* where = "StanceWorkspace";
+    validate(machine_);
+    const int nl = static_cast<int>(machine_.legs.size());
+    require(stance_.size() >= 3, arg_context(where, "stance_legs"),
+            "at least 3 stance legs are needed, got ", stance_.size());
+    in_stance_.assign(machine_.legs.size(), 0);
+    for (int i : stance_) {
+      require(i >= 0 && i < nl, arg_context(where, "stance_legs"), "leg index ", i,
+              " out of range [0, ", nl, ")");
+      require(!in_stance_[static_cast<std::size_t>(i)], arg_context(where, "stance_legs"),
+              "leg ", i, " listed twice");
+      in_stance_[static_cast<std::size_t>(i)] = 1;
+    }
+    require(std::isfinite(opt_.min_distance) && opt_.min_distance >= 0 &&
+                std::isfinite(opt_.min_jacobian_det) && opt_.min_jacobian_det >= 0,
+            arg_context(where, "opt"), "tolerances must be finite and >= 0, got min_distance = ",
+            opt_.min_distance, ", min_jacobian_det = ", opt_.min_jacobian_det);
+    stances_.assign(machine_.legs.size(), LegStance{});
+    body_A_ = body_inertia(machine_.body);
+  }
+
+  /// The model at the stance (reach, depth) [m] (§6.2): the numbers of
+  /// build_model(machine, reach, depth, stance_legs, opt).model. No allocation. Errors are
+  /// build_model()'s (it is re-run to throw them): InvalidArgument for a foot outside the
+  /// workspace or a near-singular stance, NumericalError for a singular foot Jacobian, and the
+  /// model's validation (collinear feet, M_s not positive definite). After an error the
+  /// matrices are unspecified until the next successful update.
+  const SmallMotionMatrices& update(double reach, double depth) {
+    if (!try_update(reach, depth)) {
+      (void)build_model(machine_, reach, depth, stance_, opt_);  // throws the library's error
+      fail<NumericalError>("StanceWorkspace::update: stance (reach = ", reach, ", depth = ",
+                           depth, ") failed a check that build_model() passes");
+    }
+    return matrices_;
+  }
+
+  /// The matrices of the last successful update().
+  const SmallMotionMatrices& matrices() const { return matrices_; }
+  /// The geometry of every machine leg at the last stance (index = machine leg).
+  const std::vector<LegStance>& stances() const { return stances_; }
+  /// Minima over the stance legs of the distances to the singular sets (§6.2) [m].
+  double d_axis() const { return d_axis_; }
+  double d_out() const { return d_out_; }
+  double d_in() const { return d_in_; }
+  const std::vector<int>& stance_legs() const { return stance_; }
+  const PhysicalHexapod& machine() const { return machine_; }
+
+ private:
+  bool try_update(double reach, double depth) {
+    const int nl = static_cast<int>(machine_.legs.size());
+    Matrix6d A = body_A_;
+    for (int i = 0; i < nl; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const PhysicalLeg& leg = machine_.legs[u];
+      if (!detail::leg_stance_into(leg, reach, depth, machine_.knee, opt_, stances_[u])) return false;
+      const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
+      A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
+      if (!in_stance_[u]) A += leg_mass_matrix(leg, stances_[u]).topLeftCorner<6, 6>();  // swing
+    }
+    double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
+    for (std::size_t t = 0; t < stance_.size(); ++t) {
+      const auto u = static_cast<std::size_t>(stance_[t]);
+      const LegStance& st = stances_[u];
+      const LegMatrices m = stance_leg_matrices(machine_.legs[u], st, machine_.sensor);
+      A += m.A_leg;
+      Leg& leg = matrices_.legs_[t];
+      leg.r = st.foot;
+      leg.has_L = false;
+      leg.A = m.A;
+      leg.A0 = m.A0;
+      leg.A_star = m.A_star;
+      leg.B = m.B;
+      leg.B0 = m.B0;
+      leg.C = m.C;
+      leg.G = m.G;
+      matrices_.L_[t] = SmallMotionModel::foot_L(st.foot);
+      da = std::min(da, st.d_axis);
+      dout = std::min(dout, st.d_out);
+      din = std::min(din, st.d_in);
+    }
+    matrices_.A_ = (0.5 * (A + A.transpose())).eval();  // §9 (build_model)
+    matrices_.aggregate();
+    // SmallMotionModel's validation that can fail for a physical machine: rank of Σ L_i'L_i
+    // (collinear feet) and M_s > 0 (the per-leg matrices are SPD / PSD by construction).
+    {
+      const Eigen::SelfAdjointEigenSolver<Matrix6d> es(matrices_.Lsum_, Eigen::EigenvaluesOnly);
+      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
+      if (!(lmin > ModelTolerances{}.rank * lmax)) return false;
+    }
+    matrices_.assemble_blocks();
+    ms_llt_.compute(matrices_.M_);  // reads the lower triangle (as is_positive_definite(sym M_s))
+    if (ms_llt_.info() != Eigen::Success || !(ms_llt_.matrixLLT().diagonal().array() > 0).all())
+      return false;
+    d_axis_ = da;
+    d_out_ = dout;
+    d_in_ = din;
+    return true;
+  }
+
+  PhysicalHexapod machine_;
+  std::vector<int> stance_;
+  StanceOptions opt_;
+  SmallMotionMatrices matrices_;
+  Eigen::LLT<Eigen::MatrixXd> ms_llt_;
+  std::vector<char> in_stance_;
+  std::vector<LegStance> stances_;
+  Matrix6d body_A_;
+  double d_axis_ = 0, d_out_ = 0, d_in_ = 0;
+};
+
+// ---- the Metelitsyn bounds in preallocated storage ------------------------------------------
+
+/// The sufficient part of MetelitsynMargins (metelitsyn.hpp) for det(𝒜 w² + ℬ w + 𝒫) = 0.
+struct MetelitsynBounds {
+  double b0 = 0;          ///< λmin(ℬ)
+  double e0_sq = 0;       ///< σmax(𝒫_a)²
+  double mu = 0;          ///< λmin(b0² 𝒫_s − e0² 𝒜): > 0 is the matrix condition (2.7)/(2.12)
+  double rho = 0;         ///< b0² λmin(𝒫_s, 𝒜) / e0²: > 1 ⇔ μ > 0 (±inf if 𝒫_a = 0)
+  double mu_scalar = 0;   ///< b0² λmin(𝒫_s) − e0² λmax(𝒜): > 0 is the scalar condition
+  double rho_scalar = 0;  ///< b0² λmin(𝒫_s) / (e0² λmax(𝒜)) (±inf if 𝒫_a = 0)
+  bool matrix_condition = false;  ///< μ > 0
+  bool scalar_condition = false;  ///< μ_scalar > 0
+};
+
+/// metelitsyn()'s bounds (μ, ρ, μ_scalar, ρ_scalar; not the per-eigenvector test) for n x n
+/// problems, in preallocated storage. 𝒜, ℬ must be symmetric positive definite (they are, for
+/// the fast and slow problems of a validated model; not re-checked for symmetry here — a
+/// failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
+class MetelitsynWorkspace {
+ public:
+  using Index = Eigen::Index;
+  using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
+
+  explicit MetelitsynWorkspace(Index n) : n_(checked_size(n)), es_(n_), svd_(n_, n_), llt_(n_) {
+    for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
+  }
+
+  Index size() const { return n_; }
+
+  /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
+  MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal) {
+    constexpr const char* where = "MetelitsynWorkspace::evaluate";
+    for (const MatrixRef* X : {&Acal, &Bcal, &Pcal})
+      if (X->rows() != n_ || X->cols() != n_)
+        fail<DimensionError>(arg_context(where, "Acal, Bcal, Pcal"), "must be ", n_, " x ", n_,
+                             " (the workspace size), got ", X->rows(), " x ", X->cols());
+    // the operations of metelitsyn() and linalg::{sym, asym, lambda_min, lambda_max,
+    // sigma_max, generalized_lambda_min}, in their order
+    As_ = (Acal + Acal.transpose()) / 2.0;
+    Bs_ = (Bcal + Bcal.transpose()) / 2.0;
+    Ps_ = (Pcal + Pcal.transpose()) / 2.0;
+    Pa_ = (Pcal - Pcal.transpose()) / 2.0;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    MetelitsynBounds m;
+    m.b0 = lambda(Bs_, false);
+    if (!(m.b0 > 0))
+      fail<NumericalError>(where, ": 'Bcal' is not positive definite (smallest eigenvalue ", m.b0, ")");
+    svd_.compute(Pa_);
+    const double e0 = svd_.singularValues()(0);
+    m.e0_sq = e0 * e0;
+    const double b0sq = m.b0 * m.b0;
+    W_ = b0sq * Ps_ - m.e0_sq * As_;
+    m.mu = lambda(W_, false);  // (2.7) / (2.12), matrix form
+    // λmin(𝒫_s, 𝒜) = λmin(L^{-1} 𝒫_s L^{-T}), 𝒜 = L L'
+    llt_.compute(As_);
+    if (llt_.info() != Eigen::Success || !(llt_.matrixLLT().diagonal().array() > 0).all())
+      fail<NumericalError>(where, ": 'Acal' is not positive definite (Cholesky failed)");
+    C_ = Ps_;
+    llt_.matrixL().solveInPlace(C_);
+    T_ = C_.transpose();
+    llt_.matrixL().solveInPlace(T_);
+    const double gmin = lambda(T_, false);
+    const double ps_min = lambda(Ps_, false), a_max = lambda(As_, true);
+    m.mu_scalar = b0sq * ps_min - m.e0_sq * a_max;  // scalar form
+    if (m.e0_sq > 0) {
+      m.rho = b0sq * gmin / m.e0_sq;
+      m.rho_scalar = b0sq * ps_min / (m.e0_sq * a_max);
+    } else {
+      m.rho = gmin > 0 ? inf : -inf;
+      m.rho_scalar = ps_min > 0 ? inf : -inf;
+    }
+    m.matrix_condition = m.mu > 0;
+    m.scalar_condition = m.mu_scalar > 0;
+    return m;
+  }
+
+ private:
+  static Index checked_size(Index n) {
+    if (n < 1) fail<InvalidArgument>(arg_context("MetelitsynWorkspace", "n"), "must be >= 1, got ", n);
+    return n;
+  }
+
+  // λmin / λmax of sym(X) (linalg::lambda_min / lambda_max); X is overwritten by sym(X).
+  double lambda(Eigen::MatrixXd& X, bool largest) {
+    C_ = (X + X.transpose()) / 2.0;
+    X = C_;
+    es_.compute(X, Eigen::EigenvaluesOnly);
+    if (es_.info() != Eigen::Success)
+      fail<NumericalError>("MetelitsynWorkspace: symmetric eigensolver failed");
+    return largest ? es_.eigenvalues()(n_ - 1) : es_.eigenvalues()(0);
+  }
+
+  Index n_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd As_, Bs_, Ps_, Pa_, W_, C_, T_;
+};
+
+// ---- the whole evaluation ---------------------------------------------------------------------
+
+/// One evaluation of StabilityWorkspace: the model at gain k.
+struct StabilityReport {
+  double k = 0;                 ///< force-feedback gain
+  double stability_degree = 0;  ///< δ = −max Re z of det(M_s z² + D_s z + K_s(k)) (§3) [1/s]
+  bool stable = false;          ///< δ > 0
+  MetelitsynBounds fast;        ///< (2.7): metelitsyn(Λ, 𝓜, 𝓝) of the fast problem (2.4)–(2.5)
+  MetelitsynBounds slow;        ///< (2.12): metelitsyn(S G_q S, S B_q S, S (A_q + k A_F) S) (2.11)
+  double ell = 0;               ///< the length unit ℓ of (2.12) [m], S = diag(E3, E3/ℓ)
+};
+
+/// δ (§3) and the fast (2.7) and slow (2.12) Metelitsyn bounds of a model with N stance legs,
+/// per gain, in preallocated storage (see the file header). evaluate() equals
+///   stability_degree(model, k), fast_metelitsyn(model, k), slow_metelitsyn(model, k, ell)
+/// (the μ, ρ, μ_scalar, ρ_scalar, b0, e0² fields) of the allocating functions.
+class StabilityWorkspace {
+ public:
+  using Index = Eigen::Index;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+  /// Workspace for num_legs >= 3 stance legs (allocates everything).
+  explicit StabilityWorkspace(Index num_legs)
+      : N_(checked_legs(num_legs)),
+        own_(num_legs),
+        qep_(6 + 3 * num_legs),
+        fast_(3 * num_legs),
+        slow_(6) {
+    const Index m = 3 * N_;
+    U_.setZero(6, m);
+    V_.setZero(6, m);
+    X_.setZero(6, m);
+    Lambda_.setZero(m, m);
+    Mcal_.setZero(m, m);
+    Ncal_.setZero(m, m);
+    prod_.setZero(m, m);
+    G6_.setZero(6, 6);
+    B6_.setZero(6, 6);
+    P6_.setZero(6, 6);
+  }
+
+  Index num_legs() const { return N_; }
+
+  /// Evaluate at gain k with the slow condition's length unit ell [m] (> 0; the spec's l_d,
+  /// PhysicalHexapod::length_unit). No allocation. InvalidArgument for a non-finite k or a bad
+  /// ell, DimensionError for matrices of another number of legs, NumericalError from the
+  /// solvers.
+  StabilityReport evaluate(const SmallMotionMatrices& s, double k, double ell) {
+    constexpr const char* where = "StabilityWorkspace::evaluate";
+    if (s.num_legs() != N_)
+      fail<DimensionError>(arg_context(where, "matrices"), "have ", s.num_legs(),
+                           " stance legs, this workspace is for ", N_);
+    if (!std::isfinite(k)) fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
+    if (!(std::isfinite(ell) && ell > 0))
+      fail<InvalidArgument>(arg_context(where, "ell"), "length unit must be positive and finite, got ", ell);
+    StabilityReport r;
+    r.k = k;
+    r.ell = ell;
+    // §3: the 6N + 12 roots (M, D are re-factorised only when they changed)
+    const linalg::QepResult& q = qep_.compute_affine(s.M(), s.D(), s.K0(), s.K1(), k);
+    double mx = -std::numeric_limits<double>::infinity();
+    for (Index i = 0; i < q.values.size(); ++i) {
+      const std::complex<double> z = q.values[i];
+      if (std::isfinite(z.real()) && std::isfinite(z.imag())) mx = std::max(mx, z.real());
+    }
+    r.stability_degree = -mx;
+    r.stable = r.stability_degree > 0;
+    fast_problem(s, k);
+    r.fast = fast_.evaluate(Lambda_, Mcal_, Ncal_);  // (2.7)
+    slow_problem(s, k, ell);
+    r.slow = slow_.evaluate(G6_, B6_, P6_);  // (2.12)
+    return r;
+  }
+
+  /// evaluate() on a validated model of N legs (copied into the workspace's own storage).
+  StabilityReport evaluate(const SmallMotionModel& model, double k, double ell) {
+    own_.assign(model);
+    return evaluate(own_, k, ell);
+  }
+
+  /// The fast problem (2.4)–(2.5) of the last evaluate(): Λ, 𝓜, 𝓝 (3N x 3N).
+  const Eigen::MatrixXd& Lambda() const { return Lambda_; }
+  const Eigen::MatrixXd& Mcal() const { return Mcal_; }
+  const Eigen::MatrixXd& Ncal() const { return Ncal_; }
+  /// The roots of the last evaluate() (QEP order, linalg::QuadraticEigenSolver).
+  const Eigen::VectorXcd& roots() const { return qep_.result().values; }
+
+ private:
+  static Index checked_legs(Index num_legs) {
+    if (num_legs < 3)
+      fail<InvalidArgument>(arg_context("StabilityWorkspace", "num_legs"),
+                            "at least 3 stance legs are needed, got ", num_legs);
+    return num_legs;
+  }
+
+  // fast_reduced(model, k, false) (2.5) into Lambda_, Mcal_, Ncal_.
+  void fast_problem(const SmallMotionMatrices& s, double k) {
+    Lambda_.setZero();
+    Mcal_.setZero();
+    Ncal_.setZero();
+    for (Index j = 0; j < N_; ++j) {
+      const Leg& leg = s.leg(j);
+      const Eigen::Matrix<double, 3, 6>& Lj = s.L(j);
+      U_.middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
+      V_.middleCols<3>(3 * j) = Lj.transpose() * leg.C;
+      Lambda_.block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;  // Λ0
+      Mcal_.block<3, 3>(3 * j, 3 * j) = leg.B;             // 𝓜
+      Ncal_.block<3, 3>(3 * j, 3 * j) = (1 + k) * leg.C;   // 𝓝0
+    }
+    aq_llt_.compute(s.A_q());
+    if (aq_llt_.info() != Eigen::Success)
+      fail<NumericalError>("StabilityWorkspace: Cholesky factorisation of A_q failed");
+    X_ = U_;
+    aq_llt_.solveInPlace(X_);  // A_q^{-1} U
+    prod_.noalias() = U_.transpose() * X_;
+    Lambda_ -= prod_;  // Λ1 (2.5)
+    prod_ = (Lambda_ + Lambda_.transpose()) / 2.0;
+    Lambda_ = prod_;
+    Ncal_.noalias() -= k * (X_.transpose() * V_);  // 𝓝1 (2.5)
+  }
+
+  // slow_metelitsyn(model, k, ell)'s (𝒜, ℬ, 𝒫) = S (G_q, B_q, A_q + k A_F) S (2.11).
+  void slow_problem(const SmallMotionMatrices& s, double k, double ell) {
+    Eigen::Matrix<double, 6, 1> sd;
+    sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
+    const auto S = sd.asDiagonal();
+    const Matrix6d G = S * s.G_q() * S;
+    const Matrix6d B = S * s.B_q() * S;
+    const Matrix6d P = S * Matrix6d(s.A_q() + k * s.A_F()) * S;
+    G6_ = G;
+    B6_ = B;
+    P6_ = P;
+  }
+
+  Index N_;
+  SmallMotionMatrices own_;
+  linalg::QuadraticEigenSolver qep_;
+  MetelitsynWorkspace fast_, slow_;
+  Eigen::LLT<Matrix6d> aq_llt_;
+  Eigen::MatrixXd U_, V_, X_, Lambda_, Mcal_, Ncal_, prod_, G6_, B6_, P6_;
+};
+
+}  // namespace walker::hexapod
