@@ -823,3 +823,44 @@ TEST_CASE("QepCallback: a non-affine family D(p) = diag(sin p - c_i) crosses at 
   empty.n = 3;
   CHECK_THROWS_AS(walker::locus::root_locus(empty, ps), walker::InvalidArgument);
 }
+
+TEST_CASE("imaginary_axis_crossings: twelve real roots crossing z = 0 together at k = -1 - gamma/c "
+          "(isotropic six-leg model) report multiplicity 12, the change of the right-half-plane "
+          "root count across k (regression: real roots with Im z = -1e-14 were dropped as mirrors)",
+          "[locus]") {
+  walker::hexapod::IsotropicLeg leg;
+  leg.m = 0.5;
+  leg.m0 = 1e3;
+  leg.c = 5e4;
+  leg.beta = 50;
+  leg.beta0 = 3e4;
+  leg.gamma = 1.5e5;
+  std::vector<Eigen::Vector3d> feet;
+  for (double x : {0.35, 0.0, -0.35})
+    for (double y : {0.3, -0.3}) feet.emplace_back(x, y, -0.2);
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A.diagonal() << 16, 16, 16, 1.2, 1.5, 2.0;
+  const walker::hexapod::IsotropicModel model(A, feet, leg);
+  const AffineQep q = walker::locus::gain_family(model.to_small_motion_model());
+  const double kstar = -1 - leg.gamma / leg.c;
+  auto rhp = [&](double p) {
+    const auto z = walker::linalg::quadratic_eigen(q.M0 + p * q.M1, q.D0 + p * q.D1, q.K0 + p * q.K1).values;
+    return static_cast<int>((z.real().array() > 0).count());
+  };
+  const int jump = rhp(kstar - 1e-3) - rhp(kstar + 1e-3);
+  for (int grid : {0, 101}) {  // adaptive sweep, and a given 101-point grid locus
+    const auto got = grid == 0 ? walker::locus::imaginary_axis_crossings(q, -10.0, 0.0)
+                               : walker::locus::imaginary_axis_crossings(
+                                     q, walker::locus::root_locus(q, walker::locus::uniform_grid(-10.0, 0.0, grid)));
+    const auto it = std::find_if(got.begin(), got.end(), [&](const walker::locus::Crossing& c) {
+      return std::abs(c.p - kstar) <= 1e-9;
+    });
+    REQUIRE(it != got.end());
+    std::printf("[locus] real crossing at k = %.15g (grid %d): multiplicity %d, RHP count change %d\n",
+                it->p, grid, it->multiplicity, jump);
+    CHECK(jump == 12);
+    CHECK(it->multiplicity == jump);
+    CHECK(it->direction == walker::locus::CrossingDirection::Stabilising);
+    CHECK(std::abs(it->omega) <= 1e-9);
+  }
+}

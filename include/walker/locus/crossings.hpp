@@ -152,6 +152,12 @@ inline void check_range(double pmin, double pmax, const char* where) {
           ", pmax = ", pmax);
 }
 
+/// z is the lower copy of a conjugate pair (its upper partner carries the crossing). A real root
+/// has no partner: the eigensolver returns it with Im z at rounding level of either sign, so
+/// only Im z below -1e-9 (1 + |z|) counts as a mirror (dropping real roots with Im z = -1e-14
+/// under-counted the multiplicity of real crossings).
+inline bool lower_mirror(std::complex<double> z) { return z.imag() < -1e-9 * (1 + std::abs(z)); }
+
 }  // namespace detail
 
 /// Crossings of a given locus (its steps are the brackets, (C1)–(C3)); the locus should come from
@@ -174,7 +180,7 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
       const std::complex<double> z0 = loc.roots(i, b), z1 = loc.roots(i + 1, b);
       if (!detail::finite(z0) || !detail::finite(z1)) continue;
       if (detail::axis_side(z0.real()) == detail::axis_side(z1.real())) continue;
-      if (z0.imag() < 0 && z1.imag() < 0) continue;  // mirror of the +imag branch
+      if (detail::lower_mirror(z0) && detail::lower_mirror(z1)) continue;  // mirror of a +imag branch
       brs.push_back({loc.p[i], loc.p[i + 1], z0, z1, loc.slope(i, b), loc.slope(i + 1, b), b});
     }
   if (brs.empty()) return {};
@@ -190,7 +196,7 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
   });
   std::vector<Crossing> kept;
   for (const auto& c : found)
-    if (c.z.imag() >= 0) kept.push_back(c);
+    if (!detail::lower_mirror(c.z)) kept.push_back(c);
   std::sort(kept.begin(), kept.end(), [](const Crossing& x, const Crossing& y) {
     return x.p < y.p || (x.p == y.p && x.branch < y.branch);
   });
