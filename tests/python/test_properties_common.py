@@ -176,16 +176,21 @@ def _short(x: Any) -> str:
 
 @st.composite
 def calls(draw, *pos: st.SearchStrategy, p_bad: float = 0.4, bad: Optional[st.SearchStrategy] = None,
-          **kw: st.SearchStrategy) -> Call:
+          corruptible: Optional[tuple] = None, **kw: st.SearchStrategy) -> Call:
     """A call with valid arguments drawn from ``pos``/``kw`` (a keyword drawn as OMIT is left
     out); with probability ``p_bad`` one argument is replaced by garbage (``bad``, default
-    :func:`garbage`); now and then an unknown keyword is added."""
+    :func:`garbage`; ``corruptible``: the slot indices that may be, default all); now and then
+    an unknown keyword is added."""
     args = [draw(s) for s in pos]
     kwargs = {k: v for k, s in kw.items() if (v := draw(s)) is not OMIT}
     corrupted = None
     slots = len(args) + len(kw)
     if slots and draw(st.floats(0.0, 1.0)) < p_bad:
-        i = draw(st.integers(0, slots - 1))
+        if corruptible:
+            idx = [c if isinstance(c, int) else len(args) + list(kw).index(c) for c in corruptible]
+            i = draw(st.sampled_from(idx))
+        else:
+            i = draw(st.integers(0, slots - 1))
         g = draw(bad if bad is not None else garbage())
         if i < len(args):
             args[i] = g
