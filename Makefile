@@ -11,7 +11,7 @@ BUILD_SAN := build/sanitize
 # Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
 export OPENBLAS_NUM_THREADS ?= 1
 
-.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip bench clean
+.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip bench fuzz clean
 
 setup:
 	@bash scripts/setup.sh
@@ -39,6 +39,11 @@ test-pip: setup
 
 bench: setup
 	@bash scripts/run_benchmarks.sh
+
+# coverage-guided fuzzing of the model loader and the CLI (FUZZ_SECONDS each, default 120),
+# then the hypothesis fuzz profile (tests/fuzz/README.md)
+fuzz: setup
+	@bash scripts/fuzz.sh
 
 clean:
 	rm -rf build

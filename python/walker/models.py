@@ -237,7 +237,10 @@ def _type_name(v: Any) -> str:
 def _number(v: Any, file: str, key: str, *, positive: bool = False, nonnegative: bool = False) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise ModelFileError(file, key, f"must be a number, got {_type_name(v)}")
-    x = float(v)
+    try:
+        x = float(v)
+    except OverflowError:  # an integer beyond the float range (TOML integers are unbounded)
+        raise ModelFileError(file, key, f"must be finite, got an integer of {len(str(abs(v)))} digits") from None
     if not math.isfinite(x):
         raise ModelFileError(file, key, f"must be finite, got {x!r}")
     if positive and not x > 0:
@@ -276,16 +279,21 @@ def _matrix(v: Any, rows: int, cols: int, file: str, key: str, *,
         M = np.array([[_number(x, file, f"{key}[{i}][{j}]") for j, x in enumerate(r)]
                       for i, r in enumerate(v)])
     if definite is not None:
-        asym = np.linalg.norm(M - M.T)
-        if asym > 1e-12 * max(np.linalg.norm(M), np.finfo(float).tiny):
-            raise ModelFileError(file, key, f"must be symmetric, got ||M - M'|| = {asym:.3g}")
-        lam = np.linalg.eigvalsh(0.5 * (M + M.T))
+        # the checks on M / max|M_ij| (no overflow for entries near the float limit); the
+        # eigenvalues are scaled back for the messages
+        scale = float(np.max(np.abs(M))) if M.size else 0.0
+        S = M / scale if scale > 0 else M
+        asym = np.linalg.norm(S - S.T)
+        if asym > 1e-12 * max(np.linalg.norm(S), np.finfo(float).tiny):
+            raise ModelFileError(file, key, f"must be symmetric, got ||M - M'|| = {asym * (scale or 1.0):.3g}")
+        lam = np.linalg.eigvalsh(0.5 * (S + S.T))  # the signs and ratios below are scale-free
+        lam0 = float(lam[0]) * (scale or 1.0)
         if definite == "spd" and not lam[0] > 0:
             raise ModelFileError(file, key, "must be symmetric positive definite, "
-                                            f"smallest eigenvalue {lam[0]:.6g}")
+                                            f"smallest eigenvalue {lam0:.6g}")
         if definite == "psd" and lam[0] < -1e-12 * max(abs(lam[-1]), np.finfo(float).tiny):
             raise ModelFileError(file, key, "must be symmetric positive semidefinite, "
-                                            f"smallest eigenvalue {lam[0]:.6g}")
+                                            f"smallest eigenvalue {lam0:.6g}")
     return M
 
 
@@ -757,6 +765,10 @@ def loads(text: str, source: str = "<string>") -> ModelFile:
         data = _toml.loads(text)
     except _toml.TOMLDecodeError as exc:
         raise ModelFileError(source, "(syntax)", f"invalid TOML: {exc}") from exc
+    except ValueError as exc:  # tomllib's int(): more than sys.get_int_max_str_digits() digits
+        raise ModelFileError(source, "(syntax)", f"invalid TOML value: {exc}") from exc
+    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
+        raise ModelFileError(source, "(syntax)", "invalid TOML: arrays or inline tables nested too deeply") from None
     doc = _Table(source, "", data)
     kind = doc.string("kind", choices=KINDS)
     doc.expect("kind", "name", "description", *_TOP_LEVEL[kind])
@@ -775,7 +787,11 @@ def load(source: Union[str, Path]) -> ModelFile:
     if not isinstance(source, (str, Path)):
         raise ModelFileError(None, "", f"a model is a built-in name or a file path, got {type(source).__name__}")
     p = Path(source)
-    if not p.is_file():
+    try:
+        is_file = p.is_file()
+    except OSError as exc:  # e.g. ENAMETOOLONG: is_file() reports only "does not exist" as False
+        raise ModelFileError(str(source), "", f"cannot read: {exc.strerror or exc}") from exc
+    if not is_file:
         names = ", ".join(BUILTIN)
         raise ModelFileError(str(source), "", f"no such file (and not a built-in model: {names})")
     try:
@@ -835,8 +851,10 @@ def _fmt(x: Any) -> str:
         return str(int(x))
     if isinstance(x, (float, np.floating)):
         return repr(float(x))
-    if isinstance(x, str):
-        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(x, str):  # a TOML basic string: control characters as \uXXXX escapes
+        return '"' + "".join("\\\\" if c == "\\" else '\\"' if c == '"' else
+                             f"\\u{ord(c):04x}" if (ord(c) < 0x20 and c != "\t") or ord(c) == 0x7F else c
+                             for c in x) + '"'
     a = np.asarray(x)
     if a.ndim == 1:
         return "[" + ", ".join(_fmt(v) for v in a.tolist()) + "]"
