@@ -126,6 +126,8 @@ struct Comparison {
     add(w.rho_scalar, r.rho_scalar, "rho_scalar", t);
     add(w.matrix_condition, r.matrix_condition, "matrix_condition", t);
     add(w.scalar_condition, r.scalar_condition, "scalar_condition", t);
+    add(w.exact_condition, r.exact_condition, "exact_condition", t);
+    add(w.exact_margin_min, r.exact_margin.minCoeff(), "exact_margin_min", t);
   }
 };
 
@@ -146,10 +148,12 @@ bool online_loop() {
   StanceWorkspace stance_ws[2] = {StanceWorkspace(machine, six_legs),
                                   StanceWorkspace(machine, machine.tripod)};
   StabilityWorkspace eval_ws[2] = {StabilityWorkspace(6), StabilityWorkspace(3)};
+  // the same without the per-eigenvector test (the Metelitsyn bounds only), for its cost
+  StabilityWorkspace bounds_ws[2] = {StabilityWorkspace(6, false), StabilityWorkspace(3, false)};
   std::vector<StabilityReport> reports(kTicks);
   std::vector<double> t_update(kTicks), t_eval(kTicks);
   Worst worst_delta, worst_fast, worst_slow;
-  int fast_holds = 0, slow_holds = 0, stable_ticks = 0;
+  int fast_holds = 0, slow_holds = 0, fast_exact = 0, slow_exact = 0, stable_ticks = 0;
   {  // the counter counts
     const long before = operator_new_calls();
     std::vector<int>* volatile p = new std::vector<int>(16);
@@ -198,6 +202,8 @@ bool online_loop() {
       stable_ticks += r.stable;
       fast_holds += r.fast.matrix_condition;
       slow_holds += r.slow.matrix_condition;
+      fast_exact += r.fast.exact_condition;
+      slow_exact += r.slow.exact_condition;
     }
   }
   const double loop_us = us(Clock::now() - loop_start);
@@ -205,6 +211,26 @@ bool online_loop() {
   // ---- ... to here
   const long loop_news = operator_new_calls() - news_before;
   const long loop_deletes = operator_delete_calls() - deletes_before;
+
+  // ---- a second pass with the bounds only (no allocation either; same bounds bit for bit)
+  long bounds_differ = 0;
+  const long news_before2 = operator_new_calls();
+  const std::clock_t cpu_start2 = std::clock();
+  {
+    const NoEigenMalloc no_malloc;
+    for (int tick = 0; tick < kTicks; ++tick) {
+      const Setpoint sp = setpoint(tick);
+      const StabilityReport r =
+          bounds_ws[sp.stance].evaluate(stance_ws[sp.stance].update(sp.reach, sp.depth), sp.k, ell);
+      const StabilityReport& full = reports[static_cast<std::size_t>(tick)];
+      bounds_differ += r.stability_degree != full.stability_degree || r.fast.mu != full.fast.mu ||
+                       r.fast.rho != full.fast.rho || r.slow.mu != full.slow.mu ||
+                       r.slow.rho != full.slow.rho || r.fast.exact_tested || r.slow.exact_tested;
+    }
+  }
+  const double bounds_cpu_us =
+      1e6 * static_cast<double>(std::clock() - cpu_start2) / CLOCKS_PER_SEC / kTicks;
+  const long bounds_news = operator_new_calls() - news_before2;
 
   double sum_u = 0, sum_e = 0, max_tick = 0;
   for (int t = 0; t < kTicks; ++t) {
@@ -222,9 +248,13 @@ bool online_loop() {
   std::printf("heap allocations in the loop: %ld operator new, %ld operator delete; Eigen's "
               "malloc check %s\n",
               loop_news, loop_deletes, eigen_check);
+  std::printf("without the per-eigenvector test (bounds only): %.1f us CPU per tick, %ld "
+              "operator new, %ld ticks whose bounds differ from the full pass\n",
+              bounds_cpu_us, bounds_news, bounds_differ);
 
-  std::printf("worst margins over the %d ticks (stable at %d ticks; (2.7) holds at %d, (2.12) at %d):\n",
-              kTicks, stable_ticks, fast_holds, slow_holds);
+  std::printf("worst margins over the %d ticks (stable at %d ticks; matrix form of (2.7) holds "
+              "at %d, of (2.12) at %d; exact per-eigenvector test of (2.7) at %d, of (2.12) at %d):\n",
+              kTicks, stable_ticks, fast_holds, slow_holds, fast_exact, slow_exact);
   print_where("stability degree δ", worst_delta, " 1/s");
   print_where("fast (2.7) rho", worst_fast, "");
   print_where("slow (2.12) rho", worst_slow, "");
@@ -259,7 +289,7 @@ bool online_loop() {
       1e6 * static_cast<double>(std::clock() - ref_cpu_start) / CLOCKS_PER_SEC / ref_ticks;
   const double ref_tick = (ref_build + ref_degree + ref_metelitsyn) / ref_ticks;
   std::printf("allocating path (build_model + stability_degree + fast_metelitsyn + "
-              "slow_metelitsyn; the last two also run the exact eigenvector test): %.1f us per "
+              "slow_metelitsyn, the same quantities): %.1f us per "
               "tick wall clock (%.1f + %.1f + %.1f), %.1f us CPU, over %d ticks\n",
               ref_tick, ref_build / ref_ticks, ref_degree / ref_ticks, ref_metelitsyn / ref_ticks,
               ref_cpu_us, ref_ticks);
@@ -272,8 +302,13 @@ bool online_loop() {
   std::printf("%ld above %.0e\n", cmp.failed, kTol);
 
   bool ok = true;
-  if (loop_news != 0) {
-    std::printf("FAILED: the loop called operator new %ld times\n", loop_news);
+  if (loop_news != 0 || bounds_news != 0) {
+    std::printf("FAILED: the loop called operator new %ld + %ld times\n", loop_news, bounds_news);
+    ok = false;
+  }
+  if (bounds_differ != 0) {
+    std::printf("FAILED: the bounds-only pass differs from the full pass at %ld ticks\n",
+                bounds_differ);
     ok = false;
   }
   if (!eigen_active) {

@@ -9,7 +9,8 @@
 //   StanceWorkspace      build_model() (§6.2–§6.5) of a physical hexapod for a stance
 //                        (reach, depth) into a SmallMotionMatrices, for a fixed stance set.
 //   MetelitsynWorkspace  the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
-//                        det(𝒜 w² + ℬ w + 𝒫) = 0 (metelitsyn.hpp) for one size n.
+//                        det(𝒜 w² + ℬ w + 𝒫) = 0 (metelitsyn.hpp) for one size n, and (by
+//                        default) the exact per-eigenvector test b²p > e²a.
 //   StabilityWorkspace   all three per (matrices, k): δ = −max Re z of det(M_s z² + D_s z +
 //                        K_s(k)) (walker::linalg::QuadraticEigenSolver, eigenvalues-only
 //                        companion path), the fast problem (2.4)–(2.5) and (2.7), the slow
@@ -17,17 +18,18 @@
 //
 // The numbers are those of the allocating library functions — stability_degree(),
 // fast_metelitsyn(), slow_metelitsyn() on build_model() — computed by the same operations in
-// the same order (the tests compare them to 1e-10, in practice they agree bit for bit). Not
-// computed here: the exact per-eigenvector Metelitsyn test (MetelitsynMargins::exact_margin),
-// which needs the QEP eigenvectors, whose extraction allocates.
+// the same order (the tests compare them to 1e-10, in practice they agree bit for bit). Of the
+// per-eigenvector test only the verdict and the smallest margin are kept (not the vectors a,
+// b, p, e, exact_margin of MetelitsynMargins).
 //
 // Allocation (verified by the tests with a counting malloc, and by examples/controller with a
 // counting operator new plus Eigen's EIGEN_RUNTIME_NO_MALLOC check):
 //   * constructors allocate; update(), assign(), evaluate() do not, for matrices of the size
 //     the workspace was made for;
-//   * the QEP of the full system must take the companion path (QepMethod::Auto does when
-//     rcond_1(M_s) > 1e-10: always for a physical machine, M_s being its kinetic energy); the
-//     QZ fallback would allocate;
+//   * every QEP must take the companion path (QepMethod::Auto does when rcond_1 of the
+//     leading matrix > 1e-10: M_s, Λ, S G_q S are kinetic-energy or stiffness matrices, SPD);
+//     the QZ fallback would allocate. The eigenvector path of QuadraticEigenSolver allocates
+//     its vector workspace on first use: MetelitsynWorkspace's constructor runs it once;
 //   * errors are thrown only on failure, and messages are built only then (the library's
 //     `require(cond, arg_context(...))` builds its message eagerly, which allocates; the
 //     checks here are written as `if (!cond) fail(...)`). A stance update that fails re-runs
@@ -194,8 +196,10 @@ class SmallMotionMatrices {
 // ---- the physical hexapod at a new stance ---------------------------------------------------
 
 namespace detail {
-/// The numbers of leg_stance() (§6.2) into `st`, without allocating; false where leg_stance()
-/// would throw (the caller then calls leg_stance() for the exception).
+/// The numbers of leg_stance() (§6.2) into `st`, by the same operations, without allocating
+/// (leg_stance() builds its error-message prefixes eagerly, i.e. allocates on every call);
+/// false where leg_stance() would throw (the caller then re-runs build_model() for the
+/// exception and its message).
 inline bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
                             const StanceOptions& opt, LegStance& st) {
   if (!(std::isfinite(reach) && std::isfinite(depth))) return false;
@@ -375,22 +379,41 @@ struct MetelitsynBounds {
   double rho_scalar = 0;  ///< b0² λmin(𝒫_s) / (e0² λmax(𝒜)) (±inf if 𝒫_a = 0)
   bool matrix_condition = false;  ///< μ > 0
   bool scalar_condition = false;  ///< μ_scalar > 0
+  /// The exact per-eigenvector test (metelitsyn.hpp: u the unit eigenvectors of the QEP,
+  /// a = u*𝒜u, b = u*ℬu, p = u*𝒫_s u, e = 2 u_1'𝒫_a u_2): every eigenvector has a, b, p > 0
+  /// and b²p > e²a. False when not computed (exact_tested = false).
+  bool exact_condition = false;
+  /// min over the eigenvectors of b²p − e²a (MetelitsynMargins::exact_margin.minCoeff()); NaN
+  /// when not computed.
+  double exact_margin_min = std::numeric_limits<double>::quiet_NaN();
+  bool exact_tested = false;  ///< whether the per-eigenvector test ran
 };
 
-/// metelitsyn()'s bounds (μ, ρ, μ_scalar, ρ_scalar; not the per-eigenvector test) for n x n
-/// problems, in preallocated storage. 𝒜, ℬ must be symmetric positive definite (they are, for
-/// the fast and slow problems of a validated model; not re-checked for symmetry here — a
-/// failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
+/// metelitsyn()'s bounds (μ, ρ, μ_scalar, ρ_scalar) and, when exact_test, its per-eigenvector
+/// verdict for n x n problems, in preallocated storage. 𝒜, ℬ must be symmetric positive
+/// definite (they are, for the fast and slow problems of a validated model; not re-checked for
+/// symmetry here — a failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
 class MetelitsynWorkspace {
  public:
   using Index = Eigen::Index;
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
 
-  explicit MetelitsynWorkspace(Index n) : n_(checked_size(n)), es_(n_), svd_(n_, n_), llt_(n_) {
+  /// Workspace for n x n problems (allocates). exact_test: also run the per-eigenvector test
+  /// (the QEP with eigenvectors: the dearer part).
+  explicit MetelitsynWorkspace(Index n, bool exact_test = true)
+      : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
     for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
+    for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
+    u_.setZero(n);
+    if (exact_) {  // first use of the eigenvector path allocates its workspace: do it now
+      Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
+      const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
+      (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
+    }
   }
 
   Index size() const { return n_; }
+  bool exact_test() const { return exact_; }
 
   /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
   MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal) {
@@ -436,10 +459,47 @@ class MetelitsynWorkspace {
     }
     m.matrix_condition = m.mu > 0;
     m.scalar_condition = m.mu_scalar > 0;
+    if (exact_) exact(Pcal, m);
     return m;
   }
 
  private:
+  static linalg::QepOptions vector_options() {
+    linalg::QepOptions o;
+    o.eigenvectors = true;
+    return o;
+  }
+
+  // metelitsyn()'s exact per-eigenvector test, on As_, Bs_, Ps_, Pa_ of evaluate().
+  void exact(const MatrixRef& Pcal, MetelitsynBounds& m) {
+    const linalg::QepResult& q = qep_.compute(As_, Bs_, Pcal, vector_options());
+    m.exact_tested = true;
+    m.exact_condition = true;
+    m.exact_margin_min = std::numeric_limits<double>::infinity();
+    for (Index j = 0; j < q.values.size(); ++j) {
+      u_ = q.right.col(j);
+      const double nu = u_.norm();
+      if (!(nu > 0 && std::isfinite(nu)))
+        fail<NumericalError>("MetelitsynWorkspace: eigenvector ", j, " is zero or not finite");
+      u_ /= nu;
+      u1_ = u_.real();
+      u2_ = u_.imag();
+      // u*Xu = u1'Xu1 + u2'Xu2 for symmetric X
+      const double a = quad(As_, u1_) + quad(As_, u2_);
+      const double b = quad(Bs_, u1_) + quad(Bs_, u2_);
+      const double p = quad(Ps_, u1_) + quad(Ps_, u2_);
+      t_.noalias() = Pa_ * u2_;
+      const double e = 2 * u1_.dot(t_);
+      const double margin = b * b * p - e * e * a;
+      m.exact_margin_min = std::min(m.exact_margin_min, margin);
+      if (!(a > 0 && b > 0 && p > 0 && margin > 0)) m.exact_condition = false;
+    }
+  }
+  double quad(const Eigen::MatrixXd& X, const Eigen::VectorXd& v) {  // v'Xv
+    t_.noalias() = X * v;
+    return v.dot(t_);
+  }
+
   static Index checked_size(Index n) {
     if (n < 1) fail<InvalidArgument>(arg_context("MetelitsynWorkspace", "n"), "must be >= 1, got ", n);
     return n;
@@ -456,10 +516,14 @@ class MetelitsynWorkspace {
   }
 
   Index n_;
+  bool exact_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  linalg::QuadraticEigenSolver qep_;
   Eigen::MatrixXd As_, Bs_, Ps_, Pa_, W_, C_, T_;
+  Eigen::VectorXcd u_;
+  Eigen::VectorXd u1_, u2_, t_;
 };
 
 // ---- the whole evaluation ---------------------------------------------------------------------
@@ -477,19 +541,22 @@ struct StabilityReport {
 /// δ (§3) and the fast (2.7) and slow (2.12) Metelitsyn bounds of a model with N stance legs,
 /// per gain, in preallocated storage (see the file header). evaluate() equals
 ///   stability_degree(model, k), fast_metelitsyn(model, k), slow_metelitsyn(model, k, ell)
-/// (the μ, ρ, μ_scalar, ρ_scalar, b0, e0² fields) of the allocating functions.
+/// (the b0, e0², μ, ρ, μ_scalar, ρ_scalar fields, the conditions, and with exact_test the
+/// exact_condition and the smallest exact_margin) of the allocating functions.
 class StabilityWorkspace {
  public:
   using Index = Eigen::Index;
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-  /// Workspace for num_legs >= 3 stance legs (allocates everything).
-  explicit StabilityWorkspace(Index num_legs)
+  /// Workspace for num_legs >= 3 stance legs (allocates everything). exact_test: run the
+  /// per-eigenvector Metelitsyn test as well (the QEPs (2.4) and (2.11) with eigenvectors);
+  /// false keeps the bounds only.
+  explicit StabilityWorkspace(Index num_legs, bool exact_test = true)
       : N_(checked_legs(num_legs)),
         own_(num_legs),
         qep_(6 + 3 * num_legs),
-        fast_(3 * num_legs),
-        slow_(6) {
+        fast_(3 * num_legs, exact_test),
+        slow_(6, exact_test) {
     const Index m = 3 * N_;
     U_.setZero(6, m);
     V_.setZero(6, m);
