@@ -40,6 +40,9 @@ from hypothesis.extra import numpy as hnp
 
 import walker
 
+import os as _os
+
+_TRACE = _os.environ.get("WALKER_PROPERTIES_TRACE")
 HANG_S = 120.0  # one call longer than this is a hang: dump every thread's traceback and exit
 CASES = {"calls": 0}
 
@@ -181,7 +184,7 @@ def calls(draw, *pos: st.SearchStrategy, p_bad: float = 0.4, bad: Optional[st.Se
     out); with probability ``p_bad`` one argument is replaced by garbage (``bad``, default
     :func:`garbage`; ``corruptible``: the slot indices that may be, default all); now and then
     an unknown keyword is added."""
-    args = [draw(s) for s in pos]
+    args = [a for a in (draw(s) for s in pos) if a is not OMIT]  # (OMIT only for trailing defaults)
     kwargs = {k: v for k, s in kw.items() if (v := draw(s)) is not OMIT}
     corrupted = None
     slots = len(args) + len(kw)
@@ -235,6 +238,9 @@ def outcome(fn: Callable, call: Call, *, name: Optional[str] = None) -> tuple[st
     for an undocumented exception or an unnamed ValueError/RuntimeError."""
     CASES["calls"] += 1
     label = name or getattr(fn, "__qualname__", repr(fn))
+    if _TRACE:  # WALKER_PROPERTIES_TRACE=<file>: the call about to run (to find a hang's input)
+        with open(_TRACE, "w") as fh:
+            fh.write(f"{label}{call!r}\n")
     faulthandler.dump_traceback_later(HANG_S, exit=True)
     try:
         return "ok", fn(*call.args, **call.kwargs)
