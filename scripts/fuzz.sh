@@ -14,6 +14,7 @@ cd "$(dirname "$0")/.."
 secs=${FUZZ_SECONDS:-120}
 py=.venv/bin/python
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
+export PATH="$PWD/.venv/bin:$PATH"   # libFuzzer's -merge/-fork/-minimize_crash re-run the script
 work=build/fuzz
 mkdir -p "$work/models" "$work/cli" "$work/artifacts"
 status=0

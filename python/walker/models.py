@@ -108,7 +108,9 @@ class _Table:
         self.used: set = set()
 
     def key(self, name: str) -> str:
-        return f"{self.path}.{name}" if self.path else name
+        # a key that is not a bare TOML key ("" or "a b") is written quoted, as in the file
+        part = name if re.fullmatch(r"[A-Za-z0-9_-]+", name) else _fmt(name)
+        return f"{self.path}.{part}" if self.path else part
 
     def error(self, name: str, reason: str) -> ModelFileError:
         return ModelFileError(self.file, self.key(name), reason)

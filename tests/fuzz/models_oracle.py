@@ -59,8 +59,39 @@ def decode(data: bytes) -> str:
 
 
 def _key_head(key: str) -> str:
-    """The top-level part of a dotted key path: 'legs' of 'legs[2].l1', 'body' of 'body.mass'."""
+    """The top-level part of a dotted key path: 'legs' of 'legs[2].l1', 'body' of 'body.mass',
+    'a b' of '"a b".c' (a key that is not a bare TOML key is quoted, with TOML's escapes)."""
+    m = re.match(r'"((?:[^"\\]|\\.)*)"', key)
+    if m:
+        import json
+
+        return json.loads('"' + m.group(1) + '"')
     return re.split(r"[.\[]", key, maxsplit=1)[0]
+
+
+def _resolve(doc: Any, key: str) -> bool:
+    """Does the key path (bare or quoted keys joined by '.', [i] indices) exist in doc?"""
+    import json
+
+    pos, node = 0, doc
+    while pos < len(key):
+        if key.startswith(".", pos) and pos > 0:
+            pos += 1
+        m = re.compile(r'"((?:[^"\\]|\\.)*)"|([A-Za-z0-9_-]+)|\[(\d+)\]').match(key, pos)
+        if not m:
+            return False
+        pos = m.end()
+        if m.group(3) is not None:
+            i = int(m.group(3))
+            if not isinstance(node, list) or i >= len(node):
+                return False
+            node = node[i]
+        else:
+            name = json.loads('"' + m.group(1) + '"') if m.group(1) is not None else m.group(2)
+            if not isinstance(node, dict) or name not in node:
+                return False
+            node = node[name]
+    return True
 
 
 def check_error(exc: BaseException, text: str, source: str = SOURCE) -> None:
@@ -80,14 +111,17 @@ def check_error(exc: BaseException, text: str, source: str = SOURCE) -> None:
         return
     head = _key_head(exc.key)
     # the key must point into the schema or at a key the document has (an unknown key's name)
-    doc_keys: Any = ()
+    doc: Any = {}
     try:
         import tomllib
 
-        doc_keys = tomllib.loads(text).keys()
+        doc = tomllib.loads(text)
     except Exception:  # noqa: BLE001 - the document did parse if we got past (syntax)
         pass
-    if head not in SCHEMA_TOP and head not in doc_keys and exc.key not in doc_keys:
+    doc_keys = doc.keys()
+    if exc.reason.startswith("unknown key") and not _resolve(doc, exc.key):
+        raise OracleViolation(f"'unknown key' error whose key path is not in the document: {msg!r}") from exc
+    if head not in SCHEMA_TOP and head not in doc_keys:
         raise OracleViolation(f"ModelFileError key {exc.key!r} is neither a schema key nor in the "
                               f"document: {msg!r}") from exc
 

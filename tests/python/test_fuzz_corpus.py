@@ -112,9 +112,12 @@ def test_models_corpus_meets_loader_contract(path):
 
 @pytest.fixture(scope="module")
 def runner():
+    import shutil
+
     r = cli_harness.Runner()
     yield r
     cli_harness.GUARDS.uninstall()
+    shutil.rmtree(r.tmp, ignore_errors=True)
 
 
 @pytest.mark.parametrize("path", _params(CLI_FILES, CLI_BUGS))
