@@ -84,6 +84,15 @@ def _stance_task(args):
     return imaginary_axis_crossings(model, kmin, kmax, threads=1, **kw)
 
 
+def _family_list(families, function: str) -> list:
+    """``list(families)``, or a TypeError naming the argument (not a bare 'not iterable')."""
+    try:
+        return list(families)
+    except TypeError:
+        raise TypeError(f"{function}: argument 'families' must be an iterable of AffineQep or "
+                        f"SmallMotionModel objects, got {type(families).__name__}") from None
+
+
 def _run(task, items: Sequence, executor: Optional[Executor], progress: Optional[Callable[[int, int], None]]) -> list:
     if executor is None:
         out = []
@@ -103,10 +112,14 @@ def _run(task, items: Sequence, executor: Optional[Executor], progress: Optional
 def crossings_over(families: Sequence, pmin: float, pmax: float, *, executor: Optional[Executor] = None,
                    threads: int = 0, progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[List[Dict[str, Any]]]:
     """:func:`imaginary_axis_crossings` of every family on [pmin, pmax], in input order.
-    executor=None: :func:`imaginary_axis_crossings_batch` on ``threads`` C++ threads (GIL released);
-    otherwise one task per family on the executor (e.g. ``dask.distributed.Client(...).get_executor()``).
+
+    families: :class:`AffineQep` or :class:`walker.hexapod.SmallMotionModel` (swept in the gain k)
+    objects; pmin, pmax: the parameter range. executor=None: :func:`imaginary_axis_crossings_batch`
+    on ``threads`` C++ threads (GIL released); otherwise one task per family on the executor (e.g.
+    ``dask.distributed.Client(...).get_executor()``). ``progress(done, total)`` is called as results
+    arrive (it forces the per-family path); further keywords go to :func:`imaginary_axis_crossings`.
     The results are the same either way (each family's computation is deterministic)."""
-    families = list(families)
+    families = _family_list(families, "crossings_over")
     if executor is None and progress is None:
         return imaginary_axis_crossings_batch(families, pmin, pmax, threads=threads, **kw)
     return _run(_crossings_task, [(f, pmin, pmax, kw) for f in families], executor, progress)
@@ -114,9 +127,12 @@ def crossings_over(families: Sequence, pmin: float, pmax: float, *, executor: Op
 
 def loci_over(families: Sequence, ps, *, executor: Optional[Executor] = None, threads: int = 0,
               progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[RootLocus]:
-    """:func:`root_locus` of every family (grid ``ps``, or (pmin, pmax) with ``tol=``), in input order;
-    executor=None: :func:`root_locus_batch` on C++ threads, otherwise one task per family."""
-    families = list(families)
+    """:func:`root_locus` of every family (grid ``ps``, or (pmin, pmax) with ``tol=``), in input order.
+
+    families: :class:`AffineQep` / :class:`walker.hexapod.SmallMotionModel` objects. executor=None:
+    :func:`root_locus_batch` on ``threads`` C++ threads, otherwise one task per family on the executor;
+    ``progress(done, total)`` is called as results arrive. Returns a list of :class:`RootLocus`."""
+    families = _family_list(families, "loci_over")
     if executor is None and progress is None:
         return root_locus_batch(families, ps, threads=threads, **kw)
     return _run(_locus_task, [(f, ps, kw) for f in families], executor, progress)
@@ -128,7 +144,13 @@ class StanceBoundaries:
     depth h): the stable k-interval around ``k_ref`` (k = 0: no force feedback) ends at
     ``lower_boundary`` and ``upper_boundary`` — the nearest imaginary-axis crossings below and
     above k_ref (NaN: none in [kmin, kmax]). Arrays are (len(depths), len(reaches)); outside the
-    workspace workspace is False, n_crossings -1 and the boundaries NaN."""
+    workspace workspace is False, n_crossings -1 and the boundaries NaN.
+
+    Fields: reaches, depths (the grid axes [m]); kmin, kmax, k_ref (gains, dimensionless);
+    crossings (per stance the list of crossing dicts, None outside the workspace); workspace
+    (bool); n_crossings (int); stable_at_ref (bool: every root has Re z < 0 at k_ref);
+    lower_boundary, upper_boundary (gains; NaN when there is none or the stance is unstable at
+    k_ref)."""
     reaches: np.ndarray
     depths: np.ndarray
     kmin: float
@@ -149,8 +171,19 @@ def stance_boundaries(machine, reaches, depths, kmin: float, kmax: float, *, k_r
     stance of the reach × depth grid (``walker.hexapod.build_model``; stances outside the workspace
     are marked), and the stable interval around k_ref (in [kmin, kmax]). executor=None: the models
     are built here and swept by the C++ batch on ``threads`` threads; otherwise one task per stance
-    on the executor (the machine pickles). ``progress(done, total)`` is called as results arrive."""
+    on the executor (the machine pickles). ``progress(done, total)`` is called as results arrive.
+
+    machine: :class:`walker.hexapod.PhysicalHexapod`; reaches, depths: 1-D arrays of foot reach ρ and
+    depth h [m] (hexapod.md §6.2); kmin < kmax: the gain range of the crossing search (the
+    model (1.6) swept in k); stance_legs: 0-based indices of the legs on the ground (None: all);
+    further keywords go to :func:`imaginary_axis_crossings`. Returns a :class:`StanceBoundaries`."""
     from . import hexapod
+    from ._core import InvalidArgumentError
+    try:
+        kmin, kmax, k_ref = float(kmin), float(kmax), float(k_ref)
+    except (TypeError, ValueError):
+        raise InvalidArgumentError(f"stance_boundaries: arguments 'kmin', 'kmax', 'k_ref' must be real "
+                                   f"numbers, got {kmin!r}, {kmax!r}, {k_ref!r}") from None
     if not (np.isfinite(kmin) and np.isfinite(kmax) and kmin < kmax):
         raise ValueError(f"stance_boundaries: needs finite kmin < kmax, got [{kmin}, {kmax}]")
     if not (kmin <= k_ref <= kmax):
@@ -172,7 +205,8 @@ def stance_boundaries(machine, reaches, depths, kmin: float, kmax: float, *, k_r
             except ValueError:  # unreachable or near-singular stance: outside the workspace
                 pass
         flat: List[Optional[list]] = [None] * len(grid)
-        step = len(models) if progress is None else max(1, len(models) // 20)
+        # (max(1, ...): with no stance in the workspace, range(0, 0, 0) raised ValueError)
+        step = max(1, len(models)) if progress is None else max(1, len(models) // 20)
         done = 0
         for c0 in range(0, len(models), step):
             part = imaginary_axis_crossings_batch(models[c0:c0 + step], kmin, kmax, threads=threads, **kw)

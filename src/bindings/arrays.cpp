@@ -5,6 +5,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -114,6 +116,32 @@ Eigen::VectorXcd as_complex_vector(py::handle obj, const char* where, const char
   const ZArray a = ZArray::ensure(raw);
   if (!a) throw py::error_already_set();
   return Eigen::Map<const Eigen::VectorXcd>(a.data(), static_cast<Eigen::Index>(a.shape(0)));
+}
+
+std::string repr_num(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+std::string repr_num(std::complex<double> z) {
+  const std::string re = repr_num(z.real());
+  std::string im = repr_num(z.imag());
+  if (!(z.imag() < 0) && im[0] != '-' && im != "nan") im = "+" + im;
+  if (im == "nan") im = "+nan";
+  return "(" + re + im + "j)";
+}
+
+std::string repr_shape(Eigen::Index rows, Eigen::Index cols, bool is_vector) {
+  if (is_vector) return "(" + std::to_string(rows * cols) + ",)";
+  return "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")";
+}
+
+std::string repr_array(const std::vector<double>& v, int lead) {
+  return repr_array(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())),
+                    lead);
 }
 
 }  // namespace walker::bindings

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <string>
+#include <vector>
 
 namespace walker::ode {
 enum class Method;
@@ -76,4 +78,35 @@ walker::ode::Method ode_method(const std::string& s, const char* where);
 
 /// The path a QepResult took: "companion" or "qz".
 const char* qep_method_name(const walker::linalg::QepResult& r);
+
+// ---------------------------------------------------------------- __repr__ helpers
+// The result classes' reprs show what they hold: scalars by value (6 significant digits, as
+// Python's f"{x:.6g}"), arrays by shape and, for short vectors, a few leading values.
+
+/// x as "%.6g" ("nan", "inf", "-inf" for the non-finite values, as Python prints them).
+std::string repr_num(double x);
+/// z as Python prints a complex with 6 significant digits: "(-0.5+1.2j)".
+std::string repr_num(std::complex<double> z);
+/// "True" / "False".
+inline const char* repr_bool(bool b) { return b ? "True" : "False"; }
+/// A numpy-style shape: "(r, c)" for a matrix, "(n,)" for a vector.
+std::string repr_shape(Eigen::Index rows, Eigen::Index cols, bool is_vector);
+
+/// An Eigen array as "array(shape)" and, for a vector with at most `lead` entries, its values
+/// ("[1, 2, 3]"); longer vectors show their first `lead` values then "...".
+template <class Derived>
+std::string repr_array(const Eigen::DenseBase<Derived>& a, int lead = 3) {
+  const bool vec = Derived::ColsAtCompileTime == 1 || Derived::RowsAtCompileTime == 1;
+  std::string out = "array(" + repr_shape(a.rows(), a.cols(), vec);
+  if (vec && a.size() > 0) {
+    out += ", [";
+    const Eigen::Index n = a.size() < lead ? a.size() : lead;
+    for (Eigen::Index i = 0; i < n; ++i) out += (i ? ", " : "") + repr_num(a.derived().coeff(i));
+    if (a.size() > n) out += ", ...";
+    out += "]";
+  }
+  return out + ")";
+}
+/// A std::vector<double> as a vector (repr_array's rules).
+std::string repr_array(const std::vector<double>& v, int lead = 3);
 }  // namespace walker::bindings

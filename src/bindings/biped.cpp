@@ -172,14 +172,15 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("tau"),
       "dΔl/dτ of (4.5) (the right derivative at the kinks τ = 0, 2 mod 4), vectorised as\n"
-      "delta_l.");
+      "delta_l: tau (dimensionless time τ) a float or an array.");
   m.def("feasible_offset", &wb::feasible_offset, py::arg("V"), py::arg("T"),
-        "The foothold offset Δ0 = x0 − x_ν⁰ of the feasible gait (4.4): Δ0 = −VT/4 (the hip is\n"
-        "symmetric with respect to the foothold; only then the angular momentum stays bounded).");
+        "The foothold offset Δ0 = x0 − x_ν⁰ [m] of the feasible gait (4.4): Δ0 = −VT/4 (the hip is\n"
+        "symmetric with respect to the foothold; only then the angular momentum stays bounded).\n"
+        "V: walking speed [m/s]; T: gait period (two steps) [s].");
   m.def("is_feasible", &wb::is_feasible, py::arg("Delta0"), py::arg("V"), py::arg("T"),
         py::arg("rel_tol") = 1e-12,
-        "Whether the offset Δ0 satisfies the feasibility condition (4.4) Δ0 = −VT/4 to\n"
-        "|Δ0 + VT/4| <= rel_tol |VT/4|.");
+        "Whether the offset Delta0 (Δ0 [m]) satisfies the feasibility condition (4.4) Δ0 = −VT/4 to\n"
+        "|Δ0 + VT/4| <= rel_tol |VT/4|; V: speed [m/s], T: gait period [s].");
 
   py::class_<wb::GaitPhysical>(
       m, "GaitPhysical",
@@ -192,27 +193,33 @@ void bind_biped_reduced(py::module_& m) {
            }),
            py::kw_only(), py::arg("P"), py::arg("V"), py::arg("T"), py::arg("y0"), py::arg("A"),
            py::arg("C"))
-      .def_readonly("P", &wb::GaitPhysical::P)
-      .def_readonly("V", &wb::GaitPhysical::V)
-      .def_readonly("T", &wb::GaitPhysical::T)
-      .def_readonly("y0", &wb::GaitPhysical::y0)
-      .def_readonly("A", &wb::GaitPhysical::A)
-      .def_readonly("C", &wb::GaitPhysical::C)
+      .def_readonly("P", &wb::GaitPhysical::P, "Weight P = Mg [N].")
+      .def_readonly("V", &wb::GaitPhysical::V, "Speed of the suspension point along x [m/s].")
+      .def_readonly("T", &wb::GaitPhysical::T, "Gait period (two steps) [s]; T0 = T/4.")
+      .def_readonly("y0", &wb::GaitPhysical::y0, "Half track width [m].")
+      .def_readonly("A", &wb::GaitPhysical::A, "Equatorial moment of inertia about O [kg m²].")
+      .def_readonly("C", &wb::GaitPhysical::C, "Polar moment of inertia about O [kg m²].")
       .def("__repr__", [](const wb::GaitPhysical& g) {
-        std::ostringstream os;
-        os << "GaitPhysical(P=" << g.P << ", V=" << g.V << ", T=" << g.T << ", y0=" << g.y0
-           << ", A=" << g.A << ", C=" << g.C << ")";
-        return os.str();
+        return "GaitPhysical(P=" + repr_num(g.P) + ", V=" + repr_num(g.V) + ", T=" + repr_num(g.T) +
+               ", y0=" + repr_num(g.y0) + ", A=" + repr_num(g.A) + ", C=" + repr_num(g.C) + ")";
       });
+
+  // Registered before GaitParameters.reduced_params so that its signature names the Python type.
+  py::class_<wb::ReducedParams> reduced_params_cls(
+      m, "ReducedParams",
+      "Parameters of the reduced equations (4.7): n0, n1, K0 = A/C (> 0) and the mean\n"
+      "dimensionless momenta l_x⁰, l_y⁰ and l_z (constant); l = l⁰ + Δl(τ) with Δl of (4.5).\n"
+      "All finite (checked at construction); the natural periodic gait has l_x⁰ = l_z = 0.\n\n"
+      "ReducedParams(n0, n1, K0, *, lx0=0, ly0=0, lz=0): lx0, ly0, lz are l_x⁰, l_y⁰, l_z.");
 
   py::class_<wb::GaitParameters>(
       m, "GaitParameters",
       "The dimensionless parameters of (4.7): n0 = P V T0³/A, n1 = P y0 T0²/A, K0 = A/C.")
       .def(py::init([](double n0, double n1, double K0) { return wb::GaitParameters{n0, n1, K0}; }),
            py::kw_only(), py::arg("n0"), py::arg("n1"), py::arg("K0"))
-      .def_readonly("n0", &wb::GaitParameters::n0)
-      .def_readonly("n1", &wb::GaitParameters::n1)
-      .def_readonly("K0", &wb::GaitParameters::K0)
+      .def_readonly("n0", &wb::GaitParameters::n0, "n0 = P V T0³/A (dimensionless).")
+      .def_readonly("n1", &wb::GaitParameters::n1, "n1 = P y0 T0²/A (dimensionless).")
+      .def_readonly("K0", &wb::GaitParameters::K0, "K0 = A/C (dimensionless).")
       .def(
           "reduced_params",
           [](const wb::GaitParameters& g, double lx0, double ly0, double lz) {
@@ -221,23 +228,22 @@ void bind_biped_reduced(py::module_& m) {
             return p;
           },
           py::kw_only(), py::arg("lx0") = 0.0, py::arg("ly0") = 0.0, py::arg("lz") = 0.0,
-          "ReducedParams with these n0, n1, K0 and the given mean momenta.")
+          "ReducedParams with these n0, n1, K0 and the given mean momenta lx0, ly0, lz\n"
+          "(l_x⁰, l_y⁰, l_z of (4.7), dimensionless).")
       .def("__repr__", [](const wb::GaitParameters& g) {
         std::ostringstream os;
         os.precision(17);
         os << "GaitParameters(n0=" << g.n0 << ", n1=" << g.n1 << ", K0=" << g.K0 << ")";
+        // (17 digits: the parameters round-trip)
         return os.str();
       });
   m.def("dimensionless_parameters", &wb::dimensionless_parameters, py::arg("gait"),
         "n0 = P V T0³/A, n1 = P y0 T0²/A, K0 = A/C with T0 = T/4 (biped.md §1, (4.7)) from the\n"
-        "physical data; raises InvalidArgumentError naming the offending quantity.");
+        "physical data gait (a GaitPhysical); raises InvalidArgumentError naming the offending\n"
+        "quantity. Returns a GaitParameters.");
 
   // ---------------------------------------------------------------- the reduced equations (§9)
-  py::class_<wb::ReducedParams>(
-      m, "ReducedParams",
-      "Parameters of the reduced equations (4.7): n0, n1, K0 = A/C (> 0) and the mean\n"
-      "dimensionless momenta l_x⁰, l_y⁰ and l_z (constant); l = l⁰ + Δl(τ) with Δl of (4.5).\n"
-      "All finite (checked at construction); the natural periodic gait has l_x⁰ = l_z = 0.")
+  reduced_params_cls
       .def(py::init([](double n0, double n1, double K0, double lx0, double ly0, double lz) {
              wb::ReducedParams p{n0, n1, K0, lx0, ly0, lz};
              wb::validate(p, "ReducedParams");
@@ -245,12 +251,12 @@ void bind_biped_reduced(py::module_& m) {
            }),
            py::arg("n0"), py::arg("n1"), py::arg("K0"), py::kw_only(), py::arg("lx0") = 0.0,
            py::arg("ly0") = 0.0, py::arg("lz") = 0.0)
-      .def_readonly("n0", &wb::ReducedParams::n0)
-      .def_readonly("n1", &wb::ReducedParams::n1)
-      .def_readonly("K0", &wb::ReducedParams::K0)
-      .def_readonly("lx0", &wb::ReducedParams::lx0)
-      .def_readonly("ly0", &wb::ReducedParams::ly0)
-      .def_readonly("lz", &wb::ReducedParams::lz)
+      .def_readonly("n0", &wb::ReducedParams::n0, "n0 = P V T0³/A of (4.7).")
+      .def_readonly("n1", &wb::ReducedParams::n1, "n1 = P y0 T0²/A of (4.7).")
+      .def_readonly("K0", &wb::ReducedParams::K0, "K0 = A/C of (4.7).")
+      .def_readonly("lx0", &wb::ReducedParams::lx0, "Mean momentum l_x⁰ (dimensionless).")
+      .def_readonly("ly0", &wb::ReducedParams::ly0, "Mean momentum l_y⁰ (dimensionless).")
+      .def_readonly("lz", &wb::ReducedParams::lz, "Momentum l_z (constant, dimensionless).")
       .def(
           "replace",
           [](const wb::ReducedParams& p, py::object n0, py::object n1, py::object K0,
@@ -270,12 +276,22 @@ void bind_biped_reduced(py::module_& m) {
           },
           py::kw_only(), py::arg("n0") = py::none(), py::arg("n1") = py::none(),
           py::arg("K0") = py::none(), py::arg("lx0") = py::none(), py::arg("ly0") = py::none(),
-          py::arg("lz") = py::none(), "A copy with the given fields changed.")
+          py::arg("lz") = py::none(),
+          "A copy with the given fields changed (each of n0, n1, K0, lx0, ly0, lz: None keeps\n"
+          "the current value); validated like the constructor.")
       .def("__eq__",
-           [](const wb::ReducedParams& a, const wb::ReducedParams& b) {
+           [](const wb::ReducedParams& a, const py::object& other) {
+             if (!py::isinstance<wb::ReducedParams>(other)) return false;
+             const auto& b = other.cast<const wb::ReducedParams&>();
              return a.n0 == b.n0 && a.n1 == b.n1 && a.K0 == b.K0 && a.lx0 == b.lx0 &&
                     a.ly0 == b.ly0 && a.lz == b.lz;
-           })
+           },
+           py::arg("other"), "True when other is a ReducedParams with all six fields equal.")
+      .def("__hash__",
+           [](const wb::ReducedParams& p) {
+             return py::hash(py::make_tuple(p.n0, p.n1, p.K0, p.lx0, p.ly0, p.lz));
+           },
+           "Hash of the six fields (consistent with __eq__; the fields are read-only).")
       .def("__repr__", &params_repr);
 
   py::class_<wb::TaylorOptions>(
@@ -294,22 +310,24 @@ void bind_biped_reduced(py::module_& m) {
            }),
            py::kw_only(), py::arg("tolerance") = 1e-17, py::arg("rho_max") = 3.0,
            py::arg("max_order") = 60)
-      .def_readonly("tolerance", &wb::TaylorOptions::tolerance)
-      .def_readonly("rho_max", &wb::TaylorOptions::rho_max)
-      .def_readonly("max_order", &wb::TaylorOptions::max_order)
+      .def_readonly("tolerance", &wb::TaylorOptions::tolerance,
+                    "Relative truncation tolerance of a series.")
+      .def_readonly("rho_max", &wb::TaylorOptions::rho_max, "Step-size bound sum_j |W_j| |h|^(j+1).")
+      .def_readonly("max_order", &wb::TaylorOptions::max_order, "Terms allowed per series.")
       .def("__repr__", [](const wb::TaylorOptions& o) {
-        std::ostringstream os;
-        os << "TaylorOptions(tolerance=" << o.tolerance << ", rho_max=" << o.rho_max
-           << ", max_order=" << o.max_order << ")";
-        return os.str();
+        return "TaylorOptions(tolerance=" + repr_num(o.tolerance) + ", rho_max=" +
+               repr_num(o.rho_max) + ", max_order=" + std::to_string(o.max_order) + ")";
       });
 
   m.def("momentum", &wb::momentum, py::arg("tau"), py::arg("params"),
-        "l(τ) = l⁰ + Δl(τ) (4.5): (l_x, l_y, l_z).");
+        "l(τ) = l⁰ + Δl(τ) (4.5): (l_x, l_y, l_z) at the dimensionless time tau for the\n"
+        "ReducedParams params.");
   m.def("axis_omega", &wb::axis_omega, py::arg("tau"), py::arg("params"),
-        "Ω(τ) = (n1 l_x, n0 l_y, n0 l_z): the symmetry axis obeys e' = Ω × e (biped.md §9).");
+        "Ω(τ) = (n1 l_x, n0 l_y, n0 l_z) at time tau for the ReducedParams params: the symmetry\n"
+        "axis obeys e' = Ω × e (biped.md §9).");
   m.def("axis_from_angles", &wb::axis_from_angles, py::arg("theta"), py::arg("psi"),
-        "The symmetry axis e = Q (0, 0, 1)ᵀ = (sin θ, −cos θ sin ψ, cos θ cos ψ).");
+        "The symmetry axis e = Q (0, 0, 1)ᵀ = (sin θ, −cos θ sin ψ, cos θ cos ψ) for the Euler\n"
+        "angles theta (θ) and psi (ψ) [rad].");
   m.def(
       "angles_from_axis",
       [](py::handle e) {
@@ -326,6 +344,7 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("tau"), py::arg("y"), py::arg("params"),
       "(θ', ψ', φ') of the reduced equations (4.7), general form with l_z, at y = (θ, ψ, φ):\n"
+      "(tau: dimensionless time; params: ReducedParams)\n"
       "θ' = n0 (l_y cos ψ + l_z sin ψ), ψ' = n1 l_x + n0 (l_y sin ψ − l_z cos ψ) tan θ,\n"
       "φ' = n1 (K0 − 1) l_x sin θ + n0 (l_z cos ψ − l_y sin ψ)(sin²θ + K0 cos²θ)/cos θ.\n"
       "Raises NumericalError when |θ| reaches π/2 (the Euler angles are singular there).");
@@ -335,7 +354,8 @@ void bind_biped_reduced(py::module_& m) {
         return wb::phi_rate(tau, vec3(e, "phi_rate", "e"), p);
       },
       py::arg("tau"), py::arg("e"), py::arg("params"),
-      "φ' of (4.7) in terms of the unit axis e (valid off the poles e_x = ±1).");
+      "φ' of (4.7) at time tau in terms of the unit axis e (valid off the poles e_x = ±1), for\n"
+      "the ReducedParams params.");
   m.def(
       "propagate_axis",
       [](const wb::ReducedParams& p, double tau0, double tau1, py::handle e0,
@@ -349,7 +369,8 @@ void bind_biped_reduced(py::module_& m) {
       py::arg("taylor") = py::none(),
       "e(τ1) of the linear axis equation e' = Ω(τ) × e from e(τ0) = e0, by Taylor series on\n"
       "each half period (Ω is a quadratic polynomial in τ there); either direction, any τ0,\n"
-      "τ1 (split at the kinks of (4.5)). Releases the GIL.");
+      "τ1 (split at the kinks of (4.5)). params: ReducedParams; tau0, tau1: start and end\n"
+      "times; taylor: TaylorOptions of the axis integrator (None: defaults). Releases the GIL.");
   m.def(
       "axis_fundamental_matrix",
       [](const wb::ReducedParams& p, double tau0, double tau1, const py::object& taylor) {
@@ -359,16 +380,21 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("params"), py::arg("tau0"), py::arg("tau1"), py::kw_only(),
       py::arg("taylor") = py::none(),
-      "The fundamental matrix Φ(τ1, τ0) of e' = Ω × e (3x3, a rotation). Releases the GIL.");
+      "The fundamental matrix Φ(τ1, τ0) of e' = Ω × e (3x3, a rotation) from tau0 to tau1 for\n"
+      "the ReducedParams params; taylor: TaylorOptions of the axis integrator (None: defaults). Releases the GIL.");
 
   py::class_<wb::HalfPeriodResidual>(
       m, "HalfPeriodResidual",
       "The half-period residual of the natural periodicity conditions θ(2) = θ0, ψ(2) = −ψ0:\n"
       "F = (θ(2) − θ0, ψ(2) + ψ0) (ψ part reduced to (−π, π]), its exact Jacobian\n"
       "J = ∂F/∂(l_y⁰, ψ0) from the variational equations, and the axis e(2).")
-      .def_readonly("F", &wb::HalfPeriodResidual::F)
-      .def_readonly("J", &wb::HalfPeriodResidual::J)
-      .def_readonly("e2", &wb::HalfPeriodResidual::e2);
+      .def_readonly("F", &wb::HalfPeriodResidual::F, "F = (θ(2) − θ0, ψ(2) + ψ0) [rad].")
+      .def_readonly("J", &wb::HalfPeriodResidual::J, "J = ∂F/∂(l_y⁰, ψ0) (2x2).")
+      .def_readonly("e2", &wb::HalfPeriodResidual::e2, "The symmetry axis e(2).")
+      .def("__repr__", [](const wb::HalfPeriodResidual& r) {
+        return "HalfPeriodResidual(F=" + repr_array(r.F) + ", J=" + repr_array(r.J) +
+               ", e2=" + repr_array(r.e2) + ")";
+      });
   m.def(
       "half_period_residual",
       [](const wb::ReducedParams& p, double theta0, double psi0, const py::object& taylor) {
@@ -378,14 +404,14 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("params"), py::arg("theta0"), py::arg("psi0"), py::kw_only(),
       py::arg("taylor") = py::none(),
-      "F and J of the half-period conditions at params.ly0 and (θ0, ψ0) (biped.md §10, step 2\n"
-      "of the algorithm). Releases the GIL.");
+      "F and J of the half-period conditions at params.ly0 and (θ0, ψ0) = (theta0, psi0) [rad]\n"
+      "(biped.md §10, step 2 of the algorithm); taylor: TaylorOptions of the axis integrator (None: defaults). Releases the GIL.");
 
   py::class_<wb::ReducedTrajectory>(
       m, "ReducedTrajectory",
       "Samples of (θ, ψ, φ) of (4.7): angles[j] = (θ, ψ, φ) at tau[j]; ψ continuous\n"
       "(unwrapped). Unpacks as tau, theta, psi, phi = trajectory.")
-      .def_readonly("tau", &wb::ReducedTrajectory::tau)
+      .def_readonly("tau", &wb::ReducedTrajectory::tau, "Sample times τ (dimensionless).")
       .def_readonly("angles", &wb::ReducedTrajectory::angles, "(len(tau), 3): θ, ψ, φ.")
       .def_property_readonly(
           "theta", [](const wb::ReducedTrajectory& s) { return Eigen::VectorXd(s.angles.col(0)); },
@@ -396,6 +422,15 @@ void bind_biped_reduced(py::module_& m) {
       .def_property_readonly(
           "phi", [](const wb::ReducedTrajectory& s) { return Eigen::VectorXd(s.angles.col(2)); },
           "Spin φ(τ) about the body axis z'.")
+      .def("__repr__", [](const wb::ReducedTrajectory& s) {
+        std::string out = "ReducedTrajectory(tau=" + repr_array(s.tau) + ", angles=" + repr_array(s.angles);
+        if (s.tau.size() > 0) {
+          const Eigen::Index j = s.tau.size() - 1;
+          out += ", final=(theta=" + repr_num(s.angles(j, 0)) + ", psi=" + repr_num(s.angles(j, 1)) +
+                 ", phi=" + repr_num(s.angles(j, 2)) + ")";
+        }
+        return out + ")";
+      })
       .def("__iter__", [](const wb::ReducedTrajectory& s) {
         py::tuple t = py::make_tuple(s.tau, Eigen::VectorXd(s.angles.col(0)),
                                      Eigen::VectorXd(s.angles.col(1)),
@@ -416,7 +451,8 @@ void bind_biped_reduced(py::module_& m) {
       "θ, ψ, φ of the reduced equations (4.7) at the non-decreasing times taus >= 0, started at\n"
       "τ = 0 from (θ0, ψ0, φ0): the axis by the Taylor integrator, φ by Gauss-Legendre\n"
       "quadrature of φ'(τ, e(τ)); the branches of (4.5) switch at even τ. Raises NumericalError\n"
-      "if the axis reaches a pole (θ = ±π/2). Releases the GIL.");
+      "if the axis reaches a pole (θ = ±π/2). params: ReducedParams; theta0, psi0, phi0 [rad];\n"
+      "taylor: TaylorOptions of the axis integrator (None: defaults). Releases the GIL.");
 
   // ---------------------------------------------------------------- the natural periodic gait (§10)
   py::class_<wb::PeriodicOptions>(
@@ -443,16 +479,29 @@ void bind_biped_reduced(py::module_& m) {
            }),
            py::kw_only(), py::arg("method") = "newton", py::arg("tolerance") = 1e-13,
            py::arg("max_iterations") = 50, py::arg("ly0_guess") = py::none(),
-           py::arg("psi0_guess") = py::none(), py::arg("taylor") = py::none())
+           py::arg("psi0_guess") = py::none(), py::arg("taylor") = py::none(),
+           "Keywords: method, tolerance, max_iterations, ly0_guess (None: the paper's value),\n"
+           "psi0_guess [rad] (None: 0), taylor (TaylorOptions; None: defaults).")
       .def_property_readonly("method",
-                             [](const wb::PeriodicOptions& o) { return method_name(o.method); })
-      .def_readonly("tolerance", &wb::PeriodicOptions::tolerance)
-      .def_readonly("max_iterations", &wb::PeriodicOptions::max_iterations)
+                             [](const wb::PeriodicOptions& o) { return method_name(o.method); },
+                             "'newton' or 'fixed_point'.")
+      .def_readonly("tolerance", &wb::PeriodicOptions::tolerance,
+                    "Convergence tolerance (on ‖F‖∞ for Newton, on the update for fixed point).")
+      .def_readonly("max_iterations", &wb::PeriodicOptions::max_iterations, "Iterations allowed.")
       .def_property_readonly("ly0_guess",
-                             [](const wb::PeriodicOptions& o) { return nan_to_none(o.ly0_guess); })
+                             [](const wb::PeriodicOptions& o) { return nan_to_none(o.ly0_guess); },
+                             "Newton start for l_y⁰ (None: −(2/315) n1²).")
       .def_property_readonly(
-          "psi0_guess", [](const wb::PeriodicOptions& o) { return nan_to_none(o.psi0_guess); })
-      .def_readonly("taylor", &wb::PeriodicOptions::taylor);
+          "psi0_guess", [](const wb::PeriodicOptions& o) { return nan_to_none(o.psi0_guess); },
+          "Newton start for ψ0 [rad] (None: 0).")
+      .def_readonly("taylor", &wb::PeriodicOptions::taylor, "TaylorOptions of the axis integrator.")
+      .def("__repr__", [](const wb::PeriodicOptions& o) {
+        return std::string("PeriodicOptions(method='") + method_name(o.method) +
+               "', tolerance=" + repr_num(o.tolerance) +
+               ", max_iterations=" + std::to_string(o.max_iterations) +
+               ", ly0_guess=" + (std::isnan(o.ly0_guess) ? std::string("None") : repr_num(o.ly0_guess)) +
+               ", psi0_guess=" + (std::isnan(o.psi0_guess) ? std::string("None") : repr_num(o.psi0_guess)) + ")";
+      });
 
   py::class_<wb::PeriodicGait>(
       m, "PeriodicGait",
@@ -462,17 +511,18 @@ void bind_biped_reduced(py::module_& m) {
       .def_readonly("params", &wb::PeriodicGait::params,
                     "n0, n1, K0 and the natural l_y⁰ (l_x⁰ = l_z = 0).")
       .def_property_readonly("ly0", &wb::PeriodicGait::ly0, "The natural mean momentum l_y⁰.")
-      .def_readonly("theta0", &wb::PeriodicGait::theta0)
-      .def_readonly("psi0", &wb::PeriodicGait::psi0)
-      .def_readonly("phi0", &wb::PeriodicGait::phi0)
+      .def_readonly("theta0", &wb::PeriodicGait::theta0, "θ(0) = θ(2) [rad].")
+      .def_readonly("psi0", &wb::PeriodicGait::psi0, "ψ(0) = −ψ(2) [rad].")
+      .def_readonly("phi0", &wb::PeriodicGait::phi0, "φ(0) [rad].")
       .def_readonly("iterations", &wb::PeriodicGait::iterations,
                     "Newton updates or fixed-point sweeps.")
       .def_readonly("residual", &wb::PeriodicGait::residual,
                     "‖F‖∞ of the half-period residual at the solution.")
       .def_readonly("delta_phi", &wb::PeriodicGait::delta_phi, "Δφ = φ(2) − φ0.")
       .def_property_readonly("method",
-                             [](const wb::PeriodicGait& g) { return method_name(g.method); })
-      .def_readonly("taylor", &wb::PeriodicGait::taylor)
+                             [](const wb::PeriodicGait& g) { return method_name(g.method); },
+                             "The method used: 'newton' or 'fixed_point'.")
+      .def_readonly("taylor", &wb::PeriodicGait::taylor, "TaylorOptions used (and used by sample).")
       .def(
           "sample",
           [](const wb::PeriodicGait& g, py::handle taus) {
@@ -480,15 +530,14 @@ void bind_biped_reduced(py::module_& m) {
             py::gil_scoped_release release;
             return wb::sample(g, t);
           },
-          py::arg("taus"), "θ, ψ, φ of the periodic solution at taus (>= 0, non-decreasing).")
+          py::arg("taus"),
+          "θ, ψ, φ of the periodic solution at taus (>= 0, non-decreasing): a ReducedTrajectory.")
       .def("__repr__", [](const wb::PeriodicGait& g) {
-        std::ostringstream os;
-        os.precision(12);
-        os << "PeriodicGait(n0=" << g.params.n0 << ", n1=" << g.params.n1
-           << ", K0=" << g.params.K0 << ", theta0=" << g.theta0 << ", ly0=" << g.params.ly0
-           << ", psi0=" << g.psi0 << ", delta_phi=" << g.delta_phi
-           << ", iterations=" << g.iterations << ", residual=" << g.residual << ")";
-        return os.str();
+        return "PeriodicGait(n0=" + repr_num(g.params.n0) + ", n1=" + repr_num(g.params.n1) +
+               ", K0=" + repr_num(g.params.K0) + ", theta0=" + repr_num(g.theta0) +
+               ", ly0=" + repr_num(g.params.ly0) + ", psi0=" + repr_num(g.psi0) +
+               ", delta_phi=" + repr_num(g.delta_phi) + ", method='" + method_name(g.method) +
+               "', iterations=" + std::to_string(g.iterations) + ", residual=" + repr_num(g.residual) + ")";
       });
 
   m.def(
@@ -504,7 +553,7 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("n0"), py::arg("n1"), py::arg("K0"), py::arg("theta0") = 0.0,
       py::arg("options") = py::none(), py::kw_only(), py::arg("method") = py::none(),
-      "The natural periodic solution for (n0, n1, K0, θ0) (biped.md §10): unknowns\n"
+      "The natural periodic solution for (n0, n1, K0, θ0 = theta0 [rad]) (biped.md §10): unknowns\n"
       "(l_y⁰, ψ0), conditions θ(2) = θ0, ψ(2) = −ψ0. method ('newton' or 'fixed_point')\n"
       "overrides options.method. n0 = 0 gives the limit n0 → 0 ((4.8) with ψ = ψ1, ψ0 = 0).\n"
       "Raises InvalidArgumentError for bad input, SolverError if the iteration does not\n"
@@ -518,7 +567,8 @@ void bind_biped_reduced(py::module_& m) {
         return wb::sample(g, t);
       },
       py::arg("gait"), py::arg("taus"),
-      "θ, ψ, φ of the periodic solution at taus (>= 0, non-decreasing): a ReducedTrajectory.");
+      "θ, ψ, φ of the periodic solution gait (a PeriodicGait) at taus (>= 0, non-decreasing): a\n"
+      "ReducedTrajectory.");
   m.def(
       "monodromy_matrix",
       [](const wb::ReducedParams& p, const py::object& taylor) {
@@ -528,7 +578,8 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("params"), py::kw_only(), py::arg("taylor") = py::none(),
       "The monodromy matrix Φ(4) = (S Φ(2))², S = diag(1, −1, 1), of the axis form; requires\n"
-      "l_x⁰ = l_z = 0. At the natural l_y⁰ it is the identity (every start is 4-periodic).");
+      "l_x⁰ = l_z = 0. At the natural l_y⁰ it is the identity (every start is 4-periodic).\n"
+      "params: ReducedParams; taylor: TaylorOptions of the axis integrator (None: defaults).");
   m.def(
       "floquet_multipliers",
       [](py::handle monodromy) {
@@ -547,14 +598,14 @@ void bind_biped_reduced(py::module_& m) {
       },
       py::arg("tau"), py::arg("n0"), py::arg("theta0") = 0.0,
       "First approximation (4.10) θ1 = n0 τ(τ−1)(τ−2)/6 + θ0 on [0, 2), continued by\n"
-      "θ(τ) → θ(ξ), ξ = τ − 2 (period 2). Vectorised over tau (float or array).");
+      "θ(τ) → θ(ξ), ξ = τ − 2 (period 2), theta0 = θ0 [rad]. Vectorised over tau (float or array).");
   m.def(
       "psi_first",
       [](py::handle tau, double n1, double psi0) {
         return map_tau(tau, "psi_first", [=](double t) { return wb::psi_first(t, n1, psi0); });
       },
       py::arg("tau"), py::arg("n1"), py::arg("psi0") = 0.0,
-      "First approximation (4.10) ψ1 = n1 τ(τ−2)/2 + ψ0 on [0, 2), continued by ψ(τ) → −ψ(ξ).\n"
+      "First approximation (4.10) ψ1 = n1 τ(τ−2)/2 + ψ0 (psi0 [rad]) on [0, 2), continued by ψ(τ) → −ψ(ξ).\n"
       "Vectorised over tau.");
   m.def("ly0_first", &wb::ly0_first, py::arg("n1"),
         "The paper's mean momentum l_y⁰ ≈ −(2/315) n1² (§11).");
@@ -586,14 +637,14 @@ void bind_biped_reduced(py::module_& m) {
                        [=](double t) { return wb::theta_second(t, n0, n1); });
       },
       py::arg("tau"), py::arg("n0"), py::arg("n1"),
-      "Second approximation θ ≈ θ1 + θ2 of (4.10), (4.11) (θ0 = 0). Vectorised over tau.");
+      "Second approximation θ ≈ θ1 + θ2 of (4.10), (4.11) (θ0 = 0) for n0, n1. Vectorised over tau.");
   m.def(
       "psi_second",
       [](py::handle tau, double n0, double n1) {
         return map_tau(tau, "psi_second", [=](double t) { return wb::psi_second(t, n0, n1); });
       },
       py::arg("tau"), py::arg("n0"), py::arg("n1"),
-      "Second approximation ψ ≈ ψ1 + ψ2 of (4.10), (4.11) (ψ0 = 0). Vectorised over tau.");
+      "Second approximation ψ ≈ ψ1 + ψ2 of (4.10), (4.11) (ψ0 = 0) for n0, n1. Vectorised over tau.");
   m.def(
       "phi_approx",
       [](py::handle tau, double n0, double n1, double K0, double phi0) {
@@ -603,9 +654,10 @@ void bind_biped_reduced(py::module_& m) {
       py::arg("tau"), py::arg("n0"), py::arg("n1"), py::arg("K0"), py::arg("phi0") = 0.0,
       "The spin (4.12): φ − φ0 = (n1 n0/180) τ² {(K0 − 1) Φ1(τ) − K0 Φ2(τ)} on [0, 2],\n"
       "Φ1 = 2(3τ³ − 15τ² + 25τ − 15), Φ2 = 9τ³ − 45τ² + 70τ − 30, continued by (4.13)\n"
-      "φ(τ) → φ(2) + φ0 − φ(τ − 2) on [2, 4) (period 4). Vectorised over tau.");
+      "φ(τ) → φ(2) + φ0 − φ(τ − 2) on [2, 4) (period 4), phi0 = φ0 [rad]. Vectorised over tau.");
   m.def("delta_phi_approx", &wb::delta_phi_approx, py::arg("n0"), py::arg("n1"), py::arg("K0"),
-        "The spin per step of (4.12): Δφ = φ(2) − φ0 ≈ (2/45) n0 n1 (1 − 2K0).");
+        "The spin per step of (4.12): Δφ = φ(2) − φ0 ≈ (2/45) n0 n1 (1 − 2K0) [rad], for the\n"
+        "dimensionless n0, n1 and K0 = A/C.");
 }
 
 }  // namespace

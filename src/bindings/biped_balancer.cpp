@@ -101,21 +101,28 @@ void bind_biped_balancer(py::module_& m) {
   py::class_<wb::Body>(m, "Body",
                        "The balancer (biped.md §1): mass M, gravity g, the inertia tensor about the "
                        "suspension point O in body axes (symmetric positive definite) and ρ_b from O "
-                       "to the centre of mass. Validated at construction.")
+                       "to the centre of mass. Validated at construction.\n\n"
+                       "Body(mass, g, inertia, rho=None): mass M [kg] > 0, g [m/s²] >= 0, inertia I (3x3) "
+                       "[kg m²], rho: ρ_b [m] (None: 0, the centre of mass at O). Bad values raise "
+                       "InvalidArgumentError naming the argument.")
       .def(py::init([](double mass, double g, py::handle inertia, py::handle rho) {
              return wb::Body(mass, g, as_matrix(inertia, "Body", "inertia", 3, 3),
                              rho.is_none() ? Eigen::Vector3d::Zero() : vec3(rho, "Body", "rho"));
            }),
            py::arg("mass"), py::arg("g"), py::arg("inertia"), py::arg("rho") = py::none())
       .def_static("symmetric", &wb::Body::symmetric, py::arg("mass"), py::arg("g"), py::arg("A"), py::arg("C"),
-                  "I = diag(A, A, C), ρ = 0 (the comfortable gait's body, §8).")
-      .def_readonly("mass", &wb::Body::mass)
-      .def_readonly("g", &wb::Body::g)
-      .def_property_readonly("inertia", [](const wb::Body& b) { return Eigen::Matrix3d(b.inertia); })
-      .def_property_readonly("rho", [](const wb::Body& b) { return Eigen::Vector3d(b.rho); })
-      .def_property_readonly("weight", &wb::Body::weight)
+                  "Axisymmetric body of the comfortable gait (§8): mass [kg], g [m/s²], I = diag(A, A, C)\n"
+                  "[kg m²] (A equatorial, C polar moment about O), ρ = 0.")
+      .def_readonly("mass", &wb::Body::mass, "Mass M [kg].")
+      .def_readonly("g", &wb::Body::g, "Gravity g [m/s²].")
+      .def_property_readonly("inertia", [](const wb::Body& b) { return Eigen::Matrix3d(b.inertia); },
+                             "Inertia tensor I about O in body axes (3x3) [kg m²].")
+      .def_property_readonly("rho", [](const wb::Body& b) { return Eigen::Vector3d(b.rho); },
+                             "ρ_b from O to the centre of mass, body axes (3,) [m].")
+      .def_property_readonly("weight", &wb::Body::weight, "P = M g [N].")
       .def("__repr__", [](const wb::Body& b) {
-        return "Body(mass=" + std::to_string(b.mass) + ", g=" + std::to_string(b.g) + ")";
+        return "Body(mass=" + repr_num(b.mass) + ", g=" + repr_num(b.g) + ", inertia_diag=" +
+               repr_array(Eigen::Vector3d(b.inertia.diagonal())) + ", rho=" + repr_array(Eigen::Vector3d(b.rho)) + ")";
       });
 
   py::class_<wb::SuspensionTrajectory>(m, "SuspensionTrajectory",
@@ -128,8 +135,8 @@ void bind_biped_balancer(py::module_& m) {
             const wb::SuspensionState v = s(t);
             return py::make_tuple(Eigen::Vector3d(v.r), Eigen::Vector3d(v.v), Eigen::Vector3d(v.a));
           },
-          py::arg("t"), "(r0, r0', r0'') at t.")
-      .def_property_readonly("name", &wb::SuspensionTrajectory::name)
+          py::arg("t"), "(r0, r0', r0'') at time t [s]: position [m], velocity [m/s], acceleration [m/s²].")
+      .def_property_readonly("name", &wb::SuspensionTrajectory::name, "Which constructor built it, with its data.")
       .def("__repr__", [](const wb::SuspensionTrajectory& s) { return "SuspensionTrajectory(" + s.name() + ")"; });
 
   m.def(
@@ -137,9 +144,10 @@ void bind_biped_balancer(py::module_& m) {
       [](py::handle start, py::handle velocity) {
         return wb::uniform_line(vec3(start, "uniform_line", "start"), vec3(velocity, "uniform_line", "velocity"));
       },
-      py::arg("start"), py::arg("velocity"), "r0(t) = start + velocity t ((4.1) generalised).");
+      py::arg("start"), py::arg("velocity"),
+      "r0(t) = start + velocity t ((4.1) generalised): start [m], velocity [m/s] (3-vectors).");
   m.def("comfortable_line", &wb::comfortable_line, py::arg("x0"), py::arg("z0"), py::arg("V"),
-        "(4.1): r0 = (x0 + V t, 0, z0).");
+        "(4.1): r0 = (x0 + V t, 0, z0); x0, z0 [m], V [m/s].");
   m.def(
       "bobbing_line",
       [](py::handle start, py::handle velocity, py::handle amplitude, double omega, double phase) {
@@ -148,7 +156,8 @@ void bind_biped_balancer(py::module_& m) {
                                 omega, phase);
       },
       py::arg("start"), py::arg("velocity"), py::arg("amplitude"), py::arg("omega"), py::arg("phase") = 0.0,
-      "r0 = start + velocity t + amplitude sin(omega t + phase) (vertical bob: amplitude (0, 0, a)).");
+      "r0 = start + velocity t + amplitude sin(omega t + phase) (vertical bob: amplitude (0, 0, a));\n"
+      "start, amplitude [m], velocity [m/s] (3-vectors), omega [rad/s], phase [rad].");
   m.def(
       "spline_trajectory",
       [](py::handle times, py::handle points) {
@@ -156,18 +165,18 @@ void bind_biped_balancer(py::module_& m) {
         return wb::spline_trajectory(as_vector(times, w, "times"), columns(points, w, "points"));
       },
       py::arg("times"), py::arg("points"),
-      "The interpolating cubic spline through points[j] (shape (n, 3)) at times[j], splined in C++.");
+      "The interpolating cubic spline through points[j] (shape (n, 3)) [m] at times[j] [s], splined in C++.");
 
   py::class_<wb::Phase>(m, "Phase", "One phase: single support on foothold `front` or double support from `rear` to `front`.")
-      .def_readonly("t_begin", &wb::Phase::t_begin)
-      .def_readonly("t_end", &wb::Phase::t_end)
-      .def_readonly("rear", &wb::Phase::rear)
-      .def_readonly("front", &wb::Phase::front)
-      .def_property_readonly("double_support", &wb::Phase::double_support)
+      .def_readonly("t_begin", &wb::Phase::t_begin, "Start of the phase [s].")
+      .def_readonly("t_end", &wb::Phase::t_end, "End of the phase [s].")
+      .def_readonly("rear", &wb::Phase::rear, "Foothold index unloading (= front in single support).")
+      .def_readonly("front", &wb::Phase::front, "Foothold index loading / carrying the body.")
+      .def_property_readonly("double_support", &wb::Phase::double_support, "rear != front.")
       .def("__repr__", [](const wb::Phase& p) {
-        return std::string(p.double_support() ? "Phase(double " : "Phase(single ") + std::to_string(p.t_begin) +
-               " .. " + std::to_string(p.t_end) + ", footholds " + std::to_string(p.rear) + "->" +
-               std::to_string(p.front) + ")";
+        return "Phase(t_begin=" + repr_num(p.t_begin) + ", t_end=" + repr_num(p.t_end) +
+               ", rear=" + std::to_string(p.rear) + ", front=" + std::to_string(p.front) +
+               ", double_support=" + repr_bool(p.double_support()) + ")";
       });
 
   py::class_<wb::FootprintTrack>(m, "FootprintTrack",
@@ -176,7 +185,12 @@ void bind_biped_balancer(py::module_& m) {
                                  "(timed), or a state-dependent switch distance (switch when "
                                  "(r0 - r_k).direction = distance, located by CVODE's events); "
                                  "double-support phases of duration double_support with the "
-                                 "load-transfer weights Λ(t) of (1.5).")
+                                 "load-transfer weights Λ(t) of (1.5).\n\n"
+                                 "footholds: (K, 3) [m]; legs: K integers 0/1 (None: alternating from 0); "
+                                 "start [s]; switch_times: K - 1 increasing times [s] (timed track); "
+                                 "double_support: duration [s]; transfer: 'linear', 'smoothstep', 'cosine' or "
+                                 "three of them (diagonal Λ); switch_distance [m] with the unit "
+                                 "switch_direction (state-dependent switching instead of switch_times).")
       .def(py::init([](py::handle footholds, py::handle legs, double start, py::handle switch_times,
                        double double_support, py::handle transfer, py::handle switch_distance,
                        py::handle switch_direction) {
@@ -201,23 +215,33 @@ void bind_biped_balancer(py::module_& m) {
            py::arg("footholds"), py::arg("legs") = py::none(), py::arg("start") = 0.0,
            py::arg("switch_times") = py::none(), py::kw_only(), py::arg("double_support") = 0.0,
            py::arg("transfer") = py::none(), py::arg("switch_distance") = py::none(),
-           py::arg("switch_direction") = Eigen::Vector3d::UnitX())
-      .def_property_readonly("footholds", [](const wb::FootprintTrack& t) { return rows(t.footholds); })
-      .def_property_readonly("legs", [](const wb::FootprintTrack& t) { return Eigen::VectorXi(t.legs); })
-      .def_readonly("start", &wb::FootprintTrack::start)
-      .def_property_readonly("switch_times", [](const wb::FootprintTrack& t) { return Eigen::VectorXd(t.switch_times); })
-      .def_readonly("double_support", &wb::FootprintTrack::double_support)
+           py::arg_v("switch_direction", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"))
+      .def_property_readonly("footholds", [](const wb::FootprintTrack& t) { return rows(t.footholds); },
+                             "Foothold positions (K, 3) [m].")
+      .def_property_readonly("legs", [](const wb::FootprintTrack& t) { return Eigen::VectorXi(t.legs); },
+                             "The leg (0/1) of each foothold.")
+      .def_readonly("start", &wb::FootprintTrack::start, "Start time [s].")
+      .def_property_readonly("switch_times", [](const wb::FootprintTrack& t) { return Eigen::VectorXd(t.switch_times); },
+                             "The K - 1 switch times [s] (empty for a distance-switched track).")
+      .def_readonly("double_support", &wb::FootprintTrack::double_support, "Double-support duration [s].")
       .def_property_readonly("transfer",
                              [](const wb::FootprintTrack& t) {
                                return py::make_tuple(shape_name(t.transfer.shapes[0]), shape_name(t.transfer.shapes[1]),
                                                      shape_name(t.transfer.shapes[2]));
-                             })
-      .def_property_readonly("timed", &wb::FootprintTrack::timed)
-      .def("phases", &wb::FootprintTrack::phases, py::arg("t_end"), "The phases of a timed track over [start, t_end].")
+                             },
+                             "The load-transfer shapes of (λ1, λ2, λ3) (1.5).")
+      .def_property_readonly("timed", &wb::FootprintTrack::timed, "True when the switches are at given times.")
+      .def("phases", &wb::FootprintTrack::phases, py::arg("t_end"),
+           "The phases (Phase list) of a timed track over [start, t_end] (t_end [s]).")
       .def("load_weights",
            [](const wb::FootprintTrack& t, double s) { return Eigen::Vector3d(t.transfer.weights(s)); },
            py::arg("s"), "(λ1, λ2, λ3) at s = (t - t_i)/τ_ds in [0, 1] (1.5).")
-      .def("__len__", &wb::FootprintTrack::steps);
+      .def("__len__", &wb::FootprintTrack::steps)
+      .def("__repr__", [](const wb::FootprintTrack& t) {
+        return "FootprintTrack(steps=" + std::to_string(t.steps()) + ", start=" + repr_num(t.start) +
+               ", timed=" + repr_bool(t.timed()) + ", double_support=" + repr_num(t.double_support) +
+               ", footholds=" + repr_array(Eigen::MatrixXd(t.footholds.transpose())) + ")";
+      });
 
   m.def(
       "comfortable_gait_track",
@@ -239,41 +263,64 @@ void bind_biped_balancer(py::module_& m) {
       py::arg("Delta0") = py::none(), py::arg("start") = 0.0, py::arg("double_support") = 0.0,
       py::arg("transfer") = py::none(),
       "The track of (4.2): step i at t_i = start + iT/2 on (x_ν⁰ + V t_i, (-1)^i y0, 0), x_ν⁰ = x0 - Δ0; "
-      "Δ0 = -VT/4 (4.4) unless given.");
+      "Δ0 = -VT/4 (4.4) unless given.\n\n"
+      "V: speed [m/s]; T: gait period (two steps) [s]; y0: half track width [m]; x0 [m]; steps: number of "
+      "footholds; Delta0: the offset Δ0 [m] (None: the feasible -VT/4); start [s]; double_support: duration "
+      "[s]; transfer: load-transfer shape(s) as FootprintTrack.");
 
-  py::class_<wb::BalancerState>(m, "BalancerState", "Attitude quaternion q = (w, x, y, z) and body angular velocity ω_b.")
+  py::class_<wb::BalancerState>(m, "BalancerState",
+                                "Attitude quaternion q = (w, x, y, z) and body angular velocity ω_b [rad/s] "
+                                "(the initial state of simulate_balancer). BalancerState(q=(1, 0, 0, 0), "
+                                "omega_body=(0, 0, 0)).")
       .def(py::init([](py::handle q, py::handle omega_body) {
              wb::BalancerState s;
              s.q = as_vector(q, "BalancerState", "q", 4);
              s.omega_body = vec3(omega_body, "BalancerState", "omega_body");
              return s;
            }),
-           py::arg("q") = Eigen::Vector4d(1, 0, 0, 0), py::arg("omega_body") = Eigen::Vector3d::Zero())
+           py::arg_v("q", Eigen::Vector4d(1, 0, 0, 0), "(1.0, 0.0, 0.0, 0.0)"),
+           py::arg_v("omega_body", Eigen::Vector3d::Zero(), "(0.0, 0.0, 0.0)"))
       .def_static(
           "from_euler",
           [](double psi, double theta, double phi, py::handle w) {
             return wb::BalancerState::from_euler(psi, theta, phi, vec3(w, "BalancerState.from_euler", "omega_body"));
           },
-          py::arg("psi"), py::arg("theta"), py::arg("phi"), py::arg("omega_body") = Eigen::Vector3d::Zero(),
-          "From the paper's Euler angles (§2: Q = R_x(ψ) R_y(θ) R_z(φ)).")
+          py::arg("psi"), py::arg("theta"), py::arg("phi"),
+          py::arg_v("omega_body", Eigen::Vector3d::Zero(), "(0.0, 0.0, 0.0)"),
+          "From the paper's Euler angles psi, theta, phi [rad] (§2: Q = R_x(ψ) R_y(θ) R_z(φ)) and\n"
+          "the body angular velocity omega_body [rad/s].")
       .def_static(
           "from_momentum",
           [](const wb::Body& b, py::handle Q, py::handle L) {
             return wb::BalancerState::from_momentum(b, as_matrix(Q, "BalancerState.from_momentum", "Q", 3, 3),
                                                     vec3(L, "BalancerState.from_momentum", "L"));
           },
-          py::arg("body"), py::arg("Q"), py::arg("L"), "ω_b = I⁻¹ Qᵀ L.")
-      .def_property_readonly("q", [](const wb::BalancerState& s) { return Eigen::Vector4d(s.q); })
-      .def_property_readonly("omega_body", [](const wb::BalancerState& s) { return Eigen::Vector3d(s.omega_body); });
+          py::arg("body"), py::arg("Q"), py::arg("L"),
+          "Attitude Q (3x3 rotation) with ω_b = I⁻¹ Qᵀ L for the angular momentum L about O\n"
+          "[kg m²/s] (fixed frame) of the Body body.")
+      .def_property_readonly("q", [](const wb::BalancerState& s) { return Eigen::Vector4d(s.q); },
+                             "Unit attitude quaternion (w, x, y, z).")
+      .def_property_readonly("omega_body", [](const wb::BalancerState& s) { return Eigen::Vector3d(s.omega_body); },
+                             "Body angular velocity ω_b [rad/s], body axes.")
+      .def("__repr__", [](const wb::BalancerState& s) {
+        return "BalancerState(q=" + repr_array(Eigen::Vector4d(s.q), 4) +
+               ", omega_body=" + repr_array(Eigen::Vector3d(s.omega_body)) + ")";
+      });
 
-  py::class_<wb::BalancerMotion>(m, "BalancerMotion", "The balancer's motion: one row per output time.")
-      .def_property_readonly("t", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.t); })
-      .def_property_readonly("q", [](const wb::BalancerMotion& r) { return Eigen::MatrixXd(r.q.transpose()); })
+  py::class_<wb::BalancerMotion>(m, "BalancerMotion",
+                                 "The balancer's motion (simulate_balancer; biped.md §4): one row per output time.")
+      .def_property_readonly("t", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.t); },
+                             "Output times (n,) [s].")
+      .def_property_readonly("q", [](const wb::BalancerMotion& r) { return Eigen::MatrixXd(r.q.transpose()); },
+                             "Unit quaternions (w, x, y, z) per row, (n, 4).")
       .def_property_readonly("euler", [](const wb::BalancerMotion& r) { return rows(r.euler); },
                              "(psi, theta, phi) per row (§2), psi and phi unwrapped.")
-      .def_property_readonly("psi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(0).transpose()); })
-      .def_property_readonly("theta", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(1).transpose()); })
-      .def_property_readonly("phi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(2).transpose()); })
+      .def_property_readonly("psi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(0).transpose()); },
+                             "Euler angle ψ (n,) [rad], unwrapped.")
+      .def_property_readonly("theta", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(1).transpose()); },
+                             "Euler angle θ (n,) [rad].")
+      .def_property_readonly("phi", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.euler.row(2).transpose()); },
+                             "Euler angle φ (n,) [rad], unwrapped.")
       .def_property_readonly("rotation",
                              [](const wb::BalancerMotion& r) {
                                py::array_t<double> out({static_cast<py::ssize_t>(r.t.size()), py::ssize_t(3), py::ssize_t(3)});
@@ -284,15 +331,22 @@ void bind_biped_balancer(py::module_& m) {
                                    for (int k = 0; k < 3; ++k) a(j, i, k) = Q(i, k);
                                }
                                return out;
-                             })
-      .def_property_readonly("omega_body", [](const wb::BalancerMotion& r) { return rows(r.omega_body); })
-      .def_property_readonly("omega", [](const wb::BalancerMotion& r) { return rows(r.omega); })
+                             },
+                             "Attitude matrices Q per row, (n, 3, 3).")
+      .def_property_readonly("omega_body", [](const wb::BalancerMotion& r) { return rows(r.omega_body); },
+                             "Body angular velocity ω_b (n, 3) [rad/s], body axes.")
+      .def_property_readonly("omega", [](const wb::BalancerMotion& r) { return rows(r.omega); },
+                             "Angular velocity ω = Q ω_b (n, 3) [rad/s], fixed frame.")
       .def_property_readonly("L", [](const wb::BalancerMotion& r) { return rows(r.L); },
-                             "Angular momentum about O, fixed frame.")
-      .def_property_readonly("r0", [](const wb::BalancerMotion& r) { return rows(r.r0); })
-      .def_property_readonly("v0", [](const wb::BalancerMotion& r) { return rows(r.v0); })
-      .def_property_readonly("a0", [](const wb::BalancerMotion& r) { return rows(r.a0); })
-      .def_property_readonly("R", [](const wb::BalancerMotion& r) { return rows(r.R); }, "Total reaction (1.1).")
+                             "Angular momentum about O, fixed frame (n, 3) [kg m²/s].")
+      .def_property_readonly("r0", [](const wb::BalancerMotion& r) { return rows(r.r0); },
+                             "Suspension point position (n, 3) [m].")
+      .def_property_readonly("v0", [](const wb::BalancerMotion& r) { return rows(r.v0); },
+                             "Suspension point velocity (n, 3) [m/s].")
+      .def_property_readonly("a0", [](const wb::BalancerMotion& r) { return rows(r.a0); },
+                             "Suspension point acceleration (n, 3) [m/s²].")
+      .def_property_readonly("R", [](const wb::BalancerMotion& r) { return rows(r.R); },
+                             "Total reaction (1.1), (n, 3) [N].")
       .def_property_readonly("R_leg",
                              [](const wb::BalancerMotion& r) {
                                py::array_t<double> out({py::ssize_t(2), static_cast<py::ssize_t>(r.t.size()), py::ssize_t(3)});
@@ -302,14 +356,29 @@ void bind_biped_balancer(py::module_& m) {
                                    for (int i = 0; i < 3; ++i) a(leg, j, i) = r.R_leg[leg](i, j);
                                return out;
                              },
-                             "Reactions on leg 0 and leg 1, shape (2, n, 3) ((1.3), (1.5)).")
+                             "Reactions on leg 0 and leg 1, shape (2, n, 3) [N] ((1.3), (1.5)).")
       .def_property_readonly("foothold", [](const wb::BalancerMotion& r) { return Eigen::MatrixXi(r.foothold.transpose()); },
                              "Foothold index carried by leg 0 / 1 per row, -1 when swinging.")
-      .def_property_readonly("phase", [](const wb::BalancerMotion& r) { return Eigen::VectorXi(r.phase); })
-      .def_property_readonly("rcond", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.rcond); })
-      .def_readonly("phases", &wb::BalancerMotion::phases)
-      .def_property_readonly("steps", [](const wb::BalancerMotion& r) { return r.stats.steps; })
-      .def_property_readonly("rhs_evals", [](const wb::BalancerMotion& r) { return r.stats.rhs_evals; });
+      .def_property_readonly("phase", [](const wb::BalancerMotion& r) { return Eigen::VectorXi(r.phase); },
+                             "Index into `phases` per row.")
+      .def_property_readonly("rcond", [](const wb::BalancerMotion& r) { return Eigen::VectorXd(r.rcond); },
+                             "Reciprocal condition of the angular-acceleration matrix per row.")
+      .def_readonly("phases", &wb::BalancerMotion::phases,
+                    "The Phase list run (switch times located when state-dependent).")
+      .def_property_readonly("steps", [](const wb::BalancerMotion& r) { return r.stats.steps; },
+                             "CVODE steps summed over the phases.")
+      .def_property_readonly("rhs_evals", [](const wb::BalancerMotion& r) { return r.stats.rhs_evals; },
+                             "Right-hand side evaluations summed over the phases.")
+      .def("__repr__", [](const wb::BalancerMotion& r) {
+        std::string out = "BalancerMotion(t=" + repr_array(r.t) + ", phases=" + std::to_string(r.phases.size()) +
+                          ", steps=" + std::to_string(r.stats.steps);
+        if (r.t.size() > 0) {
+          const Eigen::Index j = r.t.size() - 1;
+          out += ", final_euler=(psi=" + repr_num(r.euler(0, j)) + ", theta=" + repr_num(r.euler(1, j)) +
+                 ", phi=" + repr_num(r.euler(2, j)) + ")";
+        }
+        return out + ")";
+      });
 
   m.def(
       "simulate_balancer",
@@ -331,7 +400,11 @@ void bind_biped_balancer(py::module_& m) {
       py::arg("body"), py::arg("trajectory"), py::arg("track"), py::arg("initial"), py::arg("times"), py::kw_only(),
       py::arg("method") = "adams", py::arg("rtol") = 1e-10, py::arg("atol") = 1e-12, py::arg("max_step") = 0.0,
       py::arg("max_steps") = 1000000, py::arg("min_rcond") = 1e-10,
-      "Integrate the balancer ((1.4), weighted form) phase by phase on CVODE (biped.md §4).");
+      "Integrate the balancer ((1.4), weighted form) phase by phase on CVODE (biped.md §4).\n\n"
+      "body: Body; trajectory: SuspensionTrajectory r0(t); track: FootprintTrack; initial: BalancerState at "
+      "times[0]; times: increasing output times [s]; method: 'adams' or 'bdf'; rtol, atol: tolerances; "
+      "max_step [s] (0: unlimited); max_steps: over the whole run; min_rcond: conditioning floor of the "
+      "angular-acceleration matrix (NumericalError below). Returns a BalancerMotion; releases the GIL.");
 
   m.def(
       "standing_still_momentum",
@@ -341,7 +414,8 @@ void bind_biped_balancer(py::module_& m) {
                                                            vec3(L0, w, "L0"), t));
       },
       py::arg("body"), py::arg("r0"), py::arg("r_support"), py::arg("L0"), py::arg("t"),
-      "(3.1): L(t) = L(0) + t (r0 - r_ν) × P (ρ = 0, any inertia).");
+      "(3.1): L(t) = L(0) + t (r0 - r_ν) × P (ρ = 0, any inertia) [kg m²/s]: body: Body; r0: the fixed "
+      "suspension point [m]; r_support: the support point r_ν [m]; L0: L(0) [kg m²/s]; t [s].");
 
   // ---- §5, §6 --------------------------------------------------------------------------------
   m.def(
@@ -349,14 +423,18 @@ void bind_biped_balancer(py::module_& m) {
       [](py::handle R, py::handle n, double K) {
         return wb::friction_margin(vec3(R, "friction_margin", "R"), vec3(n, "friction_margin", "n"), K);
       },
-      py::arg("R"), py::arg("n"), py::arg("K"), "(2.1): K (R·n) - |R - n (R·n)|.");
+      py::arg("R"), py::arg("n"), py::arg("K"),
+      "(2.1): K (R·n) - |R - n (R·n)| [N] for the reaction R [N], the unit ground normal n and the "
+      "friction coefficient K (>= 0: inside the friction cone).");
   m.def(
       "push_quantity",
       [](py::handle R, py::handle r0, py::handle rs, py::handle v) {
         constexpr const char* w = "push_quantity";
         return wb::push_quantity(vec3(R, w, "R"), vec3(r0, w, "r0"), vec3(rs, w, "r_support"), vec3(v, w, "r0dot"));
       },
-      py::arg("R"), py::arg("r0"), py::arg("r_support"), py::arg("r0dot"), "(2.2): (R·τ̂)(e_ν·τ̂).");
+      py::arg("R"), py::arg("r0"), py::arg("r_support"), py::arg("r0dot"),
+      "(2.2): (R·τ̂)(e_ν·τ̂) for the reaction R [N], the suspension point r0 [m] moving with r0dot "
+      "[m/s] and the support point r_support [m] (> 0: the leg pushes).");
   m.def(
       "two_link_ik",
       [](py::handle hip, py::handle foot, double l0, double l1, const std::string& k, py::handle ref) {
@@ -374,7 +452,10 @@ void bind_biped_balancer(py::module_& m) {
         return d;
       },
       py::arg("hip"), py::arg("foot"), py::arg("l0"), py::arg("l1"), py::arg("knee") = "forward",
-      py::arg("reference") = Eigen::Vector3d::UnitX(), "2-link leg inverse kinematics (§6).");
+      py::arg_v("reference", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"),
+      "2-link leg inverse kinematics (§6): hip and foot positions [m], link lengths l0, l1 [m], knee "
+      "'forward' (human) or 'backward' (bird), reference: the direction that fixes the knee plane. Returns a "
+      "dict (hip, knee, foot, a, h, e_hat, b_hat).");
   m.def(
       "three_link_ik",
       [](py::handle hip, py::handle foot, double l0, double l1, double l2, py::handle c, const std::string& k,
@@ -391,8 +472,9 @@ void bind_biped_balancer(py::module_& m) {
         return d;
       },
       py::arg("hip"), py::arg("foot"), py::arg("l0"), py::arg("l1"), py::arg("l2"), py::arg("ankle_direction"),
-      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
-      "3-link leg: the ankle at foot + l2 ĉ, then the 2-link IK (§6).");
+      py::arg("knee") = "forward", py::arg_v("reference", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"),
+      "3-link leg: the ankle at foot + l2 ĉ (ĉ = ankle_direction), then the 2-link IK (§6) with l0, l1; "
+      "hip, foot [m]; knee and reference as two_link_ik. Returns a dict (hip, knee, ankle, foot).");
 
   m.def(
       "gait_feasibility",
@@ -426,11 +508,15 @@ void bind_biped_balancer(py::module_& m) {
         return d;
       },
       py::arg("motion"), py::arg("track"), py::kw_only(), py::arg("friction") = 0.6,
-      py::arg("normal") = Eigen::Vector3d::UnitZ(), py::arg("require_push") = true, py::arg("leg_lengths") = py::none(),
-      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
-      py::arg("ankle_direction") = Eigen::Vector3d::UnitZ(),
+      py::arg_v("normal", Eigen::Vector3d::UnitZ(), "(0.0, 0.0, 1.0)"), py::arg("require_push") = true,
+      py::arg("leg_lengths") = py::none(), py::arg("knee") = "forward",
+      py::arg_v("reference", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"),
+      py::arg_v("ankle_direction", Eigen::Vector3d::UnitZ(), "(0.0, 0.0, 1.0)"),
       "The §5 conditions at every output time: per leg (n, 2) arrays and per condition the first "
-      "violation time (NaN: never) and the worst margin.");
+      "violation time (NaN: never) and the worst margin.\n\n"
+      "motion: BalancerMotion; track: its FootprintTrack; friction: coefficient K of (2.1); normal: ground "
+      "normal; require_push: check (2.2); leg_lengths: 2 or 3 link lengths [m] to check the reach (None: "
+      "skip), with knee, reference and ankle_direction as three_link_ik.");
 
   m.def(
       "leg_motion",
@@ -455,9 +541,11 @@ void bind_biped_balancer(py::module_& m) {
         return d;
       },
       py::arg("motion"), py::arg("track"), py::arg("leg"), py::arg("lengths"), py::kw_only(),
-      py::arg("knee") = "forward", py::arg("reference") = Eigen::Vector3d::UnitX(),
-      py::arg("ankle_direction") = Eigen::Vector3d::UnitZ(),
-      "Joint positions and the joint torques (2.3) u^i = (r^i - r_ν) × R_ν of one leg over the motion.");
+      py::arg("knee") = "forward", py::arg_v("reference", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"),
+      py::arg_v("ankle_direction", Eigen::Vector3d::UnitZ(), "(0.0, 0.0, 1.0)"),
+      "Joint positions [m] and the joint torques (2.3) u^i = (r^i - r_ν) × R_ν [N m] of one leg (0 or 1) "
+      "over the motion (BalancerMotion) on the track (FootprintTrack); lengths: 2 or 3 link lengths [m]; "
+      "knee, reference, ankle_direction as three_link_ik. Returns a dict of (n, 3) arrays and `loaded`.");
 
   m.def(
       "find_periodic_motion",
@@ -487,7 +575,10 @@ void bind_biped_balancer(py::module_& m) {
       py::kw_only(), py::arg("mirror") = true, py::arg("tolerance") = 1e-10, py::arg("max_iterations") = 25,
       py::arg("rtol") = 1e-12,
       "A periodic 3-D gait by Newton (SVD steps): the state after half a period mirrored by "
-      "S = diag(1, -1, 1) (mirror=True, the comfortable gait's symmetry) or after a full period returns.");
+      "S = diag(1, -1, 1) (mirror=True, the comfortable gait's symmetry) or after a full period returns.\n\n"
+      "body, trajectory, track as simulate_balancer; t0: start time [s]; period [s]; guess: starting "
+      "BalancerState; tolerance: on the residual; max_iterations; rtol: integration tolerance (atol = "
+      "rtol/100). Returns a dict (initial, residual, iterations, rank, singular_values).");
 }
 
 }  // namespace walker::bindings

@@ -111,44 +111,59 @@ wh::PhysicalLeg leg_from_state(const py::tuple& t) {
 
 void bind_hexapod_physical(py::module_& m) {
   py::class_<wh::PhysicalLeg>(m, "PhysicalLeg", "One leg of the physical machine (hexapod.md §6.1, §7), SI units.")
-      .def_readonly("suspension", &wh::PhysicalLeg::suspension)
-      .def_readonly("side", &wh::PhysicalLeg::side)
-      .def_readonly("l0", &wh::PhysicalLeg::l0)
-      .def_readonly("l1", &wh::PhysicalLeg::l1)
-      .def_readonly("l2", &wh::PhysicalLeg::l2)
-      .def_readonly("m1", &wh::PhysicalLeg::m1)
-      .def_readonly("m2", &wh::PhysicalLeg::m2)
-      .def_readonly("m3", &wh::PhysicalLeg::m3)
-      .def_readonly("M1", &wh::PhysicalLeg::M1)
-      .def_readonly("M2", &wh::PhysicalLeg::M2)
-      .def_readonly("M3", &wh::PhysicalLeg::M3)
-      .def_readonly("gear", &wh::PhysicalLeg::gear)
-      .def_readonly("rotor_inertia", &wh::PhysicalLeg::rotor_inertia)
-      .def_readonly("gamma0", &wh::PhysicalLeg::gamma0)
-      .def_readonly("b0", &wh::PhysicalLeg::b0)
-      .def_readonly("l0_elevation", &wh::PhysicalLeg::l0_elevation)
+      .def_readonly("suspension", &wh::PhysicalLeg::suspension, "Suspension point s_i (joint 1), body frame (3,) [m].")
+      .def_readonly("side", &wh::PhysicalLeg::side, "sigma_i = +1 (left) or -1 (right): the outward direction e_o = (0, sigma, 0).")
+      .def_readonly("l0", &wh::PhysicalLeg::l0, "Length of link l0 [m] (>= 0).")
+      .def_readonly("l1", &wh::PhysicalLeg::l1, "Length of link l1 (thigh) [m] (> 0).")
+      .def_readonly("l2", &wh::PhysicalLeg::l2, "Length of link l2 (shank) [m] (> 0).")
+      .def_readonly("m1", &wh::PhysicalLeg::m1, "Rod mass of link l0 [kg].")
+      .def_readonly("m2", &wh::PhysicalLeg::m2, "Rod mass of link l1 [kg].")
+      .def_readonly("m3", &wh::PhysicalLeg::m3, "Rod mass of link l2 [kg].")
+      .def_readonly("M1", &wh::PhysicalLeg::M1, "Point mass at joint 1 [kg].")
+      .def_readonly("M2", &wh::PhysicalLeg::M2, "Point mass at joint 2 [kg].")
+      .def_readonly("M3", &wh::PhysicalLeg::M3, "Point mass at joint 3 [kg].")
+      .def_readonly("gear", &wh::PhysicalLeg::gear, "Gear ratios n_1..n_3 (3,) (dimensionless, > 0).")
+      .def_readonly("rotor_inertia", &wh::PhysicalLeg::rotor_inertia, "Rotor inertia J [kg m^2] (rotor spin n_j theta_j').")
+      .def_readonly("gamma0", &wh::PhysicalLeg::gamma0, "Servo stiffness per unit gear: gamma_j = n_j gamma0 [N m/rad].")
+      .def_readonly("b0", &wh::PhysicalLeg::b0, "Motor damping per unit gear^2: b_j = n_j^2 b0 [N m s/rad].")
+      .def_readonly("l0_elevation", &wh::PhysicalLeg::l0_elevation, "Elevation epsilon of link l0 above the horizontal [rad] (§6.6).")
       .def(py::pickle([](const wh::PhysicalLeg& l) { return leg_state(l); },
-                      [](const py::tuple& t) { return leg_from_state(t); }));
+                      [](const py::tuple& t) { return leg_from_state(t); }))
+      .def("__repr__", [](const wh::PhysicalLeg& l) {
+        return "PhysicalLeg(suspension=" + repr_array(l.suspension) + ", side=" + repr_num(l.side) +
+               ", l0=" + repr_num(l.l0) + ", l1=" + repr_num(l.l1) + ", l2=" + repr_num(l.l2) +
+               ", rotor_inertia=" + repr_num(l.rotor_inertia) + ", gamma0=" + repr_num(l.gamma0) +
+               ", b0=" + repr_num(l.b0) + ")";
+      });
 
   py::class_<wh::PhysicalHexapod>(m, "PhysicalHexapod",
                                   "A walking machine described physically (hexapod.md §6): body, legs with "
                                   "three revolute joints, link and point masses, gears and rotors, servo "
                                   "stiffness and motor damping, force-sensor elasticity and damping τ. "
                                   "Build one with msu_hexapod().")
-      .def_property_readonly("body_mass", [](const wh::PhysicalHexapod& h) { return h.body.mass; })
-      .def_property_readonly("body_com", [](const wh::PhysicalHexapod& h) { return Eigen::Vector3d(h.body.com); })
-      .def_property_readonly("body_inertia", [](const wh::PhysicalHexapod& h) { return Eigen::Matrix3d(h.body.inertia); })
-      .def_readonly("legs", &wh::PhysicalHexapod::legs)
+      .def_property_readonly("body_mass", [](const wh::PhysicalHexapod& h) { return h.body.mass; },
+                             "Body mass [kg].")
+      .def_property_readonly("body_com", [](const wh::PhysicalHexapod& h) { return Eigen::Vector3d(h.body.com); },
+                             "Body centre of mass, body frame (3,) [m].")
+      .def_property_readonly("body_inertia", [](const wh::PhysicalHexapod& h) { return Eigen::Matrix3d(h.body.inertia); },
+                             "Body inertia tensor about the centre of mass (3x3) [kg m^2].")
+      .def_readonly("legs", &wh::PhysicalHexapod::legs, "The PhysicalLeg list (6 for the MSU machine).")
       .def_property_readonly("sensor", [](const wh::PhysicalHexapod& h) {
         return h.sensor.model == wh::SensorModel::ShankDiagonal ? "shank" : "joints";
-      })
-      .def_property_readonly("sensor_c_axial", [](const wh::PhysicalHexapod& h) { return h.sensor.c_axial; })
-      .def_property_readonly("sensor_c_lateral", [](const wh::PhysicalHexapod& h) { return h.sensor.c_lateral; })
-      .def_property_readonly("sensor_joint_stiffness", [](const wh::PhysicalHexapod& h) { return h.sensor.joint_stiffness; })
-      .def_property_readonly("sensor_tau", [](const wh::PhysicalHexapod& h) { return h.sensor.tau; })
-      .def_property_readonly("knee", [](const wh::PhysicalHexapod& h) { return knee_name(h.knee); })
-      .def_readonly("length_unit", &wh::PhysicalHexapod::length_unit)
-      .def_readonly("tripod", &wh::PhysicalHexapod::tripod)
+      }, "Sensor stiffness model (§6.4): 'shank' (diagonal in the shank frame) or 'joints'.")
+      .def_property_readonly("sensor_c_axial", [](const wh::PhysicalHexapod& h) { return h.sensor.c_axial; },
+                             "Axial sensor stiffness c_a [N/m] ('shank' model).")
+      .def_property_readonly("sensor_c_lateral", [](const wh::PhysicalHexapod& h) { return h.sensor.c_lateral; },
+                             "Lateral sensor stiffness c_l [N/m] ('shank' model).")
+      .def_property_readonly("sensor_joint_stiffness", [](const wh::PhysicalHexapod& h) { return h.sensor.joint_stiffness; },
+                             "Joint compliance stiffness kappa [N m/rad] ('joints' model).")
+      .def_property_readonly("sensor_tau", [](const wh::PhysicalHexapod& h) { return h.sensor.tau; },
+                             "Sensor damping time constant tau [s]: B_i = tau C_i.")
+      .def_property_readonly("knee", [](const wh::PhysicalHexapod& h) { return knee_name(h.knee); },
+                             "Knee branch of the inverse kinematics (§6.2): 'up' or 'down'.")
+      .def_readonly("length_unit", &wh::PhysicalHexapod::length_unit,
+                    "The length unit ell of (2.12) [m].")
+      .def_readonly("tripod", &wh::PhysicalHexapod::tripod, "0-based indices of the tripod stance legs.")
       .def(py::pickle(  // plain data; validated again on load
           [](const wh::PhysicalHexapod& h) {
             py::list legs;
@@ -179,8 +194,13 @@ void bind_hexapod_physical(py::module_& m) {
             return h;
           }))
       .def("__repr__", [](const wh::PhysicalHexapod& h) {
-        return "PhysicalHexapod(" + std::to_string(h.legs.size()) + " legs, knee " + knee_name(h.knee) + ", tau " +
-               std::to_string(h.sensor.tau) + " s)";
+        std::string tri;
+        for (int i : h.tripod) tri += (tri.empty() ? "" : ", ") + std::to_string(i);
+        return "PhysicalHexapod(legs=" + std::to_string(h.legs.size()) + ", body_mass=" + repr_num(h.body.mass) +
+               ", knee='" + knee_name(h.knee) + "', sensor='" +
+               (h.sensor.model == wh::SensorModel::ShankDiagonal ? "shank" : "joints") +
+               "', sensor_tau=" + repr_num(h.sensor.tau) + ", length_unit=" + repr_num(h.length_unit) +
+               ", tripod=[" + tri + "])";
       });
 
   m.def(
@@ -206,7 +226,10 @@ void bind_hexapod_physical(py::module_& m) {
       "§6.6 a parameter: tau (B_i = tau C_i, printed 0.6 s), the knee branch, the sensor model ('shank': "
       "c_a e e' + c_l (E - e e') with c_a c_l = 25e8 and c_a/c_l = axial_ratio; 'joints': J_f^-T diag(kappa) "
       "J_f^-1), the tripod (0-based legs, default (0, 3, 4)), the elevation of link l0, the length unit of "
-      "(2.12) (default l_d = l0 + l1 + a/2).");
+      "(2.12) (default l_d = l0 + l1 + a/2).\n\n"
+      "tau [s]; knee: 'up' or 'down'; sensor: 'shank' or 'joints'; axial_ratio: c_a/c_l; joint_stiffness: "
+      "kappa [N m/rad] of the 'joints' model; tripod: 0-based leg indices; l0_elevation [rad]; length_unit [m] "
+      "(None: l_d). Returns a PhysicalHexapod.");
 
   m.def(
       "leg_stance",
@@ -219,7 +242,9 @@ void bind_hexapod_physical(py::module_& m) {
       },
       py::arg("machine"), py::arg("leg"), py::arg("reach"), py::arg("depth"), py::arg("knee") = py::none(),
       "Inverse kinematics of one leg (§6.2) for the foot at reach ρ and depth h in the leg plane: joints, "
-      "angles, the foot Jacobian J_f and the distances to the singular sets.");
+      "angles, the foot Jacobian J_f and the distances to the singular sets.\n\n"
+      "machine: PhysicalHexapod; leg: 0-based leg index; reach, depth [m]; knee: 'up', 'down' or None (the "
+      "machine's branch). Returns a dict (reach, depth, foot, p1, p2, p3, theta, Jf, s, d_axis, d_out, d_in).");
 
   m.def(
       "build_model",
@@ -245,31 +270,58 @@ void bind_hexapod_physical(py::module_& m) {
       py::arg("machine"), py::arg("reach"), py::arg("depth"), py::arg("stance_legs") = py::none(),
       "The small-motion model (1.6) of the machine with every leg at (reach, depth) (left/right mirror "
       "images) and the given stance legs (default: all; swing legs rigid with the body): a dict with "
-      "'model' (SmallMotionModel), 'A', 'stances' (per machine leg), 'd_axis', 'd_out', 'd_in' (minima).");
+      "'model' (SmallMotionModel), 'A', 'stances' (per machine leg), 'd_axis', 'd_out', 'd_in' (minima).\n\n"
+      "machine: PhysicalHexapod; reach, depth [m] (§6.2); stance_legs: 0-based indices of the legs on the "
+      "ground (None: all). The matrices follow §6.3-§6.4.");
 
   py::class_<wh::StabilityMap>(m, "StabilityMap",
                                "A stability map over reach × depth: per-gain arrays of shape (gains, depth, "
                                "reach), NaN outside the workspace; distances in units of l2.")
-      .def_property_readonly("reach", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.reach); })
-      .def_property_readonly("depth", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.depth); })
-      .def_readonly("gains", &wh::StabilityMap::gains)
-      .def_readonly("length_unit", &wh::StabilityMap::length_unit)
-      .def_readonly("l2", &wh::StabilityMap::l2)
-      .def_property_readonly("workspace", [](const wh::StabilityMap& s) { return Eigen::MatrixXi(s.workspace); })
-      .def_property_readonly("d_axis", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_axis); })
-      .def_property_readonly("d_out", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_out); })
-      .def_property_readonly("d_in", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_in); })
-      .def_property_readonly("stability_degree", [](const wh::StabilityMap& s) { return stack(s.stability_degree); })
-      .def_property_readonly("fast_degree", [](const wh::StabilityMap& s) { return stack(s.fast_degree); })
-      .def_property_readonly("slow_degree", [](const wh::StabilityMap& s) { return stack(s.slow_degree); })
-      .def_property_readonly("fast_rho", [](const wh::StabilityMap& s) { return stack(s.fast_rho); })
-      .def_property_readonly("fast_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.fast_rho_scalar); })
-      .def_property_readonly("slow_rho", [](const wh::StabilityMap& s) { return stack(s.slow_rho); })
-      .def_property_readonly("slow_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.slow_rho_scalar); })
-      .def_property_readonly("fast_exact", [](const wh::StabilityMap& s) { return stack(s.fast_exact); })
-      .def_property_readonly("slow_exact", [](const wh::StabilityMap& s) { return stack(s.slow_exact); })
-      .def_property_readonly("Ps_min_eig", [](const wh::StabilityMap& s) { return stack(s.Ps_min_eig); })
-      .def_readonly("failed_points", &wh::StabilityMap::failed_points);
+      .def_property_readonly("reach", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.reach); },
+                             "Reach axis of the grid [m].")
+      .def_property_readonly("depth", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.depth); },
+                             "Depth axis of the grid [m].")
+      .def_readonly("gains", &wh::StabilityMap::gains, "The force-feedback gains k (dimensionless).")
+      .def_readonly("length_unit", &wh::StabilityMap::length_unit, "The length unit ell used by (2.12) [m].")
+      .def_readonly("l2", &wh::StabilityMap::l2, "The unit of the distances d_axis, d_out, d_in [m].")
+      .def_property_readonly("workspace", [](const wh::StabilityMap& s) { return Eigen::MatrixXi(s.workspace); },
+                             "(depth, reach): 1 where the stance was built (inside the workspace).")
+      .def_property_readonly("d_axis", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_axis); },
+                             "(depth, reach): distance of the foot to the joint-1 axis / l2 (minimum over legs).")
+      .def_property_readonly("d_out", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_out); },
+                             "(depth, reach): (l1 + l2 - s) / l2, the distance to the stretched knee (minimum over legs).")
+      .def_property_readonly("d_in", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_in); },
+                             "(depth, reach): (s - |l1 - l2|) / l2, the distance to the folded knee (minimum over legs).")
+      .def_property_readonly("stability_degree", [](const wh::StabilityMap& s) { return stack(s.stability_degree); },
+                             "(gains, depth, reach): delta of the full system (1.6) [1/s] (> 0: stable).")
+      .def_property_readonly("fast_degree", [](const wh::StabilityMap& s) { return stack(s.fast_degree); },
+                             "(gains, depth, reach): -max Re w of the fast problem (2.4) [1/s].")
+      .def_property_readonly("slow_degree", [](const wh::StabilityMap& s) { return stack(s.slow_degree); },
+                             "(gains, depth, reach): -max Re z of the slow problem (2.10) [1/s] (finite roots).")
+      .def_property_readonly("fast_rho", [](const wh::StabilityMap& s) { return stack(s.fast_rho); },
+                             "(gains, depth, reach): rho of the fast condition (2.7), matrix form (> 1: holds).")
+      .def_property_readonly("fast_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.fast_rho_scalar); },
+                             "(gains, depth, reach): rho_scalar of (2.7) (> 1: holds).")
+      .def_property_readonly("slow_rho", [](const wh::StabilityMap& s) { return stack(s.slow_rho); },
+                             "(gains, depth, reach): rho of the slow condition (2.12) with ell (> 1: holds).")
+      .def_property_readonly("slow_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.slow_rho_scalar); },
+                             "(gains, depth, reach): rho_scalar of (2.12) (> 1: holds).")
+      .def_property_readonly("fast_exact", [](const wh::StabilityMap& s) { return stack(s.fast_exact); },
+                             "(gains, depth, reach): 1 where every eigenvector passes b^2 p > e^2 a for (2.7).")
+      .def_property_readonly("slow_exact", [](const wh::StabilityMap& s) { return stack(s.slow_exact); },
+                             "(gains, depth, reach): the same exact test for (2.12).")
+      .def_property_readonly("Ps_min_eig", [](const wh::StabilityMap& s) { return stack(s.Ps_min_eig); },
+                             "(gains, depth, reach): lambda_min sym(A_q + k A_F) (scaled by ell).")
+      .def_readonly("failed_points", &wh::StabilityMap::failed_points,
+                    "Grid points inside the workspace where an analysis failed (their entries are NaN).")
+      .def("__repr__", [](const wh::StabilityMap& s) {
+        Eigen::Index inside = 0;
+        for (Eigen::Index i = 0; i < s.workspace.size(); ++i) inside += s.workspace.data()[i] != 0;
+        return "StabilityMap(reach=" + repr_array(s.reach) + ", depth=" + repr_array(s.depth) +
+               ", gains=" + repr_array(s.gains) + ", workspace_points=" + std::to_string(inside) +
+               ", failed_points=" + std::to_string(s.failed_points) + ", length_unit=" +
+               repr_num(s.length_unit) + ", l2=" + repr_num(s.l2) + ")";
+      });
 
   m.def(
       "stability_map",
@@ -299,7 +351,10 @@ void bind_hexapod_physical(py::module_& m) {
       "degree, the reduced fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar "
       "forms, and the exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular "
       "sets. Runs in C++ threads with the GIL released; progress(done, total) is called from the calling "
-      "thread (Ctrl-C cancels).");
+      "thread (Ctrl-C cancels).\n\n"
+      "machine: PhysicalHexapod; reach, depth: 1-D grid axes [m]; gains: the gains k; stance_legs: 0-based "
+      "legs on the ground (None: all); threads: worker threads (0: all cores); length_unit: ell of (2.12) [m] "
+      "(None: the machine's). Returns a StabilityMap.");
 }
 
 }  // namespace walker::bindings

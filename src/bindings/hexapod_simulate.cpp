@@ -77,7 +77,8 @@ void bind_hexapod_simulate(py::module_& m) {
           [](int leg, py::handle F, double t0) {
             return wh::Forcing::step(leg, vec3(F, "Forcing.step", "F"), t0);
           },
-          py::arg("leg"), py::arg("F"), py::arg("t0") = 0.0, "f = F for t >= t0, 0 before.")
+          py::arg("leg"), py::arg("F"), py::arg("t0") = 0.0,
+          "Step on stance leg `leg` (0-based): f = F (3-vector [N]) for t >= t0 [s], 0 before.")
       .def_static(
           "pulse",
           [](int leg, py::handle impulse, double t0, double duration) {
@@ -85,8 +86,8 @@ void bind_hexapod_simulate(py::module_& m) {
                                       duration);
           },
           py::arg("leg"), py::arg("impulse"), py::arg("t0"), py::arg("duration"),
-          "Rectangular approximation of an impulse [N s]: f = impulse/duration on\n"
-          "[t0, t0 + duration).")
+          "Rectangular approximation of an impulse (3-vector [N s]) on stance leg `leg`:\n"
+          "f = impulse/duration on [t0, t0 + duration) [s].")
       .def_static(
           "harmonic",
           [](int leg, py::handle a, double omega, py::handle b) {
@@ -97,7 +98,8 @@ void bind_hexapod_simulate(py::module_& m) {
           },
           py::arg("leg"), py::arg("cos_amplitude"), py::arg("omega"),
           py::arg("sin_amplitude") = py::none(),
-          "f = a cos(omega t) + b sin(omega t) for all t.")
+          "Harmonic force on stance leg `leg`: f = a cos(omega t) + b sin(omega t) for all t,\n"
+          "a = cos_amplitude, b = sin_amplitude (3-vectors [N]; None: 0), omega [rad/s].")
       .def_static(
           "sampled",
           [](int leg, py::handle times, py::handle values) {
@@ -106,37 +108,65 @@ void bind_hexapod_simulate(py::module_& m) {
             return wh::Forcing::sampled(leg, t, v);
           },
           py::arg("leg"), py::arg("times"), py::arg("values"),
-          "Piecewise-linear interpolation of (len(times), 3) samples, 0 outside; every sample\n"
+          "Force on stance leg `leg`: piecewise-linear interpolation of the (len(times), 3)\n"
+          "values [N] at the increasing times [s], 0 outside; every sample\n"
           "time is a breakpoint (CVODE restarts there), so prefer a closed-form profile.")
-      .def_property_readonly("kind", [](const wh::Forcing& f) { return kind_name(f.kind); })
-      .def_readonly("leg", &wh::Forcing::leg)
+      .def_property_readonly("kind", [](const wh::Forcing& f) { return kind_name(f.kind); },
+                             "'step', 'pulse', 'harmonic' or 'sampled'.")
+      .def_readonly("leg", &wh::Forcing::leg, "The stance leg (0-based) the force acts on.")
       .def("__call__", &wh::Forcing::at, py::arg("t"), "f(t), a 3-vector [N].")
-      .def("breakpoints", &wh::Forcing::breakpoints)
+      .def("breakpoints", &wh::Forcing::breakpoints,
+           "Times [s] where f(t) is discontinuous (the integrator restarts there).")
       .def("__repr__", [](const wh::Forcing& f) {
-        return std::string("<Forcing ") + kind_name(f.kind) + " on leg " + std::to_string(f.leg) +
-               ">";
+        std::string s = std::string("Forcing(kind='") + kind_name(f.kind) + "', leg=" + std::to_string(f.leg);
+        switch (f.kind) {
+          case wh::Forcing::Kind::Step:
+            s += ", F=" + repr_array(f.amplitude) + ", t0=" + repr_num(f.t0);
+            break;
+          case wh::Forcing::Kind::Pulse:
+            s += ", impulse=" + repr_array(f.amplitude) + ", t0=" + repr_num(f.t0) +
+                 ", duration=" + repr_num(f.duration);
+            break;
+          case wh::Forcing::Kind::Harmonic:
+            s += ", cos_amplitude=" + repr_array(f.amplitude) + ", sin_amplitude=" +
+                 repr_array(f.sin_amplitude) + ", omega=" + repr_num(f.omega);
+            break;
+          case wh::Forcing::Kind::Sampled:
+            s += ", times=" + repr_array(f.times) + ", values=" + repr_array(f.values);
+            break;
+        }
+        return s + ")";
       });
 
   py::class_<wh::Transient>(m, "Transient",
                             "simulate(): row j of each array is the state at t[j]; y, ydot, F\n"
                             "have columns 3i..3i+2 for leg i.")
-      .def_readonly("t", &wh::Transient::t)
+      .def_readonly("t", &wh::Transient::t, "Output times (nt,) [s].")
       .def_readonly("q", &wh::Transient::q, "body translation and rotation (nt, 6) [m, rad]")
-      .def_readonly("qdot", &wh::Transient::qdot)
+      .def_readonly("qdot", &wh::Transient::qdot, "body velocities (nt, 6) [m/s, rad/s]")
       .def_readonly("y", &wh::Transient::y, "foot displacements (nt, 3N) [m]")
-      .def_readonly("ydot", &wh::Transient::ydot)
+      .def_readonly("ydot", &wh::Transient::ydot, "foot velocities (nt, 3N) [m/s]")
       .def_readonly("F", &wh::Transient::F,
                     "support-reaction deviations F_i = C_i y_i (1.5), (nt, 3N) [N]")
       .def_readonly("energy", &wh::Transient::energy,
                     "E = 1/2 z'' M_s z' + 1/2 z' K_0 z [J] (a Lyapunov function at k = 0, f = 0)")
-      .def_readonly("stats", &wh::Transient::stats);
+      .def_readonly("stats", &wh::Transient::stats, "CVODE counters (walker.ode.Statistics).")
+      .def("__repr__", [](const wh::Transient& r) {
+        return "Transient(t=" + repr_array(r.t) + ", q=" + repr_array(r.q) + ", y=" +
+               repr_array(r.y) + ", energy=" + repr_array(r.energy) +
+               ", steps=" + std::to_string(r.stats.steps) + ")";
+      });
 
   py::class_<wh::SlowTransient>(m, "SlowTransient",
                                 "simulate_slow(): the forced slow model of section 4.2.")
-      .def_readonly("t", &wh::SlowTransient::t)
-      .def_readonly("q", &wh::SlowTransient::q)
-      .def_readonly("qdot", &wh::SlowTransient::qdot)
-      .def_readonly("stats", &wh::SlowTransient::stats);
+      .def_readonly("t", &wh::SlowTransient::t, "Output times (nt,) [s].")
+      .def_readonly("q", &wh::SlowTransient::q, "body translation and rotation (nt, 6) [m, rad]")
+      .def_readonly("qdot", &wh::SlowTransient::qdot, "body velocities (nt, 6) [m/s, rad/s]")
+      .def_readonly("stats", &wh::SlowTransient::stats, "CVODE counters (walker.ode.Statistics).")
+      .def("__repr__", [](const wh::SlowTransient& r) {
+        return "SlowTransient(t=" + repr_array(r.t) + ", q=" + repr_array(r.q) +
+               ", steps=" + std::to_string(r.stats.steps) + ")";
+      });
 
   m.def(
       "simulate",
@@ -170,7 +200,14 @@ void bind_hexapod_simulate(py::module_& m) {
       "Transient of (1.6) at gain k from the initial state at times[0] under the leg forces\n"
       "(a Forcing or a list): CVODE BDF with the exact Jacobian (first-order form of the\n"
       "symmetric system), output at `times`. atol is absolute in m / rad (velocities get\n"
-      "atol times the slowest natural frequency). Entirely in C++; releases the GIL.");
+      "atol times the slowest natural frequency). Entirely in C++; releases the GIL.\n\n"
+      "model: SmallMotionModel; k: gain (dimensionless); times: increasing output times [s];\n"
+      "q0, qdot0: initial body displacement (6,) [m, rad] and velocity [m/s, rad/s] (None: 0);\n"
+      "y0, ydot0: initial foot displacements (3N,) [m] and velocities [m/s] (None: 0);\n"
+      "forces: the leg forces; method: 'bdf' or 'adams'; rtol: relative tolerance; atol:\n"
+      "absolute tolerance in m / rad; analytic_jacobian: the exact Jacobian (False: CVODE's\n"
+      "difference quotients); max_steps: CVODE steps allowed in total; max_step: largest step\n"
+      "[s] (0: no limit). Returns a Transient.");
 
   m.def(
       "simulate_slow",
@@ -196,7 +233,12 @@ void bind_hexapod_simulate(py::module_& m) {
       py::arg("analytic_jacobian") = true, py::arg("max_steps") = 1000000,
       py::arg("max_step") = 0.0,
       "The forced slow (Tikhonov) model of section 4.2, [(A_q + k A_F) D^2 + B_q D + G_q] q =\n"
-      "-sum L_i' f_i, integrated like simulate(). Releases the GIL.");
+      "-sum L_i' f_i, integrated like simulate(). Releases the GIL.\n\n"
+      "model: SmallMotionModel; k: gain (dimensionless); times: increasing output times [s];\n"
+      "q0, qdot0: initial body displacement (6,) [m, rad] and velocity [m/s, rad/s] (None: 0);\n"      "forces: the leg forces; method: 'bdf' or 'adams'; rtol: relative tolerance; atol:\n"
+      "absolute tolerance in m / rad; analytic_jacobian: the exact Jacobian (False: CVODE's\n"
+      "difference quotients); max_steps: CVODE steps allowed in total; max_step: largest step\n"
+      "[s] (0: no limit). Returns a SlowTransient.");
 }
 
 }  // namespace walker::bindings

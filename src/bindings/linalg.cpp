@@ -45,9 +45,9 @@ struct Solver {
 
 std::string result_repr(const walker::linalg::QepResult& r) {
   std::ostringstream os;
-  os << "QepResult(" << r.values.size() << " eigenvalues, method='" << method_name(r.method_used)
-     << "', eigenvectors=" << (r.right.size() ? "True" : "False")
-     << ", left_eigenvectors=" << (r.left.size() ? "True" : "False") << ")";
+  os << "QepResult(n=" << r.values.size() << ", values=" << repr_array(r.values)
+     << ", method='" << method_name(r.method_used) << "', mass_rcond=" << repr_num(r.mass_rcond)
+     << ", right=" << repr_array(r.right) << ", left=" << repr_array(r.left) << ")";
   return os.str();
 }
 
@@ -90,11 +90,13 @@ void bind_linalg(py::module_& m) {
       "eigenvectors, else empty); condition[j]: the eigenvalue condition number (needs left and\n"
       "right eigenvectors, else empty). method: 'companion' or 'qz', the path taken.\n"
       "Arrays are read-only views into the result.")
-      .def_readonly("values", &wl::QepResult::values)
-      .def_readonly("right", &wl::QepResult::right)
-      .def_readonly("left", &wl::QepResult::left)
-      .def_readonly("backward_error", &wl::QepResult::backward_error)
-      .def_readonly("condition", &wl::QepResult::condition)
+      .def_readonly("values", &wl::QepResult::values, "The 2n eigenvalues (complex; ordered as described above).")
+      .def_readonly("right", &wl::QepResult::right, "Right eigenvectors, n x 2n (column j for values[j]), or (0, 0).")
+      .def_readonly("left", &wl::QepResult::left, "Left eigenvectors y^H Q(z) = 0, n x 2n, or (0, 0).")
+      .def_readonly("backward_error", &wl::QepResult::backward_error,
+                    "Normwise backward error of each eigenpair (with eigenvectors, else empty).")
+      .def_readonly("condition", &wl::QepResult::condition,
+                    "Eigenvalue condition numbers (with left and right eigenvectors, else empty).")
       .def_property_readonly(
           "method", [](const wl::QepResult& r) { return std::string(qep_method_name(r)); },
           "The path taken: 'companion' or 'qz'.")
@@ -149,7 +151,9 @@ void bind_linalg(py::module_& m) {
             std::lock_guard<std::mutex> lock(self.mu);
             self.s.set_mass_damping(m_, d_);
           },
-          py::arg("M"), py::arg("D"), "Store and factorise M and D.")
+          py::arg("M"), py::arg("D"),
+          "Store and factorise the n x n mass M and damping D used by compute_stiffness and\n"
+          "compute_affine.")
       .def(
           "compute_stiffness",
           [](Solver& self, py::object K, bool eigenvectors, bool left_eigenvectors,
@@ -163,7 +167,9 @@ void bind_linalg(py::module_& m) {
           },
           py::arg("K"), py::kw_only(), py::arg("eigenvectors") = false,
           py::arg("left_eigenvectors") = false, py::arg("method") = "auto",
-          py::arg("scale") = true, "Solve with the stored M, D and stiffness K.")
+          py::arg("scale") = true,
+          "Solve with the stored M, D and stiffness K (n x n); eigenvectors, left_eigenvectors,\n"
+          "method ('auto', 'companion', 'qz') and scale as quadratic_eigen. Returns a QepResult.")
       .def(
           "compute_affine",
           [](Solver& self, py::object K0, py::object K1, double k, bool eigenvectors,
@@ -179,7 +185,8 @@ void bind_linalg(py::module_& m) {
           py::arg("K0"), py::arg("K1"), py::arg("k"), py::kw_only(),
           py::arg("eigenvectors") = false, py::arg("left_eigenvectors") = false,
           py::arg("method") = "auto", py::arg("scale") = true,
-          "Solve with the stored M, D and K = K0 + k K1.")
+          "Solve with the stored M, D and K = K0 + k K1 (K0, K1 n x n, k a scalar);\n"
+          "eigenvectors, left_eigenvectors, method and scale as quadratic_eigen.")
       .def(
           "compute",
           [](Solver& self, py::object M, py::object D, py::object K, bool eigenvectors,
@@ -195,7 +202,9 @@ void bind_linalg(py::module_& m) {
           },
           py::arg("M"), py::arg("D"), py::arg("K"), py::kw_only(), py::arg("eigenvectors") = false,
           py::arg("left_eigenvectors") = false, py::arg("method") = "auto",
-          py::arg("scale") = true, "Solve one QEP (factorises M).")
+          py::arg("scale") = true,
+          "Solve one QEP (z^2 M + z D + K) v = 0 (factorises M; M, D, K n x n, stored for\n"
+          "later calls); eigenvectors, left_eigenvectors, method and scale as quadratic_eigen.")
       .def_property_readonly(
           "size",
           [](Solver& self) {
@@ -209,7 +218,12 @@ void bind_linalg(py::module_& m) {
             std::lock_guard<std::mutex> lock(self.mu);
             return self.s.mass_rcond();
           },
-          "Reciprocal 1-norm condition estimate of the stored M.");
+          "Reciprocal 1-norm condition estimate of the stored M.")
+      .def("__repr__", [](Solver& self) {
+        std::lock_guard<std::mutex> lock(self.mu);
+        return "QuadraticEigenSolver(size=" + std::to_string(self.s.size()) +
+               ", mass_rcond=" + repr_num(self.s.size() ? self.s.mass_rcond() : 0.0) + ")";
+      });
 }
 
 }  // namespace walker::bindings

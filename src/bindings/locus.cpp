@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,7 +76,10 @@ std::vector<wl::AffineQep> families(py::handle objs, const char* where) {
 void bind_locus(py::module_& m) {
   py::class_<wl::AffineQep>(m, "AffineQep",
                             "Q(z; p) = z²(M0 + p M1) + z(D0 + p D1) + (K0 + p K1): any parameter that enters "
-                            "the mass, damping and stiffness affinely (k, a damping scale, a stiffness scale).")
+                            "the mass, damping and stiffness affinely (k, a damping scale, a stiffness scale).\n\n"
+                            "AffineQep(M0, D0, K0, *, M1=None, D1=None, K1=None): real n x n matrices; M1, D1, K1 "
+                            "None are zero. Validated (finite, square, equal sizes) with messages naming the "
+                            "matrix. Pickles as plain arrays.")
       .def(py::init([](py::handle M0, py::handle D0, py::handle K0, py::handle M1, py::handle D1, py::handle K1) {
              constexpr const char* w = "AffineQep";
              wl::AffineQep q;
@@ -94,12 +98,16 @@ void bind_locus(py::module_& m) {
            }),
            py::arg("M0"), py::arg("D0"), py::arg("K0"), py::kw_only(), py::arg("M1") = py::none(),
            py::arg("D1") = py::none(), py::arg("K1") = py::none())
-      .def_readonly("M0", &wl::AffineQep::M0)
-      .def_readonly("M1", &wl::AffineQep::M1)
-      .def_readonly("D0", &wl::AffineQep::D0)
-      .def_readonly("D1", &wl::AffineQep::D1)
-      .def_readonly("K0", &wl::AffineQep::K0)
-      .def_readonly("K1", &wl::AffineQep::K1)
+      .def_readonly("M0", &wl::AffineQep::M0, "Mass at p = 0 (n x n).")
+      .def_readonly("M1", &wl::AffineQep::M1, "Mass slope dM/dp (n x n).")
+      .def_readonly("D0", &wl::AffineQep::D0, "Damping at p = 0 (n x n).")
+      .def_readonly("D1", &wl::AffineQep::D1, "Damping slope dD/dp (n x n).")
+      .def_readonly("K0", &wl::AffineQep::K0, "Stiffness at p = 0 (n x n).")
+      .def_readonly("K1", &wl::AffineQep::K1, "Stiffness slope dK/dp (n x n).")
+      .def("__repr__", [](const wl::AffineQep& q) {
+        return "AffineQep(n=" + std::to_string(q.M0.rows()) + ", M1_zero=" + repr_bool(q.M1.isZero(0)) +
+               ", D1_zero=" + repr_bool(q.D1.isZero(0)) + ", K1_zero=" + repr_bool(q.K1.isZero(0)) + ")";
+      })
       .def(py::pickle(
           [](const wl::AffineQep& q) { return py::make_tuple(q.M0, q.M1, q.D0, q.D1, q.K0, q.K1); },
           [](const py::tuple& t) {
@@ -110,18 +118,33 @@ void bind_locus(py::module_& m) {
           }));
 
   m.def("gain_family", [](const hexapod::SmallMotionModel& model) { return wl::gain_family(model); }, py::arg("model"),
-        "The model swept in the force-feedback gain: M, D fixed, K(k) = K0 + k K1 (symmetric form).");
+        "The SmallMotionModel model (1.6) swept in the force-feedback gain k: an AffineQep with M, D fixed,\n"
+        "K(k) = K0 + k K1 (symmetric form, hexapod.md §3).");
 
   py::class_<wl::RootLocus>(m, "RootLocus",
                             "Tracked branches: roots[i, b] is branch b at p[i] (columns continuous in p).")
-      .def_property_readonly("p", [](const wl::RootLocus& L) { return Eigen::VectorXd(L.p); })
-      .def_property_readonly("roots", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.roots); })
-      .def_property_readonly("slope", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.slope); })
-      .def_property_readonly("predictor_error", [](const wl::RootLocus& L) { return Eigen::MatrixXd(L.predictor_error); })
+      .def_property_readonly("p", [](const wl::RootLocus& L) { return Eigen::VectorXd(L.p); },
+                             "The parameter values (n_p,), increasing (the adaptive sweep's points).")
+      .def_property_readonly("roots", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.roots); },
+                             "(n_p, 2n) complex: column b is branch b.")
+      .def_property_readonly("slope", [](const wl::RootLocus& L) { return Eigen::MatrixXcd(L.slope); },
+                             "dz/dp per point and branch (n_p, 2n) from the eigenvectors (NaN where skipped).")
+      .def_property_readonly("predictor_error", [](const wl::RootLocus& L) { return Eigen::MatrixXd(L.predictor_error); },
+                             "|z_pred - z| per step and branch (n_p, 2n); row 0 is 0.")
       .def_property_readonly("max_predictor_error",
-                             [](const wl::RootLocus& L) { return Eigen::VectorXd(L.max_predictor_error); })
-      .def_readonly("forced_steps", &wl::RootLocus::forced_steps)
-      .def_readonly("rejected_steps", &wl::RootLocus::rejected_steps)
+                             [](const wl::RootLocus& L) { return Eigen::VectorXd(L.max_predictor_error); },
+                             "Per branch: max over the steps of predictor_error / (1 + |z|) (2n,).")
+      .def_readonly("forced_steps", &wl::RootLocus::forced_steps,
+                    "Adaptive sweep only: steps accepted at the minimum step although above tolerance.")
+      .def_readonly("rejected_steps", &wl::RootLocus::rejected_steps, "Adaptive sweep only: rejected trial steps (tolerance or event refinement).")
+      .def("__repr__", [](const wl::RootLocus& L) {
+        double lo = 0, hi = 0;
+        if (L.p.size() > 0) { lo = L.p[0]; hi = L.p[L.p.size() - 1]; }
+        return "RootLocus(points=" + std::to_string(L.p.size()) + ", branches=" + std::to_string(L.roots.cols()) +
+               ", p=[" + repr_num(lo) + ", " + repr_num(hi) + "], roots=" + repr_array(L.roots) +
+               ", forced_steps=" + std::to_string(L.forced_steps) +
+               ", rejected_steps=" + std::to_string(L.rejected_steps) + ")";
+      })
       .def(py::pickle(
           [](const wl::RootLocus& L) {
             return py::make_tuple(L.p, L.roots, L.slope, L.predictor_error, L.max_predictor_error, L.forced_steps,
@@ -163,7 +186,10 @@ void bind_locus(py::module_& m) {
       "eigenvector correlation term (never greedy). On a grid, steps that are unambiguous by a 4x distance "
       "margin to a quadratic extrapolation (then provably the optimal assignment) skip the eigenvectors "
       "unless vectors=True (.slope is NaN there). Eigenproblems on `threads` C++ threads (0: all cores); "
-      "results do not depend on the thread count.");
+      "results do not depend on the thread count.\n\n"
+      "family: AffineQep or SmallMotionModel (swept in k); vector_weight: weight of the eigenvector "
+      "correlation term in the assignment; method: 'auto', 'companion' or 'qz' (as quadratic_eigen). "
+      "Returns a RootLocus.");
 
   m.def(
       "root_locus_batch",
@@ -180,7 +206,8 @@ void bind_locus(py::module_& m) {
       py::arg("families"), py::arg("ps"), py::kw_only(), py::arg("tol") = 0.0, py::arg("threads") = 0,
       py::arg("vectors") = false,
       "root_locus of every family (same ps / tol) in one call: the families are spread over `threads` C++ "
-      "threads (each swept on one); every result equals the one-by-one call. A list in input order.");
+      "threads (each swept on one); every result equals the one-by-one call. A list in input order.\n"
+      "families: AffineQep / SmallMotionModel list; vectors: as root_locus.");
 
   m.def(
       "imaginary_axis_crossings_batch",
@@ -210,12 +237,13 @@ void bind_locus(py::module_& m) {
       py::arg("families"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
       py::arg("crossing_rtol") = 1e-12, py::arg("sweep_tol") = 1e-2,
       "imaginary_axis_crossings of every family in one call (families spread over C++ threads): a list of "
-      "crossing lists in input order, each equal to the one-by-one call.");
+      "crossing lists in input order, each equal to the one-by-one call. families: AffineQep / "
+      "SmallMotionModel list; pmin, pmax, crossing_rtol, sweep_tol as imaginary_axis_crossings.");
 
   m.def(
       "imaginary_axis_crossings",
       [](py::handle fam, double pmin, double pmax, int threads, double crossing_rtol, int grid, double sweep_tol,
-         const wl::RootLocus* loc) {
+         const std::optional<wl::RootLocus>& loc) {  // optional: typed 'RootLocus | None' in the stubs
         constexpr const char* w = "imaginary_axis_crossings";
         const wl::AffineQep q = family(fam, w);
         wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
@@ -227,9 +255,9 @@ void bind_locus(py::module_& m) {
         std::vector<wl::Crossing> cr;
         {
           py::gil_scoped_release release;
-          if (loc != nullptr) {
+          if (loc.has_value()) {
             require(grid == 0, arg_context(w, "grid"), "cannot be combined with 'locus'");
-            cr = wl::imaginary_axis_crossings(q, *loc, o);
+            cr = wl::imaginary_axis_crossings(q, *loc, o);  // (*loc: the RootLocus)
           } else if (grid > 0) {
             require(std::isfinite(pmin) && std::isfinite(pmax) && pmin < pmax, arg_context(w, "pmin"),
                     "must be finite and < pmax, got pmin = ", pmin, ", pmax = ", pmax);
@@ -244,14 +272,16 @@ void bind_locus(py::module_& m) {
       },
       py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
       py::arg("crossing_rtol") = 1e-12, py::arg("grid") = 0, py::arg("sweep_tol") = 1e-2,
-      py::arg("locus") = nullptr,
+      py::arg("locus") = py::none(),
       "Every p in [pmin, pmax] where a tracked branch crosses the imaginary axis, bracketed on the "
       "adaptive sweep (tolerance sweep_tol; steps with a sign change of Re z, or two hidden in a cubic "
       "Hermite interpolant, are split) and refined by Newton on the critical eigenvalue (dRe z/dp from "
       "the QEP eigenvalue derivative, bisection safeguard): dicts with p, omega (crossing frequency), "
       "branch, direction, z, dre_dp, multiplicity. grid > 0: bracket on a uniform grid of that many "
       "points instead of the adaptive sweep; locus=L: bracket on the steps of a locus already computed "
-      "for this family (e.g. root_locus(family, (pmin, pmax), tol=...); pmin, pmax are then not used).");
+      "for this family (e.g. root_locus(family, (pmin, pmax), tol=...); pmin, pmax are then not used).\n\n"
+      "family: AffineQep or SmallMotionModel; threads: C++ threads (0: all cores); crossing_rtol: relative "
+      "tolerance of the Newton refinement in p.");
 
   m.def(
       "stable_intervals",
@@ -269,7 +299,9 @@ void bind_locus(py::module_& m) {
         return out;
       },
       py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
-      "The p intervals in [pmin, pmax] where every root has Re z < 0: (lower, upper, lower_closed, upper_closed).");
+      "The p intervals in [pmin, pmax] where every root of the family (AffineQep or SmallMotionModel) has "
+      "Re z < 0: (lower, upper, lower_closed, upper_closed) tuples, from imaginary_axis_crossings on "
+      "`threads` C++ threads.");
 
   m.def(
       "branch_power_fits",
@@ -279,7 +311,8 @@ void bind_locus(py::module_& m) {
         return out;
       },
       py::arg("locus"), py::arg("p_from"),
-      "Per branch |z| ≈ c p^e fitted over p >= p_from: (exponent, coefficient, residual) (the fast roots grow like √k).");
+      "Per branch of the RootLocus locus, |z| ≈ c p^e fitted over p >= p_from: (exponent, coefficient, "
+      "residual) (the fast roots grow like √k).");
 }
 
 }  // namespace walker::bindings

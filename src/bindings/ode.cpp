@@ -52,41 +52,44 @@ wo::Method ode_method(const std::string& s, const char* where) {
 void bind_ode(py::module_& m) {
   m.attr("sundials_version") = wo::sundials_version();
 
-  py::class_<wo::Trajectory>(m, "Trajectory", "Solution samples: y[j, :] is the state at t[j].")
-      .def_readonly("t", &wo::Trajectory::t)
-      .def_readonly("y", &wo::Trajectory::y)
-      .def_readonly("steps", &wo::Trajectory::steps)
-      .def_readonly("rhs_evals", &wo::Trajectory::rhs_evals)
-      .def_readonly("jac_evals", &wo::Trajectory::jac_evals)
+  py::class_<wo::Trajectory>(m, "Trajectory",
+                             "The result of solve_linear: y[j, :] is the state at t[j].")
+      .def_readonly("t", &wo::Trajectory::t, "The output times (the `times` argument).")
+      .def_readonly("y", &wo::Trajectory::y, "States, (len(t), n): y[j, :] = y(t[j]).")
+      .def_readonly("steps", &wo::Trajectory::steps, "CVODE steps taken.")
+      .def_readonly("rhs_evals", &wo::Trajectory::rhs_evals, "Right-hand side evaluations.")
+      .def_readonly("jac_evals", &wo::Trajectory::jac_evals, "Jacobian evaluations.")
       .def("__repr__", [](const wo::Trajectory& t) {
-        return "<Trajectory " + std::to_string(t.t.size()) + " samples, " +
-               std::to_string(t.y.cols()) + " states, " + std::to_string(t.steps) + " steps>";
+        return "Trajectory(t=" + repr_array(t.t) + ", y=" + repr_array(t.y) +
+               ", steps=" + std::to_string(t.steps) + ", rhs_evals=" + std::to_string(t.rhs_evals) +
+               ", jac_evals=" + std::to_string(t.jac_evals) + ")";
       });
 
   py::class_<wo::Statistics>(m, "Statistics", "CVODE's counters of one solve (over restarts).")
-      .def_readonly("steps", &wo::Statistics::steps)
+      .def_readonly("steps", &wo::Statistics::steps, "Internal steps taken.")
       .def_readonly("rhs_evals", &wo::Statistics::rhs_evals,
                     "right-hand side evaluations (not those of difference-quotient Jacobians)")
-      .def_readonly("jac_evals", &wo::Statistics::jac_evals)
-      .def_readonly("linear_setups", &wo::Statistics::linear_setups)
-      .def_readonly("error_test_failures", &wo::Statistics::error_test_failures)
-      .def_readonly("nonlinear_iterations", &wo::Statistics::nonlinear_iterations)
-      .def_readonly("nonlinear_failures", &wo::Statistics::nonlinear_failures)
-      .def_readonly("root_evals", &wo::Statistics::root_evals)
-      .def_readonly("restarts", &wo::Statistics::restarts)
-      .def_readonly("last_order", &wo::Statistics::last_order)
-      .def_readonly("last_step", &wo::Statistics::last_step)
+      .def_readonly("jac_evals", &wo::Statistics::jac_evals, "Jacobian evaluations.")
+      .def_readonly("linear_setups", &wo::Statistics::linear_setups, "Linear solver setups (Newton matrix factorisations).")
+      .def_readonly("error_test_failures", &wo::Statistics::error_test_failures, "Local error test failures.")
+      .def_readonly("nonlinear_iterations", &wo::Statistics::nonlinear_iterations, "Nonlinear (Newton) iterations.")
+      .def_readonly("nonlinear_failures", &wo::Statistics::nonlinear_failures, "Nonlinear solver convergence failures.")
+      .def_readonly("root_evals", &wo::Statistics::root_evals, "Event-function evaluations by CVODE.")
+      .def_readonly("restarts", &wo::Statistics::restarts, "CVodeReInit calls (events with 'restart', breakpoints).")
+      .def_readonly("last_order", &wo::Statistics::last_order, "Method order of the last step.")
+      .def_readonly("last_step", &wo::Statistics::last_step, "Size of the last step (time units of t).")
       .def("__repr__", [](const wo::Statistics& s) {
-        return "<Statistics steps=" + std::to_string(s.steps) + " rhs_evals=" +
-               std::to_string(s.rhs_evals) + " jac_evals=" + std::to_string(s.jac_evals) +
-               " error_test_failures=" + std::to_string(s.error_test_failures) +
-               " nonlinear_failures=" + std::to_string(s.nonlinear_failures) +
-               " restarts=" + std::to_string(s.restarts) + ">";
+        return "Statistics(steps=" + std::to_string(s.steps) + ", rhs_evals=" +
+               std::to_string(s.rhs_evals) + ", jac_evals=" + std::to_string(s.jac_evals) +
+               ", error_test_failures=" + std::to_string(s.error_test_failures) +
+               ", nonlinear_failures=" + std::to_string(s.nonlinear_failures) +
+               ", restarts=" + std::to_string(s.restarts) + ", last_order=" +
+               std::to_string(s.last_order) + ", last_step=" + repr_num(s.last_step) + ")";
       });
 
   py::class_<wo::Event>(m, "Event", "One located event.")
-      .def_readonly("t", &wo::Event::t)
-      .def_readonly("y", &wo::Event::y)
+      .def_readonly("t", &wo::Event::t, "Time of the event.")
+      .def_readonly("y", &wo::Event::y, "State at t (before any on_event change).")
       .def_readonly("functions", &wo::Event::functions,
                     "indices of the event functions with a root at t")
       .def_readonly("directions", &wo::Event::directions,
@@ -96,25 +99,29 @@ void bind_ode(py::module_& m) {
       .def("__repr__", [](const wo::Event& e) {
         std::string f;
         for (int i : e.functions) f += (f.empty() ? "" : ", ") + std::to_string(i);
-        return "<Event t=" + std::to_string(e.t) + " functions=[" + f + "]>";
+        std::string d;
+        for (int i : e.directions) d += (d.empty() ? "" : ", ") + std::to_string(i);
+        return "Event(t=" + repr_num(e.t) + ", functions=[" + f + "], directions=[" + d +
+               "], by_monitor=" + repr_bool(e.by_monitor) + ")";
       });
 
   py::class_<wo::Solution>(m, "Solution",
                            "y[j, :] is the state at t[j] (the output times reached).")
-      .def_readonly("t", &wo::Solution::t)
-      .def_readonly("y", &wo::Solution::y)
-      .def_readonly("events", &wo::Solution::events)
-      .def_readonly("stopped_by_event", &wo::Solution::stopped_by_event)
-      .def_readonly("t_final", &wo::Solution::t_final)
-      .def_readonly("y_final", &wo::Solution::y_final)
+      .def_readonly("t", &wo::Solution::t, "The output times reached (a prefix of `times` if stopped).")
+      .def_readonly("y", &wo::Solution::y, "States, (len(t), n): y[j, :] = y(t[j]).")
+      .def_readonly("events", &wo::Solution::events, "The located events (Event objects), in time order.")
+      .def_readonly("stopped_by_event", &wo::Solution::stopped_by_event, "True when on_event returned 'stop'.")
+      .def_readonly("t_final", &wo::Solution::t_final, "Where the integration ended.")
+      .def_readonly("y_final", &wo::Solution::y_final, "State at t_final.")
       .def_readonly("event_min_abs", &wo::Solution::event_min_abs,
                     "smallest |g_i| seen by the monitor (event_samples > 0), else empty")
-      .def_readonly("event_min_time", &wo::Solution::event_min_time)
-      .def_readonly("stats", &wo::Solution::stats)
+      .def_readonly("event_min_time", &wo::Solution::event_min_time, "Where event_min_abs was seen (else empty).")
+      .def_readonly("stats", &wo::Solution::stats, "CVODE counters (Statistics) of the whole solve.")
       .def("__repr__", [](const wo::Solution& s) {
-        return "<Solution " + std::to_string(s.t.size()) + " samples, " +
-               std::to_string(s.y.cols()) + " states, " + std::to_string(s.events.size()) +
-               " events, " + std::to_string(s.stats.steps) + " steps>";
+        return "Solution(t=" + repr_array(s.t) + ", y=" + repr_array(s.y) +
+               ", events=" + std::to_string(s.events.size()) +
+               ", stopped_by_event=" + repr_bool(s.stopped_by_event) +
+               ", t_final=" + repr_num(s.t_final) + ", steps=" + std::to_string(s.stats.steps) + ")";
       });
 
   m.def(
@@ -131,7 +138,10 @@ void bind_ode(py::module_& m) {
       py::arg("atol") = 1e-10, py::arg("max_steps") = 100000,
       py::call_guard<py::gil_scoped_release>(),
       "Integrate y' = A y from y(times[0]) = y0 with CVODE (BDF, exact Jacobian) and return\n"
-      "the states at every entry of the strictly increasing `times`.");
+      "the states at every entry of the strictly increasing `times` as a Trajectory.\n\n"
+      "A: n x n constant matrix; y0: initial state (length n); rtol, atol: CVODE's relative\n"
+      "and absolute tolerances; max_steps: steps allowed for the whole solve (SolverError\n"
+      "beyond). Releases the GIL.");
 
   m.def(
       "solve",
@@ -238,6 +248,10 @@ void bind_ode(py::module_& m) {
       "Integrate y' = f(t, y) with CVODE and return the states at `times` (CVODE's\n"
       "interpolant). SLOW: f, jac and events are Python callables called once per\n"
       "evaluation; models defined in C++ (walker.hexapod.simulate) do not call Python.\n\n"
+      "times: increasing output times; y0: initial state (length n) at t0 (None: times[0]);\n"
+      "rtol / atol: relative / absolute tolerances; max_step, initial_step (0: CVODE's\n"
+      "choice) in time units; max_order: the largest method order (0: CVODE's default,\n"
+      "5 for BDF, 12 for Adams).\n"
       "f(t, y) -> dy/dt; jac(t, y) -> n x n (None: CVODE's difference quotients);\n"
       "method 'bdf' (stiff) or 'adams'; atol scalar or per component; max_steps: steps of\n"
       "the whole solve. events(t, y) -> n_events values, roots located by CVODE, directions\n"

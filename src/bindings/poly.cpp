@@ -145,8 +145,8 @@ void bind_poly(py::module_& m) {
              return poly_from_descending(coeffs, "Polynomial", "coeffs");
            }),
            py::arg("coeffs"),
-           "Polynomial from a non-empty 1-D array-like of finite real coefficients, highest\n"
-           "degree first. Leading zeros are kept (see trimmed()).")
+           "Polynomial from coeffs: a non-empty 1-D array-like of finite real coefficients,\n"
+           "highest degree first. Leading zeros are kept (see trimmed()).")
       .def_property_readonly("coeffs", &descending_array,
                              "Coefficients, highest degree first (a new float64 array).")
       .def_property_readonly("degree", [](const Poly& p) { return p.degree(); },
@@ -271,10 +271,11 @@ void bind_poly(py::module_& m) {
                              "Root counts from the Routh array: left/right half plane, on the\n"
                              "imaginary axis; degenerate when the array had a zero pivot or a\n"
                              "row of zeros (then the auxiliary-polynomial rules were used).")
-      .def_readonly("left", &wp::RouthCount::left)
-      .def_readonly("imaginary", &wp::RouthCount::imaginary)
-      .def_readonly("right", &wp::RouthCount::right)
-      .def_readonly("degenerate", &wp::RouthCount::degenerate)
+      .def_readonly("left", &wp::RouthCount::left, "Roots with negative real part (with multiplicity).")
+      .def_readonly("imaginary", &wp::RouthCount::imaginary, "Roots on the imaginary axis (with multiplicity).")
+      .def_readonly("right", &wp::RouthCount::right, "Roots with positive real part (with multiplicity).")
+      .def_readonly("degenerate", &wp::RouthCount::degenerate,
+                    "True when the Routh array had a zero pivot or a row of zeros.")
       .def("__repr__", [](const wp::RouthCount& c) {
         std::ostringstream os;
         os << "RouthCount(left=" << c.left << ", imaginary=" << c.imaginary
@@ -349,10 +350,12 @@ void bind_poly(py::module_& m) {
   // ---------------------------------------------------------------- stable gain intervals
   py::class_<wp::GainInterval>(m, "GainInterval",
                                "An interval of gains k on which p0 + k p1 is Hurwitz.")
-      .def_readonly("lower", &wp::GainInterval::lower)
-      .def_readonly("upper", &wp::GainInterval::upper)
-      .def_readonly("lower_closed", &wp::GainInterval::lower_closed)
-      .def_readonly("upper_closed", &wp::GainInterval::upper_closed)
+      .def_readonly("lower", &wp::GainInterval::lower, "Lower end of the interval (gain units of k).")
+      .def_readonly("upper", &wp::GainInterval::upper, "Upper end of the interval (gain units of k).")
+      .def_readonly("lower_closed", &wp::GainInterval::lower_closed,
+                    "True when `lower` itself is stable (kmin or a degree-drop point).")
+      .def_readonly("upper_closed", &wp::GainInterval::upper_closed,
+                    "True when `upper` itself is stable (kmax or a degree-drop point).")
       .def("contains", &interval_contains,
            py::arg("k"), "True when k lies in the interval (respecting open/closed ends).")
       .def("__repr__", [](const wp::GainInterval& g) {
@@ -366,9 +369,11 @@ void bind_poly(py::module_& m) {
                                "A gain where a root crosses the imaginary axis: kind 0 = a real\n"
                                "root through 0, 1 = a pair through +-i*omega, 2 = the leading\n"
                                "coefficient of p0 + k p1 vanishes (a root through infinity).")
-      .def_readonly("k", &wp::GainCrossing::k)
-      .def_readonly("omega", &wp::GainCrossing::omega)
-      .def_property_readonly("kind", [](const wp::GainCrossing& c) { return static_cast<int>(c.kind); })
+      .def_readonly("k", &wp::GainCrossing::k, "The crossing gain k.")
+      .def_readonly("omega", &wp::GainCrossing::omega,
+                    "Crossing frequency: 0 for kind 0, omega > 0 for kind 1 (the roots +-i*omega), inf for kind 2.")
+      .def_property_readonly("kind", [](const wp::GainCrossing& c) { return static_cast<int>(c.kind); },
+                             "0: a real root through 0, 1: a pair through +-i*omega, 2: through infinity.")
       .def("__repr__", [](const wp::GainCrossing& c) {
         std::ostringstream os;
         os.precision(17);
