@@ -1,7 +1,8 @@
 // Tests of walker/hexapod/stability_workspace.hpp: the preallocated evaluation of the stability
 // degree (hexapod.md §3) and the Metelitsyn margins (2.7), (2.12) equals the allocating
 // library path (build_model, SmallMotionModel::matrices, stability_degree, fast_metelitsyn,
-// slow_metelitsyn) over random stances, gains and models; the bounds on a 2x2 closed form;
+// slow_metelitsyn; the bounds and the exact per-eigenvector verdict) over random stances, gains
+// and models; the bounds on a 2x2 closed form;
 // update() and evaluate() do not allocate (counting malloc: sees operator new and Eigen's
 // aligned_malloc alike); errors are the library's.
 //
@@ -50,6 +51,9 @@ void ws_check_bounds(const MetelitsynBounds& w, const MetelitsynMargins& r) {
   CHECK(ws_err(w.rho_scalar, r.rho_scalar) <= kWsTol);
   CHECK(w.matrix_condition == r.matrix_condition);
   CHECK(w.scalar_condition == r.scalar_condition);
+  REQUIRE(w.exact_tested);
+  CHECK(w.exact_condition == r.exact_condition);
+  CHECK(ws_err(w.exact_margin_min, r.exact_margin.minCoeff()) <= kWsTol);
 }
 
 /// The report against stability_degree / fast_metelitsyn / slow_metelitsyn of the model.
@@ -101,8 +105,8 @@ bool ws_admissible(const PhysicalHexapod& h, const WsStance& s, const std::vecto
 
 }  // namespace
 
-TEST_CASE("stability workspace: Metelitsyn bounds of a 2x2 problem equal the closed form "
-          "mu = b^2 p - e^2, rho = b^2 p / e^2") {
+TEST_CASE("stability workspace: Metelitsyn bounds of 2x2 problems equal the closed form "
+          "mu = b^2 p - e^2, rho = b^2 p / e^2 and metelitsyn()") {
   // 𝒜 = E, ℬ = b E, 𝒫 = p E + e J (J = [[0, 1], [-1, 0]]): 𝒫_s = p E, 𝒫_a = e J, σmax = |e|.
   MetelitsynWorkspace ws(2);
   for (double e : {0.5, 2.0, 7.0}) {
@@ -118,6 +122,22 @@ TEST_CASE("stability workspace: Metelitsyn bounds of a 2x2 problem equal the clo
     CHECK(m.rho == Approx(b * b * p / (e * e)).epsilon(1e-13));
     CHECK(m.rho_scalar == Approx(b * b * p / (e * e)).epsilon(1e-13));
     CHECK(m.matrix_condition == (b * b * p > e * e));
+  }
+  // the exact test against metelitsyn() on the same 2x2 data (and switched off)
+  {
+    Eigen::MatrixXd A(2, 2), B(2, 2), P(2, 2);
+    A << 2, 0.3, 0.3, 1;
+    B << 1, 0.1, 0.1, 0.5;
+    P << 4, 2.5, -1.5, 3;
+    const MetelitsynBounds m = ws.evaluate(A, B, P);
+    const MetelitsynMargins r = metelitsyn(A, B, P);
+    ws_check_bounds(m, r);
+    MetelitsynWorkspace bounds_only(2, /*exact_test=*/false);
+    const MetelitsynBounds mb = bounds_only.evaluate(A, B, P);
+    CHECK_FALSE(mb.exact_tested);
+    CHECK(std::isnan(mb.exact_margin_min));
+    CHECK(mb.mu == m.mu);
+    CHECK(mb.rho == m.rho);
   }
   // 𝒫_a = 0: ρ = ±inf with the sign of λmin(𝒫_s, 𝒜)
   const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
@@ -233,7 +253,7 @@ TEST_CASE("stability workspace: update and evaluate perform no heap allocation o
   }
   const PhysicalHexapod h = msu_hexapod();
   StanceWorkspace six(h, all_legs(h)), tri(h, h.tripod);
-  StabilityWorkspace ws6(6), ws3(3);
+  StabilityWorkspace ws6(6), ws3(3, /*exact_test=*/false);
   // the counter counts: the allocating path allocates
   CHECK(walker_test::count_allocations([&] {
           (void)stability_degree(build_model(h, 0.16, 0.15, all_legs(h)).model, 100.0);
