@@ -112,8 +112,12 @@ def _run(task, items: Sequence, executor: Optional[Executor], progress: Optional
 def crossings_over(families: Sequence, pmin: float, pmax: float, *, executor: Optional[Executor] = None,
                    threads: int = 0, progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[List[Dict[str, Any]]]:
     """:func:`imaginary_axis_crossings` of every family on [pmin, pmax], in input order.
-    executor=None: :func:`imaginary_axis_crossings_batch` on ``threads`` C++ threads (GIL released);
-    otherwise one task per family on the executor (e.g. ``dask.distributed.Client(...).get_executor()``).
+
+    families: :class:`AffineQep` or :class:`walker.hexapod.SmallMotionModel` (swept in the gain k)
+    objects; pmin, pmax: the parameter range. executor=None: :func:`imaginary_axis_crossings_batch`
+    on ``threads`` C++ threads (GIL released); otherwise one task per family on the executor (e.g.
+    ``dask.distributed.Client(...).get_executor()``). ``progress(done, total)`` is called as results
+    arrive (it forces the per-family path); further keywords go to :func:`imaginary_axis_crossings`.
     The results are the same either way (each family's computation is deterministic)."""
     families = _family_list(families, "crossings_over")
     if executor is None and progress is None:
@@ -123,8 +127,11 @@ def crossings_over(families: Sequence, pmin: float, pmax: float, *, executor: Op
 
 def loci_over(families: Sequence, ps, *, executor: Optional[Executor] = None, threads: int = 0,
               progress: Optional[Callable[[int, int], None]] = None, **kw) -> List[RootLocus]:
-    """:func:`root_locus` of every family (grid ``ps``, or (pmin, pmax) with ``tol=``), in input order;
-    executor=None: :func:`root_locus_batch` on C++ threads, otherwise one task per family."""
+    """:func:`root_locus` of every family (grid ``ps``, or (pmin, pmax) with ``tol=``), in input order.
+
+    families: :class:`AffineQep` / :class:`walker.hexapod.SmallMotionModel` objects. executor=None:
+    :func:`root_locus_batch` on ``threads`` C++ threads, otherwise one task per family on the executor;
+    ``progress(done, total)`` is called as results arrive. Returns a list of :class:`RootLocus`."""
     families = _family_list(families, "loci_over")
     if executor is None and progress is None:
         return root_locus_batch(families, ps, threads=threads, **kw)
@@ -137,7 +144,13 @@ class StanceBoundaries:
     depth h): the stable k-interval around ``k_ref`` (k = 0: no force feedback) ends at
     ``lower_boundary`` and ``upper_boundary`` — the nearest imaginary-axis crossings below and
     above k_ref (NaN: none in [kmin, kmax]). Arrays are (len(depths), len(reaches)); outside the
-    workspace workspace is False, n_crossings -1 and the boundaries NaN."""
+    workspace workspace is False, n_crossings -1 and the boundaries NaN.
+
+    Fields: reaches, depths (the grid axes [m]); kmin, kmax, k_ref (gains, dimensionless);
+    crossings (per stance the list of crossing dicts, None outside the workspace); workspace
+    (bool); n_crossings (int); stable_at_ref (bool: every root has Re z < 0 at k_ref);
+    lower_boundary, upper_boundary (gains; NaN when there is none or the stance is unstable at
+    k_ref)."""
     reaches: np.ndarray
     depths: np.ndarray
     kmin: float
@@ -158,7 +171,12 @@ def stance_boundaries(machine, reaches, depths, kmin: float, kmax: float, *, k_r
     stance of the reach × depth grid (``walker.hexapod.build_model``; stances outside the workspace
     are marked), and the stable interval around k_ref (in [kmin, kmax]). executor=None: the models
     are built here and swept by the C++ batch on ``threads`` threads; otherwise one task per stance
-    on the executor (the machine pickles). ``progress(done, total)`` is called as results arrive."""
+    on the executor (the machine pickles). ``progress(done, total)`` is called as results arrive.
+
+    machine: :class:`walker.hexapod.PhysicalHexapod`; reaches, depths: 1-D arrays of foot reach ρ and
+    depth h [m] (hexapod.md §6.2); kmin < kmax: the gain range of the crossing search (the
+    model (1.6) swept in k); stance_legs: 0-based indices of the legs on the ground (None: all);
+    further keywords go to :func:`imaginary_axis_crossings`. Returns a :class:`StanceBoundaries`."""
     from . import hexapod
     from ._core import InvalidArgumentError
     try:
