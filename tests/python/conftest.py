@@ -241,8 +241,8 @@ def numpy_matrices(data: dict, k: float) -> tuple[np.ndarray, np.ndarray, np.nda
 # (issue 9: the property-based tests, tests/python/test_properties_*.py.) Reproducible: a fixed
 # seed (derandomize=True) and no example database (database=None): the examples depend only on
 # the test code, so a CI failure replays exactly on any machine, and a run writes no files into
-# the tree. "walker-ci" (default) gives each registry entry weight * 100 examples (> 10^4 calls
-# in all); "fuzz" (WALKER_HYPOTHESIS_PROFILE=fuzz, `make fuzz`) ten times as many. A hang is
+# the tree. "walker-ci" (default) gives each registry entry weight * 115 examples (> 10^4 calls
+# in all, ~85 s on 2 loaded cores); "fuzz" (WALKER_HYPOTHESIS_PROFILE=fuzz, `make fuzz`) ten times as many. A hang is
 # caught per call by faulthandler (test_properties_common.HANG_S), so no deadline is set (a
 # deadline on a loaded 2-core machine only makes the suite flaky).
 import os as _os
@@ -250,10 +250,10 @@ import os as _os
 from hypothesis import HealthCheck as _HealthCheck, settings as _settings
 
 _settings.register_profile(
-    "walker-ci", max_examples=100, derandomize=True, database=None, deadline=None,
+    "walker-ci", max_examples=115, derandomize=True, database=None, deadline=None,
     print_blob=True, suppress_health_check=[_HealthCheck.too_slow, _HealthCheck.data_too_large])
 _settings.register_profile(
-    "fuzz", max_examples=1000, derandomize=True, database=None, deadline=None,
+    "fuzz", max_examples=1150, derandomize=True, database=None, deadline=None,
     print_blob=True, suppress_health_check=[_HealthCheck.too_slow, _HealthCheck.data_too_large])
 _settings.load_profile(_os.environ.get("WALKER_HYPOTHESIS_PROFILE", "walker-ci"))
 
@@ -266,4 +266,4 @@ def pytest_terminal_summary(terminalreporter):
     if common is not None and common.CASES["calls"]:
         terminalreporter.write_line(
             f"hypothesis: {common.CASES['calls']} generated calls of walker's public API "
-            f"(profile {_settings().__class__.__name__ and _os.environ.get('WALKER_HYPOTHESIS_PROFILE', 'walker-ci')})")
+            f"(profile {_os.environ.get('WALKER_HYPOTHESIS_PROFILE', 'walker-ci')})")

@@ -123,7 +123,11 @@ def check_uniform(tr, call: Call) -> None:
 
 def check_traj_eval(tr, call: Call) -> None:
     for t in (0.0, 0.3, 1.7):
-        r, v, a = tr(t)
+        try:
+            r, v, a = tr(t)
+        except walker.NumericalError:
+            assert call.corrupted, call  # (e.g. omega = 1e300: r0'' overflows, reported at evaluation)
+            return
         assert np.shape(r) == np.shape(v) == np.shape(a) == (3,)
         assert np.all(np.isfinite(np.concatenate([r, v, a])))
 

@@ -25,6 +25,7 @@ the session by conftest.py).
 """
 from __future__ import annotations
 
+import copy
 import faulthandler
 import inspect
 import math
@@ -134,7 +135,7 @@ def garbage() -> st.SearchStrategy:
         st.none(),
         st.text(max_size=3),
         st.sampled_from([[], [[1.0, 2.0], [3.0]], {}, (), [None], "1.0", b"x", 1j, True, False,
-                         -1, 0, 2**70, -2**70, [NAN], [[INF]]]),
+                         -1, 0, 2**70, -2**70, [NAN], [[INF]]]).map(copy.deepcopy),
         st.complex_numbers(allow_nan=True, allow_infinity=True),
         weird_arrays(),
     )

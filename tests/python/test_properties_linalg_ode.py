@@ -132,8 +132,10 @@ def linear_system(draw, n_max: int = 3):
 def _ode_solve(kind, A, y0, times, kw):
     """solve() of y' = A y with a callback of the given kind: 'ok', 'raise', 'shape', 'nan'."""
     A = np.asarray(A, dtype=float)
+    evaluations = [0]
 
     def f(t, y):
+        evaluations[0] += 1
         if kind == "raise" and t > 0.0:
             raise CallbackError("from f")
         if kind == "shape":
@@ -154,7 +156,8 @@ def _ode_solve(kind, A, y0, times, kw):
     except CallbackError:
         assert kind == "raise"
         return "callback-raised"
-    assert kind == "ok" or kind == "raise", f"callback kind {kind} gave a result"
+    # (a single output time at t0 never evaluates f: a bad callback goes unnoticed, correctly)
+    assert kind in ("ok", "raise") or evaluations[0] == 0, f"callback kind {kind} gave a result"
     return sol
 
 
