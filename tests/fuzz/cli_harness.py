@@ -64,15 +64,8 @@ class OracleViolation(AssertionError):
 # (the corpus name), replayed as an xfail(strict=True) test by tests/python/test_fuzz_corpus.py.
 # name -> (corpus files, space-separated; regular expression on the violation message)
 KNOWN_BUGS: Dict[str, Tuple[str, str]] = {
-    "map-workspace-index": ("bug_map_nonsquare_grid",
-                            r"'map'.*internal error: IndexError: index \d+ is out of bounds for axis"),
-    "plot-maps-grid-1": ("bug_plot_maps_grid_1",
-                         r"'plot', 'maps'.*internal error: TypeError: Input z must be at least a \(2, 2\)"),
-    "periodic-product-memory": ("bug_biped_periodic_product_memory",
-                                r"'periodic'.*internal error: MemoryError"),
-    "output-path-oserror": ("bug_plot_dir_name_too_long bug_plot_file_name_too_long",
-                            r"internal error: (OSError|PermissionError|IsADirectoryError|FileNotFoundError"
-                            r"|NotADirectoryError): \[Errno"),
+    # none open; the fixed ones are corpus files fix_* (map index, plot maps --grid, --plot OSError,
+    # biped periodic combinations counted before they are built)
 }
 
 

@@ -13,7 +13,9 @@ import scipy.integrate
 import scipy.optimize
 
 import walker
-from walker import biped, cli
+from walker import biped
+from walker.cli import reproduce as cli
+from walker.cli import main as cli_main
 
 SQRT3 = math.sqrt(3.0)
 RTOL, ATOL = 1e-12, 1e-14  # the SciPy reference integrations (DOP853)
@@ -365,9 +367,9 @@ def test_searches_from_several_python_threads_give_the_serial_results() -> None:
 # --------------------------------------------------------------------------- walker reproduce
 
 
-def test_reproduce_prints_the_biped_table_with_the_library_numbers(capsys, gait) -> None:
-    assert cli.main(["reproduce", "--stance-grid", "0"]) == 0
-    out = capsys.readouterr().out
+def test_reproduce_writes_the_biped_table_with_the_library_numbers(tmp_path, gait) -> None:
+    assert cli_main(["reproduce", "--no-section5", "--stance-grid", "0", "--out", str(tmp_path)]) == 0
+    out = (tmp_path / "report.md").read_text(encoding="utf-8")
     start = out.index("## Biped")
     assert out.index("## Hexapod") < start  # after the hexapod tables
     table = out[start:]

@@ -74,17 +74,19 @@ def test_locus_crossings_and_branches_equal_walker_locus(capsys):
     assert np.array_equal(z, L.roots)
 
 
-def test_map_equals_stability_map(capsys):
-    doc = run_json(capsys, "map", "--k", "40", "--reach-range", "0.12:0.2:3", "--depth-range", "0.1:0.18:3",
+def test_map_equals_stability_map_on_a_non_square_grid(capsys):
+    # 4 reaches x 3 depths (non-square, so a transposed index fails); every row is checked
+    # against an independent per-stance analysis, not against the map's own array layout
+    doc = run_json(capsys, "map", "--k", "40", "--reach-range", "0.12:0.21:4", "--depth-range", "0.1:0.18:3",
                    "--threads", "1")
-    m = hexapod.stability_map(hexapod.msu_hexapod(), np.linspace(0.12, 0.2, 3), np.linspace(0.1, 0.18, 3),
-                              gains=[40.0], threads=1)
-    assert len(doc["rows"]) == 9
-    for row in doc["rows"]:
-        i = int(np.argmin(np.abs(m.reach - row[1])))
-        j = int(np.argmin(np.abs(m.depth - row[2])))
-        assert row[3] == bool(m.workspace[i, j])
-        assert row[4] == m.stability_degree[0, i, j] and row[7] == m.fast_rho[0, i, j]
+    assert len(doc["rows"]) == 12
+    machine = hexapod.msu_hexapod()
+    for k, r, d, inside, delta, *_ in doc["rows"]:
+        built = hexapod.build_model(machine, r, d)
+        assert inside
+        assert delta == pytest.approx(hexapod.stability_degree(built["model"], 40.0), rel=1e-9)
+    assert sorted({(row[1], row[2]) for row in doc["rows"]}) == sorted(
+        (float(r), float(d)) for r in np.linspace(0.12, 0.21, 4) for d in np.linspace(0.1, 0.18, 3))
 
 
 def test_freq_equals_frequency_response(capsys):

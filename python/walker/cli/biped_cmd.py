@@ -184,9 +184,10 @@ def cmd_periodic(args: argparse.Namespace) -> int:
         raise CliError(f"--K0: must be > 0, got {values['K0'].min():g}")
     if np.any(np.abs(values["theta0"]) >= math.pi / 2):
         raise CliError("--theta0: must satisfy |theta0| < pi/2 (the Euler-angle singularity)")
+    count = math.prod(len(values[k]) for k in ("n0", "n1", "K0", "theta0"))   # before building them
+    if count > 100_000:
+        raise CliError(f"--n0/--n1/--K0/--theta0: the ranges give {count} combinations (at most 100000)")
     combos = list(itertools.product(values["n0"], values["n1"], values["K0"], values["theta0"]))
-    if len(combos) > 100_000:
-        raise CliError(f"the ranges give {len(combos)} combinations (at most 100000)")
     table = Table(columns=list(PERIODIC_COLUMNS),
                   title=f"natural periodic solution of (4.7) (biped.md §10), parameters from {source}")
     failed = 0

@@ -176,14 +176,25 @@ def check_figure_path(path: str, option: str = "--plot") -> Path:
     p = Path(path)
     if p.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise CliError(f"{option}: '{path}' must end in .png, .pdf or .svg")
-    if not p.parent.is_dir():
+    try:
+        is_dir = p.parent.is_dir()
+    except OSError as exc:  # e.g. a name too long for the file system
+        raise CliError(f"{option}: cannot use '{path}': {exc.strerror or exc}") from None
+    if not is_dir:
         raise CliError(f"{option}: directory '{p.parent}' does not exist")
+    import os
+
+    if not os.access(p.parent, os.W_OK):
+        raise CliError(f"{option}: directory '{p.parent}' is not writable")
     return p
 
 
 def save_figure(fig, path: str, option: str = "--plot") -> Path:
     p = check_figure_path(path, option)
-    fig.savefig(p, dpi=120)
+    try:
+        fig.savefig(p, dpi=120)
+    except OSError as exc:  # the file itself: name too long, permission, disk full
+        raise CliError(f"{option}: cannot write '{path}': {exc.strerror or exc}") from None
     print(f"figure written to {p}", file=sys.stderr)
     return p
 

@@ -205,13 +205,13 @@ def cmd_map(args: argparse.Namespace) -> int:
                             in_workspace=int(np.count_nonzero(ws)),
                             note="(2.7) / (2.12) hold where rho > 1; values are NaN outside the workspace"),
                   title="stability map over the foot position (hexapod.md §6.5)")
-    arrays = [np.asarray(getattr(maps, f)) for f in MAP_FIELDS]
+    arrays = [np.asarray(getattr(maps, f)) for f in MAP_FIELDS]   # (gain, depth, reach)
     for g, k in enumerate(ks):
-        for i, r in enumerate(reach):
-            for j, d in enumerate(depth):
-                inside = bool(ws[i, j])
+        for j, d in enumerate(depth):
+            for i, r in enumerate(reach):
+                inside = bool(ws[j, i])
                 table.rows.append([float(k), float(r), float(d), inside] +
-                                  [float(a[g, i, j]) if inside else float("nan") for a in arrays])
+                                  [float(a[g, j, i]) if inside else float("nan") for a in arrays])
     emit(table, args)
     if args.plot:
         from .. import plot

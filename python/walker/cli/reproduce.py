@@ -15,7 +15,6 @@ import argparse
 import math
 import sys
 from dataclasses import dataclass
-from pathlib import Path
 from typing import List, Optional, Sequence
 
 import numpy as np
@@ -426,23 +425,17 @@ def locus_report(kmax: float = 1000.0):
     return text, loci
 
 
-def _progress_line(prefix: str):
-    """A progress callback for long computations: one line per message on stderr; for
-    (done, total) pairs an in-place percentage."""
-    def report(msg, total=None):
-        if total is None:
-            print(f"[{prefix}] {msg}", file=sys.stderr, flush=True)
-        else:
-            end = "\n" if msg >= total else "\r"
-            print(f"[{prefix}] {msg}/{total} points ({100.0 * msg / max(1, total):.0f} %)", end=end,
-                  file=sys.stderr, flush=True)
-    return report
-
-
 def cmd_plot_maps(args: argparse.Namespace) -> int:
-    from .. import section5
-    from ..plots import stability_maps_figure
+    from .. import plot, section5
+    from .common import CliError, Progress, check_figure_path, save_figure
 
+    check_figure_path(args.out, "--out")
+    if not 2 <= args.grid <= 400:
+        raise CliError(f"--grid: points per axis must be in 2 .. 400, got {args.grid}")
+    if args.threads < 0:
+        raise CliError(f"--threads: must be >= 0 (0: all cores), got {args.threads}")
+    if not (math.isfinite(args.k) and math.isfinite(args.tau) and args.tau > 0):
+        raise CliError(f"--k/--tau: must be finite (and tau > 0), got k = {args.k:g}, tau = {args.tau:g}")
     stance = None if args.stance == "six" else list(hexapod.msu_hexapod().tripod)
     variants = {}
     for sensor in args.sensor:
@@ -451,15 +444,17 @@ def cmd_plot_maps(args: argparse.Namespace) -> int:
               "shank-axial-stiff": dict(sensor="shank", axial_ratio=4.0)}[sensor]
         machine = hexapod.msu_hexapod(tau=args.tau, knee=args.knee, **kw)
         reach, depth = section5.workspace_grid(machine, args.grid, args.grid)
-        print(f"[walker plot maps] {sensor}: {args.grid} x {args.grid} points, k = {args.k:g}", file=sys.stderr)
-        variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
-                                                 threads=args.threads, progress=_progress_line("walker plot maps"))
-    out = Path(args.out)
-    ranges = stability_maps_figure(variants, out, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}",
-                                   color=args.color)
-    for name, (lo, hi) in ranges.items():
-        print(f"{name}: {args.color} from {lo:.3g} to {hi:.3g} 1/s")
-    print(f"figure written to {out}")
+        with Progress(f"map ({sensor}, k = {args.k:g})", total=args.grid * args.grid, unit="pt") as bar:
+            variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
+                                                     threads=args.threads, progress=bar.points())
+    fig = plot.stability_maps(variants, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}",
+                              color=args.color)
+    for name, m in variants.items():
+        v = np.asarray(getattr(m, args.color))[0][np.asarray(m.workspace) == 1]
+        v = v[np.isfinite(v)]
+        if v.size:
+            print(f"{name}: {args.color} from {v.min():.3g} to {v.max():.3g} 1/s")
+    save_figure(fig, args.out, "--out")
     return 0
 
 
@@ -476,15 +471,21 @@ def section4_isotropic_model(args: argparse.Namespace) -> "hexapod.IsotropicMode
 
 
 def cmd_plot_transient(args: argparse.Namespace) -> int:
-    from ..plots import transient_figure
+    from .. import plot
+    from .common import CliError, check_figure_path, save_figure
 
+    check_figure_path(args.out, "--out")
+    for name, v in (("--k", args.k), ("--force", args.force), ("--t-end", args.t_end)):
+        if not math.isfinite(v):
+            raise CliError(f"{name}: must be finite, got {v}")
+    if not args.t_end > 0:
+        raise CliError(f"--t-end: must be a positive duration [s], got {args.t_end:g}")
     iso = section4_isotropic_model(args)
-    out = Path(args.out)
-    res = transient_figure(iso, args.k, (0.0, 0.0, args.force), out, t_end=args.t_end,
-                           progress=lambda s: print(f"[walker plot transient] {s}", flush=True))
+    fig, res = plot.transient(iso, args.k, (0.0, 0.0, args.force), t_end=args.t_end,
+                              progress=lambda s: print(f"[walker plot transient] {s}", file=sys.stderr, flush=True))
     print(f"full model: {res['steps']} CVODE steps over {args.t_end:g} s; Tikhonov error "
           f"slope over lambda = {res['slope']:.2f} (theory: -1)")
-    print(f"figure written to {out}")
+    save_figure(fig, args.out, "--out")
     return 0
 
 
