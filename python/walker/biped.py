@@ -43,6 +43,10 @@ The reduced Euler-angle equations (4.7) (§9)
     period (:func:`propagate_axis`, :func:`axis_fundamental_matrix`, options
     :class:`TaylorOptions`); :func:`integrate_reduced` — θ, ψ, φ at given times
     (:class:`ReducedTrajectory`, unpacks as ``tau, theta, psi, phi``).
+    Near θ = ±π/2 (the Euler-angle singularity of (4.7)): the axis form is regular, so an
+    axis that comes close to a pole and turns back is integrated accurately (θ never NaN);
+    an axis that passes a pole raises :class:`walker.NumericalError` naming θ and τ (also
+    from :func:`find_periodic_gait`); |θ0| >= π/2 is an :class:`walker.InvalidArgumentError`.
 
 The natural periodic solution (§10)
     :func:`find_periodic_gait` — for given n0, n1, K0 and θ0 the mean momentum l_y⁰ and the

@@ -36,10 +36,17 @@ The physical machine (§6–§7)
     sensor model, tripod, elevation of link l0, length unit ℓ); :func:`leg_stance` (§6.2
     inverse kinematics, foot Jacobian, distances to the singular sets); :func:`build_model`
     (§6.3 kinetic-energy decomposition, §6.4 drives and sensor → :class:`SmallMotionModel`);
+    a stance with a distance d to a singular set (reach 0, stretched or folded knee) is
+    rejected when d < 1e-6 (l1 + l2) (``near-singular``; d = 0: ``singular stance``; d < 0:
+    ``unreachable``), the message naming the leg, the stance and the distance;
     :func:`stability_map` — over a reach × depth grid and a list of k, in C++ threads: the
     stability degree of the full system, the reduced fast/slow degrees, the Metelitsyn margins
     (2.7), (2.12), the definiteness indicator, the workspace mask
     (:class:`StabilityMap`). URDF robots through Pinocchio: :mod:`walker.urdf`.
+
+At a gain exactly at an imaginary-axis crossing, :func:`is_stable` is the sign of the computed
+stability degree (which is 0 there to rounding, so either answer may come);
+:func:`walker.locus.stable_intervals` excludes the crossings (open ends).
 
 Arrays are numpy arrays in and out; root order is walker.poly's (real part descending,
 conjugate pairs adjacent, ``+imag`` first). Bad input raises

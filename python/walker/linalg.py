@@ -22,6 +22,16 @@ Order
     adjacent, ``+imag`` first, exactly conjugate; infinite eigenvalues (QZ path with a
     singular ``M``) last, as ``complex(inf, 0)``. Eigenvector columns follow the same order.
 
+Singular and nearly singular ``M`` (stated behaviour)
+    Infinite eigenvalues are never dropped: ``values`` always has ``2n`` entries. With a nearly
+    singular ``M`` the eigenvalues that grow like ``1/sigma_min(M)`` are returned finite while
+    the QZ pencil can resolve them (``M = diag(1, 1e-12)``: ``-1e12``) and as ``complex(inf, 0)``
+    beyond (``diag(1, 1e-20)``). ``method="companion"`` raises :class:`walker.NumericalError`
+    naming ``'M'`` when ``M`` is singular or numerically singular (reciprocal condition
+    estimate <= machine epsilon); it never switches to QZ silently. Repeated eigenvalues:
+    semisimple ones are accurate to rounding; defective ones only to ``~sqrt(eps)``, with tiny
+    backward errors and large ``condition`` numbers.
+
 Error contract
     Bad input (not 2-D, not square, different sizes, NaN/Inf, complex entries, unknown
     ``method``) raises :class:`walker.InvalidArgumentError` (a :class:`ValueError`;

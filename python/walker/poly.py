@@ -21,14 +21,17 @@ Method
     root. Simple, well-separated roots are backward stable — ``|p(z)|/sum|a_i||z|^i`` is a
     small multiple of eps — so their error is about eps times their condition number; a
     root of multiplicity ``m`` is determined only to about ``eps**(1/m)`` relative, as with
-    every floating-point method (its inclusion radius says so). See the C++
+    every floating-point method (its inclusion radius says so: it stays finite, ~``eps**(1/m)``,
+    and contains the distance to the exact root). See the C++
     ``walker/poly/roots.hpp`` for the details and references.
     :func:`routh_count` and the other Hurwitz tests run the Routh algorithm in its exact
     Sturm-chain form (zero pivots and rows of zeros without an epsilon), with a running
     error bound and a double-double recomputation when a sign is uncertain; they do not
     compute roots. :func:`stable_gain_intervals` computes the crossing gains (root through
     0, pair through ``±iω``, leading coefficient vanishing) and tests one gain between
-    consecutive crossings; it does not sample.
+    consecutive crossings; it does not sample. Roots exactly on the imaginary axis (a gain at a
+    crossing): :func:`is_hurwitz` is ``False`` and :func:`stability_degree` is exactly ``+0.0``
+    whenever :func:`routh_count` finds axis roots and none to the right (stated behaviour).
 
 Error contract
     Bad arguments (empty or all-zero coefficients, NaN/Inf, complex coefficients, wrong

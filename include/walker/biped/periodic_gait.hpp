@@ -67,7 +67,9 @@ inline HalfPeriodResidual half_period_residual(const ReducedParams& p, double th
   propagate_axis_sensitivity<2>(p, 0.0, 2.0, X, G, o);
   const Eigen::Vector3d e = X.col(0);
   const double r2 = e.y() * e.y() + e.z() * e.z(), r = std::sqrt(r2);
-  require<NumericalError>(r > 1e-14, where, ": θ reached ±π/2 at τ = 2");
+  if (!(r > 1e-14))
+    fail<NumericalError>(where, ": θ reached ±π/2 at τ = 2 (θ = ", std::atan2(e.x(), r),
+                         ", cos θ = ", r, "): the Euler angles of (4.7) are singular");
   const double n2 = e.squaredNorm();
   auto dtheta = [&](const Eigen::Vector3d& v) {
     return (r * v.x() - e.x() * (e.y() * v.y() + e.z() * v.z()) / r) / n2;
@@ -162,9 +164,11 @@ class AxisWalker {
       const double th = std::atan2(e.x(), std::hypot(e.y(), e.z()));
       const double raw = std::atan2(-e.y(), e.z());
       const double psi = psi_ + std::remainder(raw - psi_, 6.283185307179586476925286766559);
-      require<NumericalError>(std::abs(psi - psi_) < 1.5707963267948966,
-                              "reduced model: θ reached ±π/2 near τ = ", tn,
-                              " (the axis passed a pole, (4.7) is singular there)");
+      if (!(std::abs(psi - psi_) < 1.5707963267948966))
+        fail<NumericalError>("reduced model (4.7): θ reached ±π/2 near τ = ", tn, " (θ = ", th,
+                             " there, ψ jumped by ", psi - psi_,
+                             " rad between quadrature nodes: the axis passed a pole, where the "
+                             "Euler angles of (4.7) are singular)");
       psi_ = psi;
       visit(tn, th, psi, f, w);
     }
@@ -223,6 +227,12 @@ inline Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, do
 /// θ, ψ, φ of (4.7) at the (non-decreasing, ≥ 0) times `taus`, started at τ = 0 from
 /// (θ0, ψ0, φ0); any τ range (the branches of (4.5) switch at even τ). Throws NumericalError
 /// if the axis reaches a pole (θ = ±π/2).
+/// Near θ = ±π/2 (stated behaviour, issue 9): the axis e is integrated in its regular linear
+/// form, so θ = atan2(e_x, |(e_y, e_z)|) stays accurate (~1e-15 absolute) up to the pole and
+/// is never NaN; a trajectory that approaches π/2 and turns back (θ_max = π/2 − 1e-9) is
+/// returned. NumericalError, with θ and τ in the message, when the axis passes (through or
+/// next to) a pole: ψ jumps by more than π/2 between two quadrature nodes, or cos θ <= 1e-14
+/// at a node (φ' ~ 1/cos²θ, phi_rate); |θ0| >= π/2 is InvalidArgument naming 'theta0'.
 inline ReducedTrajectory integrate_reduced(const ReducedParams& p, double theta0, double psi0,
                                            double phi0, const Eigen::VectorXd& taus,
                                            const TaylorOptions& o = {}) {
@@ -272,7 +282,10 @@ inline void finish(PeriodicGait& g) {
 
 /// The natural periodic solution for (n0, n1, K0, θ0) (biped.md §10). Throws InvalidArgument
 /// for bad input, SolverError if the iteration does not converge (message: residual and
-/// iteration count), NumericalError if the Euler angles become singular.
+/// iteration count), NumericalError if the Euler angles become singular (θ = ±π/2 reached:
+/// the message names θ and τ — a Newton iterate that meets the pole gives SolverError (a
+/// NumericalError) with that message inside; a converged solution whose axis passes a pole
+/// gives the NumericalError of integrate_reduced). Never a NaN result.
 inline PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 = 0,
                                        const PeriodicOptions& opt = {}) {
   constexpr const char* where = "find_periodic_gait";

@@ -107,8 +107,10 @@ inline Eigen::Vector3d reduced_rhs(double tau, const Eigen::Vector3d& y, const R
 inline double phi_rate(double tau, const Eigen::Vector3d& e, const ReducedParams& p) {
   const Eigen::Vector3d l = momentum(tau, p);
   const double c2 = e.y() * e.y() + e.z() * e.z();  // cos²θ
-  require<NumericalError>(c2 > 1e-28, "phi_rate: θ reached ±π/2 at τ = ", tau,
-                          ": the Euler angles of (4.7) are singular");
+  if (!(c2 > 1e-28))
+    fail<NumericalError>("phi_rate: θ reached ±π/2 at τ = ", tau, " (θ = ",
+                         std::atan2(e.x(), std::sqrt(c2)), ", cos²θ = ", c2,
+                         "): the Euler angles of (4.7) are singular");
   const double s2 = e.x() * e.x();
   return p.n1 * (p.K0 - 1) * l.x() * e.x() +
          p.n0 * (l.z() * e.z() + l.y() * e.y()) * (s2 + p.K0 * c2) / c2;

@@ -433,8 +433,9 @@ class IsotropicModel {
     return std::all_of(h.begin(), h.end(), [](bool b) { return b; }) &&
            poly::is_hurwitz(redistribution_quadratic(k));
   }
-  /// Exact stability degree δ = −max Re z over all 6N + 12 roots (> 0 iff stable).
-  double stability_degree(double k) const { return -roots(k)[0].real(); }
+  /// Exact stability degree δ = −max Re z over all 6N + 12 roots (> 0 iff stable; +0.0, never
+  /// −0.0, when the dominant root is exactly on the axis, e.g. k = −1 − γ/c exactly).
+  double stability_degree(double k) const { return 0.0 - roots(k)[0].real(); }
   /// (3.7): the k → ∞ leading term min_n δ_n = (cβ0 + γβ)/(2 k c max M_n); k > 0. Valid only
   /// when the slow pairs are oscillatory (hexapod.md §5.4).
   double stability_degree_asymptote(double k) const {

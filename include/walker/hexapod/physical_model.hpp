@@ -213,9 +213,13 @@ inline std::string stance_who(const char* where, int index, double reach, double
 /// Inverse kinematics of §6.2 for f = s + reach e_o − depth e_z (the leg is not re-validated;
 /// call validate() once). `index` only names the leg in messages.
 /// Errors (messages name the leg, the stance and the distance):
-///   InvalidArgument — reach/depth not finite; foot outside the open workspace (d_axis <= 0,
-///                     d_out <= 0 or d_in <= 0: unreachable); near-singular stance (a distance
-///                     below opt.min_distance (l1 + l2));
+///   InvalidArgument — reach/depth not finite; foot outside the open workspace (d_axis < 0,
+///                     d_out < 0 or d_in < 0: "unreachable"); foot exactly on a singular set
+///                     (a distance == 0: "singular stance"); near-singular stance (a distance
+///                     d with 0 < d < opt.min_distance (l1 + l2), default 1e-6 (l1 + l2):
+///                     "near-singular", with d and the tolerance; d >= the tolerance is
+///                     accepted — stated behaviour, issue 9: a stance 1e-9 m from a singular
+///                     set is rejected with the default options);
 ///   NumericalError  — J_f numerically singular (|det J_f| / (l0 + l1 + l2)³ below opt.min_jacobian_det).
 inline LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
                             const StanceOptions& opt = {}, int index = -1) {
@@ -243,10 +247,14 @@ inline LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, 
   st.d_in = st.s - std::abs(leg.l1 - leg.l2);
   const double tol = opt.min_distance * (leg.l1 + leg.l2);
   auto check = [&](double d, const char* name, const char* set) {
-    if (d <= 0)
+    if (d == 0)  // reachable, but exactly on the singular set (issue 9: was "unreachable")
+      fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
+                            "singular stance: the foot is exactly on the singular set, ", name,
+                            " = 0 (", set, ")");
+    if (d < 0)
       fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
                             "foot unreachable: outside the open workspace, ", name, " = ", d,
-                            " <= 0 (", set, ")");
+                            " < 0 (", set, ")");
     if (d < tol)
       fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
                             "near-singular stance: distance ", name, " = ", d, " to the ", set,

@@ -35,7 +35,16 @@
 //    null vector) and NumericalError is thrown.
 //  * QepMethod::Auto takes the companion path when the 1-norm reciprocal condition estimate
 //    of M (Hager/Higham, from its LU: detail/rcond.hpp) exceeds kCompanionMinRcond = 1e-10,
-//    else QZ. Explicit QepMethod::Companion with an exactly singular M throws NumericalError.
+//    else QZ. Explicit QepMethod::Companion with a singular or numerically singular M
+//    (rcond <= eps: solving with M has no correct digits) throws NumericalError naming 'M'
+//    and the estimate (it does not switch to QZ silently).
+//  * Nearly singular M on the QZ path (stated behaviour, issue 9): the eigenvalues that go
+//    to infinity as M becomes singular are finite but of modulus ~ ||K||/(σ_min(M)·|z|) or
+//    ~||D||/σ_min(M); an eigenvalue whose |β| is below the tolerance above is reported as
+//    complex(inf, 0) even when it is (mathematically) finite — e.g. M = diag(1, 1e-20):
+//    values (-1, -2, -2, inf) for the finite -1e20; with M = diag(1, 1e-12) the -1e12 is
+//    returned finite. Infinite eigenvalues are never dropped: values always has 2n entries,
+//    the infinite ones last (backward_error = ||Mx||/(||M|| ||x||), condition = inf).
 //
 // Eigenvectors (QepOptions::eigenvectors)
 //  * Right: from the linearisation's eigenvector v = [x; μx] (companion: EigenSolver's
@@ -316,6 +325,12 @@ class QuadraticEigenSolver {
     if (method == QepMethod::Companion && !(rcond_ > 0))
       fail<NumericalError>(where, ": QepMethod::Companion needs a nonsingular 'M', but M is "
                            "singular (zero pivot in its LU); use QepMethod::QZ or Auto");
+    // Numerically singular M: M^{-1}K, M^{-1}D carry no correct digits (and may overflow:
+    // M = diag(1, 1e-300) gave the roots 0, 0, -3 for -1, -2, -2). Refuse (issue 9).
+    if (method == QepMethod::Companion && !(rcond_ > kEps))
+      fail<NumericalError>(where, ": QepMethod::Companion needs a nonsingular 'M', but M is "
+                           "numerically singular (reciprocal condition estimate ", rcond_,
+                           " <= machine epsilon ", kEps, "); use QepMethod::QZ or Auto");
     normK_ = K_.norm();
     gamma_ = 1.0;
     delta_ = 1.0;

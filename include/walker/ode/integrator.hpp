@@ -35,6 +35,17 @@
 // NumericalError naming t and the component; an exception thrown by a callback is caught at
 // the C boundary and rethrown after CVODE has returned. Nothing aborts.
 //
+// Impossible tolerances (stated behaviour, issue 9). rtol <= 0, atol <= 0 (so atol = 0 too:
+// CVODE's pure relative control is not offered) and non-finite values are InvalidArgument
+// naming 'rtol' / 'atol' / 'atol_vector' (IntegratorOptions). A positive rtol below machine
+// epsilon (1e-17, 1e-300) is accepted: the local error test |e_i| <= rtol |y_i| + atol_i is
+// then in effect the absolute test with atol_i, which is what the sum asks for. When the
+// tolerances ask for more accuracy than double precision can give at the current state
+// (CVODE's test uround ||y||_wrms > 1, e.g. rtol = 1e-30 with atol = 1e-300) CVODE returns
+// CV_TOO_MUCH_ACC at once and solve() throws SolverError (flag CV_TOO_MUCH_ACC) whose message
+// names the options 'rtol' and 'atol' with their values; never a hang (every solve() is also
+// bounded by max_steps, CV_TOO_MUCH_WORK).
+//
 // Threads: each solve() owns its SUNContext and all its SUNDIALS objects; solve() is const, so
 // one Integrator (whose callbacks are thread-safe) may run solves on several threads at once.
 #pragma once
@@ -51,6 +62,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -525,6 +537,22 @@ class Integrator {
 
     void check(int flag, const char* call) {
       if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+      if (flag == CV_TOO_MUCH_ACC) {  // name the options that asked for it (file header)
+        try {
+          check_cvode(flag, call, &log_);
+        } catch (const SolverError& e) {
+          std::ostringstream os;
+          os.precision(17);
+          os << e.what() << " [the tolerances are below what double precision can deliver at "
+             << "this state: options 'rtol' = " << o_.opt_.rtol << ", ";
+          if (o_.opt_.atol_vector.size() == o_.n_)
+            os << "'atol_vector' (min " << o_.opt_.atol_vector.minCoeff() << ")";
+          else
+            os << "'atol' = " << o_.opt_.atol;
+          os << "; raise rtol or atol]";
+          throw SolverError(os.str(), e.flag(), e.flag_name());
+        }
+      }
       check_cvode(flag, call, &log_);
     }
 

@@ -346,7 +346,14 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> hurwitz_minors(const Polynomial<Scalar>
   return minors;
 }
 
-/// Tsypkin–Bromberg stability degree delta = -max Re(roots) (from roots(); > 0 iff Hurwitz).
+/// Tsypkin–Bromberg stability degree delta = -max Re(roots).
+/// Roots ON the imaginary axis (stated behaviour, issue 9): when routh_count (exact, above)
+/// finds roots on the axis and none in the open right half-plane — a polynomial with a root
+/// pair at exactly ±iω or a root at 0, i.e. a gain exactly at a crossing — the result is
+/// exactly +0.0 (not the ±1e-9 the computed real parts of a multiple axis root would give,
+/// nor -0.0). Otherwise it is -Re of the dominant computed root (roots()), never -0.0,
+/// accurate to about the roots' error_bound; near the axis (|delta| below that bound) its
+/// sign may disagree with is_hurwitz, which is exact. Costs one routh_count besides roots().
 template <class Scalar>
 Scalar stability_degree(const Polynomial<Scalar>& p) {
   if (p.is_zero())
@@ -355,8 +362,10 @@ Scalar stability_degree(const Polynomial<Scalar>& p) {
   if (q.degree() == 0)
     fail<InvalidArgument>(arg_context("stability_degree", "p"),
                           "is a nonzero constant: it has no roots");
+  const RouthCount rc = routh_count(q);
+  if (rc.right == 0 && rc.imaginary > 0) return Scalar(0);  // exactly on the axis
   const Roots<Scalar> r = roots(q);
-  return -r.values[0].real();  // documented order: dominant root first
+  return Scalar(0) - r.values[0].real();  // documented order: dominant root first; 0 - x: no -0
 }
 
 }  // namespace walker::poly

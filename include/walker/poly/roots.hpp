@@ -20,8 +20,13 @@
 //   * polishing: roots that stopped on the step-size test get one more Aberth step (kept only
 //     if it lowers |p|); roots whose residual is already at rounding level cannot be improved
 //     in working precision (their evaluation is noise), so they are left as they are;
-//   * inclusion radius n (|p(z)| + bound) / |p'(z)| (Newton inclusion: the disc contains a
-//     root; Henrici, Applied and Computational Complex Analysis I, Thm 6.4e);
+//   * inclusion radius min(n (|p(z)| + bound) / |p'(z)|, ((|p(z)| + bound) / |a_n|)^(1/n))
+//     (Newton inclusion, Henrici, Applied and Computational Complex Analysis I, Thm 6.4e; and
+//     the product bound |p(z)| = |a_n| prod |z - z_j|): either disc contains a root. At a
+//     root of multiplicity k the computed roots are off by ~eps^(1/k) (every floating-point
+//     method) and Newton's radius blows up (inf when p'(z) = 0); the product bound keeps the
+//     radius honest and finite (stated behaviour, issue 9: for (z+1)^4 the radii are ~2e-4 and
+//     contain the true error ~1e-8..1e-4; for (z^2+1)^2 ~1e-7);
 //   * conjugate pairing: roots whose inclusion disc misses the real axis are paired with the
 //     nearest conjugate and replaced by the exact conjugate pair of their mean; the others
 //     (disc meets the axis, no partner) are made real.
@@ -61,8 +66,9 @@ struct RootOptions {
 template <class Scalar = double>
 struct Roots {
   Eigen::Matrix<std::complex<Scalar>, Eigen::Dynamic, 1> values;
-  /// error_bound[i]: radius of a disc around values[i] estimated to contain a root
-  /// (large for multiple/clustered roots — honest; 0 for exact zero roots).
+  /// error_bound[i]: radius of a disc around values[i] that contains a root of p (so it bounds
+  /// the distance to the nearest exact root of the given coefficients); finite, ~eps^(1/k)
+  /// relative for a root of multiplicity k (file header); 0 for exact zero roots.
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> error_bound;
   int iterations = 0;  ///< Aberth sweeps used (0 for closed forms)
 };
@@ -596,8 +602,23 @@ class RootSolver {
     for (int i = 0; i < m; ++i) {
       const Eval& e = ev_[i];
       const Scalar dabs = detail::cabs(e.dr, e.di);
-      rad_[i] = (dabs > Scalar(0)) ? Scalar(m) * (detail::cabs(e.pr, e.pi) + e.pbound) / dabs
+      const Scalar pabs = detail::cabs(e.pr, e.pi) + e.pbound;  // >= |p(z)| (representation)
+      rad_[i] = (dabs > Scalar(0)) ? Scalar(m) * pabs / dabs
                                    : std::numeric_limits<Scalar>::infinity();
+      // Cluster bound: |p(z)| = |a_m| prod |z - z_j| >= |a_m| min_j |z - z_j|^m, so a root lies
+      // within (|p(z)| / |a_m|)^(1/m). Newton's radius blows up at a multiple root (p' -> 0,
+      // inf when p'(z) = 0 exactly); this one stays ~ (eps)^(1/m) (issue 9: (z+1)^4 had
+      // radii 27 and inf). For |z| > 1 the evaluation holds p(z) / z^(m-1). In logs: no overflow.
+      if (m > 1 && pabs < std::numeric_limits<Scalar>::infinity()) {
+        Scalar cl = 0;
+        if (pabs > Scalar(0)) {
+          const Scalar az = detail::cabs(zr_[i], zi_[i]);
+          Scalar lg = std::log(pabs) - std::log(std::abs(a_[m]));
+          if (az > Scalar(1)) lg += Scalar(m - 1) * std::log(az);
+          cl = std::exp(lg / Scalar(m)) * (Scalar(1) + Scalar(4 * m) * kEps);
+        }
+        rad_[i] = std::min(rad_[i], cl);
+      }
       if (m == 1) rad_[i] = std::max(rad_[i], kEps * std::abs(zr_[i]));
     }
   }
