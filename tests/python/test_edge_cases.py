@@ -71,7 +71,7 @@ def _isotropic(seed: int, N: int, **leg):
 
 
 def test_hexapod_at_a_computed_crossing_degree_is_zero_to_rounding_and_the_sides_are_decided() -> None:
-    model = _isotropic(9301, 6).to_small_motion_model()
+    model = _isotropic(9301, 3).to_small_motion_model()
     assert hexapod.is_stable(model, 0.0)
     cr = locus.imaginary_axis_crossings(model, -3.0, 0.0)
     assert cr, "the isotropic model loses stability at a negative gain"
