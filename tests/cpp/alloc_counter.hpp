@@ -1,12 +1,12 @@
 // tests/cpp/alloc_counter.hpp — counting heap allocations, for the "does not allocate" tests.
 // Eigen allocates through std::malloc (aligned_malloc) and operator new ends in malloc too, so
 // malloc is the one place to count (alloc_counter.cpp replaces it). glibc only (its
-// __libc_malloc is the real allocator); not under AddressSanitizer, which owns malloc.
+// __libc_malloc is the real allocator); not under AddressSanitizer or ThreadSanitizer, which own malloc.
 #pragma once
 
 #include <cstdlib>
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define WALKER_TEST_COUNT_ALLOCS 1
 #else
 #define WALKER_TEST_COUNT_ALLOCS 0

@@ -63,7 +63,7 @@ TEST_CASE("stability_map: the conditions (2.7), (2.12) hold only where the reduc
 }
 
 TEST_CASE("stability_map: two threads give the single-threaded map bit for bit, the mask is the open workspace (invariant)",
-          "[hexapod][map]") {
+          "[hexapod][map][threads]") {
   const StabilityMap a = small_map(1), b = small_map(2);
   REQUIRE(a.workspace == b.workspace);
   for (std::size_t g = 0; g < a.gains.size(); ++g) {
@@ -87,7 +87,7 @@ TEST_CASE("stability_map: two threads give the single-threaded map bit for bit, 
 }
 
 TEST_CASE("stability_map: progress reaches (total, total), a throwing callback stops the pool and is rethrown, bad input raises",
-          "[hexapod][map][errors]") {
+          "[hexapod][map][errors][threads]") {
   StabilityMapOptions o;
   o.gains = {40.0};
   o.threads = 2;

@@ -335,7 +335,7 @@ TEST_CASE("root_locus: isotropic model (hexapod.md §5), every tracked column st
 
 TEST_CASE("root_locus and crossings: results are bit for bit identical for 1, 2, 3 and "
           "hardware threads (random hexapod model)",
-          "[locus]") {
+          "[locus][threads]") {
   std::mt19937 g(7003);
   cd top;  // a crossing at k = 12 (shifted_family), so that crossings are compared too
   const AffineQep q = shifted_family(walker::locus::gain_family(random_model(g)), 12, top);
@@ -689,7 +689,7 @@ TEST_CASE("locus: bad input raises (sizes, NaN, non-monotone grid, bad range, to
 
 TEST_CASE("locus batches: every family result equals its one-by-one call, bit for bit "
           "(invariant, random hexapod models with a crossing each)",
-          "[locus]") {
+          "[locus][threads]") {
   std::mt19937 g(7010);
   std::vector<AffineQep> qs;
   for (int i = 0; i < 3; ++i) {

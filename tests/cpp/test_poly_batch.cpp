@@ -16,7 +16,7 @@ static RowMatrixXd random_rows(std::mt19937& g, int rows, int n) {
   return m;
 }
 
-TEST_CASE("batch: roots_batch is bit-identical for threads = 1, 2, 3, 0") {
+TEST_CASE("batch: roots_batch is bit-identical for threads = 1, 2, 3, 0", "[poly][threads]") {
   std::mt19937 g(1);
   for (int n : {1, 2, 4, 7, 20}) {
     const RowMatrixXd m = random_rows(g, 301, n);
@@ -43,7 +43,7 @@ TEST_CASE("batch: roots_batch rows (DESCENDING) equal roots() of each polynomial
   REQUIRE(roots_batch(RowMatrixXd(0, 5)).rows() == 0);
 }
 
-TEST_CASE("batch: an error in a worker thread is rethrown naming the first bad row") {
+TEST_CASE("batch: an error in a worker thread is rethrown naming the first bad row", "[poly][threads]") {
   std::mt19937 g(3);
   RowMatrixXd m = random_rows(g, 100, 4);
   m(70, 0) = 0.0;  // leading coefficient zero (second thread's chunk)
@@ -59,7 +59,7 @@ TEST_CASE("batch: an error in a worker thread is rethrown naming the first bad r
   REQUIRE_THROWS_AS(roots_batch(RowMatrixXd(3, 1)), walker::DimensionError);
 }
 
-TEST_CASE("batch: roots_sweep equals roots(p0 + k p1) and names the k of a degree drop") {
+TEST_CASE("batch: roots_sweep equals roots(p0 + k p1) and names the k of a degree drop", "[poly][threads]") {
   const Poly p0 = desc({1, 2, 1, 0}), p1 = desc({1});
   Eigen::VectorXd ks = Eigen::VectorXd::LinSpaced(50, -3, 3);
   const RowMatrixXcd s1 = roots_sweep(p0, p1, ks, 1), s2 = roots_sweep(p0, p1, ks, 2);
