@@ -105,7 +105,7 @@ def argv(draw) -> Call:
     if cmd[0] in SLOW:  # only argv that argparse rejects: an unknown option or a malformed value
         args += [draw(st.sampled_from(["--bogus", "--no-such-option=1", "-x"]))]
         return Call((args,), {}, "argparse-rejected")
-    chosen = draw(st.lists(st.sampled_from(opts), unique=True, max_size=min(4, len(opts)))) if opts else []
+    chosen = draw(st.lists(st.sampled_from(opts), unique_by=lambda o: o[0], max_size=min(4, len(opts)))) if opts else []
     names = [o[0] for o in chosen]
     # keep the runs small: always a small grid for the map, a short simulation
     if cmd == ("hexapod", "map"):

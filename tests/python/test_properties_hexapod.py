@@ -550,3 +550,11 @@ def test_regression_simulate_forces_0d_array_names_argument(fn):
     model = hexapod.build_model(MSU, *MSU_STANCE)["model"]
     with pytest.raises((TypeError, walker.InvalidArgumentError), match="forces|gains"):
         fn(model)
+
+
+@pytest.mark.xfail(strict=True, reason="bug: build_model(machine, 0.08, 0.25, stance_legs=[]) returns the model with "
+                                       "all 6 legs (an empty list is taken as None) instead of raising: a model needs >= 3 "
+                                       "stance legs (found by the fuzz profile)")
+def test_regression_build_model_empty_stance_legs_raises():
+    with pytest.raises(walker.InvalidArgumentError, match="stance_legs"):
+        hexapod.build_model(MSU, 0.162, 0.1507, [])

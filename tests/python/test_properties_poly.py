@@ -329,12 +329,17 @@ def test_regression_routh_array_huge_scale_no_silent_inf():
 
 
 @pytest.mark.xfail(strict=True, reason="bug: routh_count([1, 1.1125369292536007e-308, 0, 0, 0, -10]) returns "
-                                       "left=2 imaginary=2 right=1; z^5 = 10 (perturbed) has 3 roots right (numpy, "
-                                       "and routh_count with 1e-300 there)")
-def test_regression_routh_count_subnormal_coefficient_matches_roots():
-    p = [1.0, 1.1125369292536007e-308, 0.0, 0.0, 0.0, -10.0]
+                                       "left=2 imaginary=2 right=1 (truth 2, 0, 3), and routh_count([1, 1e-100, 0, 1, "
+                                       "-10, 1]) left=1 imaginary=2 right=2 (truth 1, 0, 4; with 0 instead of 1e-100 "
+                                       "it is right)")
+@pytest.mark.parametrize("p, expected", [
+    ([1.0, 1.1125369292536007e-308, 0.0, 0.0, 0.0, -10.0], (2, 0, 3)),
+    # (fuzz profile) a tiny *normal* coefficient: numpy's roots -1.877, 0.054 +- 1.778i, 1.668, 0.101
+    ([1.0, 1e-100, 0.0, 1.0, -10.0, 1.0], (1, 0, 4)),
+], ids=["subnormal", "tiny-normal"])
+def test_regression_routh_count_subnormal_coefficient_matches_roots(p, expected):
     c = poly.routh_count(p)
-    assert (c.left, c.imaginary, c.right) == (2, 0, 3)
+    assert (c.left, c.imaginary, c.right) == expected
 
 
 @pytest.mark.xfail(strict=True, reason="bug: roots([1e-170, -1e139]) returns [inf] (the root 1e309 overflows) "
