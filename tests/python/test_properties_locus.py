@@ -68,7 +68,7 @@ def check_crossings(cr, call: Call) -> None:
         z = linalg.quadratic_eigen(*_Q(f, c["p"])).values
         z = z[np.isfinite(z)]
         scale = max(1.0, float(np.max(np.abs(z))))
-        assert np.min(np.abs(z.real)) <= 1e-6 * scale, (c, z)
+        assert np.min(np.abs(z.real)) <= 1e-6 * scale, (c, z, [getattr(f, n).tolist() for n in ("M0", "D0", "K0", "M1", "D1", "K1")])
         assert c["direction"] in ("stabilising", "destabilising", "touching", "tangent") or c["direction"], c
 
 
@@ -216,3 +216,15 @@ def test_regression_stance_boundaries_gain_wrong_type_names_argument(bad):
 def test_regression_batch_0d_array_names_argument(fn):
     with pytest.raises((TypeError, walker.InvalidArgumentError), match="families"):
         fn()
+
+
+@pytest.mark.xfail(strict=True, reason="bug: AffineQep(M0=1.5, D0=0.01, K0=0.5, D1=-1, K1=-10) on [-2, 0.1]: the real "
+                                       "root through 0 at p = 0.05 (K(p) = 0) is reported at p = 0.062585 with grid=64, "
+                                       "0.050507 with grid=256, and missed with grid=16 (the default finds 0.05): not "
+                                       "refined to the documented 1e-12 (found by the fuzz profile)")
+@pytest.mark.parametrize("grid", [16, 64, 256])
+def test_regression_crossing_real_root_through_zero_refined(grid):
+    f = locus.AffineQep([[1.5]], [[0.01]], [[0.5]], M1=[[0.0]], D1=[[-1.0]], K1=[[-10.0]])
+    ps = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1, grid=grid))
+    # closed forms: the pair crosses at D(p) = 0 (p = 0.01), the real root at K(p) = 0 (p = 0.05)
+    assert len(ps) == 2 and abs(ps[0] - 0.01) <= 1e-12 and abs(ps[1] - 0.05) <= 1e-12, ps
