@@ -100,6 +100,24 @@ Eigen::MatrixXd as_matrix(py::handle obj, const char* where, const char* name, E
   return Eigen::Map<const RowMatrixXd>(a.data(), r, c);
 }
 
+std::string type_name(py::handle obj) {
+  if (py::isinstance<py::array>(obj)) {
+    const auto a = py::reinterpret_borrow<py::array>(obj);
+    return std::to_string(a.ndim()) + "-d numpy array of " + py::str(a.dtype()).cast<std::string>();
+  }
+  return py::str(py::type::handle_of(obj).attr("__name__")).cast<std::string>();
+}
+
+py::sequence as_sequence(py::handle obj, const char* where, const char* name, const char* of) {
+  bool ok = py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj) && !py::isinstance<py::bytes>(obj);
+  if (ok && PySequence_Size(obj.ptr()) < 0) {  // e.g. a 0-d numpy array: no len()
+    PyErr_Clear();
+    ok = false;
+  }
+  require(ok, arg_context(where, name), "must be a sequence of ", of, ", got ", type_name(obj));
+  return py::reinterpret_borrow<py::sequence>(obj);
+}
+
 Eigen::VectorXd as_vector(py::handle obj, const char* where, const char* name, Eigen::Index size) {
   const RealArray a = as_real_array(obj, 1, where, name);
   const auto n = static_cast<Eigen::Index>(a.shape(0));

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <walker/error.hpp>
 
 #include <complex>
 #include <string>
@@ -62,6 +63,25 @@ Eigen::MatrixXd as_matrix(pybind11::handle obj, const char* where, const char* n
 /// be `size` when size >= 0.
 Eigen::VectorXd as_vector(pybind11::handle obj, const char* where, const char* name,
                           Eigen::Index size = -1);
+
+/// The Python type name of obj (for messages: "got str").
+std::string type_name(pybind11::handle obj);
+
+/// obj converted to T; a value pybind11 cannot convert raises walker::InvalidArgument naming
+/// `where`, the argument and the expected type (instead of pybind11's bare "Unable to cast").
+template <class T>
+T cast_arg(pybind11::handle obj, const char* where, const char* name, const char* expected) {
+  try {
+    return obj.cast<T>();
+  } catch (const pybind11::cast_error&) {
+    walker::fail<walker::InvalidArgument>(walker::arg_context(where, name), "must be ", expected, ", got ",
+                                          type_name(obj));
+  }
+}
+
+/// obj as a Python sequence with a length (list, tuple, 1-D array): a str, a 0-d array or a
+/// non-sequence raises walker::InvalidArgument naming the argument.
+pybind11::sequence as_sequence(pybind11::handle obj, const char* where, const char* name, const char* of);
 
 /// numpy.asarray(obj) as a complex 1-D vector (real input is promoted).
 Eigen::VectorXcd as_complex_vector(pybind11::handle obj, const char* where, const char* name);

@@ -104,9 +104,9 @@ const char* method_name(wb::PeriodicMethod m) {
 }
 
 /// The Taylor options from Python: None → defaults.
-wb::TaylorOptions taylor_or_default(const py::object& o) {
+wb::TaylorOptions taylor_or_default(const py::object& o, const char* where = "taylor") {
   if (o.is_none()) return {};
-  return o.cast<wb::TaylorOptions>();
+  return cast_arg<wb::TaylorOptions>(o, where, "taylor", "a walker.biped.TaylorOptions or None");
 }
 
 void validate_taylor(const wb::TaylorOptions& o, const char* where) {
@@ -132,7 +132,7 @@ void validate_periodic(const wb::PeriodicOptions& o, const char* where) {
 /// An optional float: None → NaN (the C++ "not given"); NaN itself is rejected.
 double optional_guess(const py::object& v, const char* where, const char* name) {
   if (v.is_none()) return std::numeric_limits<double>::quiet_NaN();
-  const double x = v.cast<double>();
+  const double x = cast_arg<double>(v, where, name, "a number or None");
   require(std::isfinite(x), arg_context(where, name), "is not finite (", x, ")");
   return x;
 }
@@ -262,15 +262,15 @@ void bind_biped_reduced(py::module_& m) {
           [](const wb::ReducedParams& p, py::object n0, py::object n1, py::object K0,
              py::object lx0, py::object ly0, py::object lz) {
             wb::ReducedParams q = p;
-            auto set = [](double& dst, const py::object& v) {
-              if (!v.is_none()) dst = v.cast<double>();
+            auto set = [](double& dst, const py::object& v, const char* name) {
+              if (!v.is_none()) dst = cast_arg<double>(v, "ReducedParams.replace", name, "a number or None");
             };
-            set(q.n0, n0);
-            set(q.n1, n1);
-            set(q.K0, K0);
-            set(q.lx0, lx0);
-            set(q.ly0, ly0);
-            set(q.lz, lz);
+            set(q.n0, n0, "n0");
+            set(q.n1, n1, "n1");
+            set(q.K0, K0, "K0");
+            set(q.lx0, lx0, "lx0");
+            set(q.ly0, ly0, "ly0");
+            set(q.lz, lz, "lz");
             wb::validate(q, "ReducedParams.replace");
             return q;
           },
@@ -361,7 +361,7 @@ void bind_biped_reduced(py::module_& m) {
       [](const wb::ReducedParams& p, double tau0, double tau1, py::handle e0,
          const py::object& taylor) {
         const Eigen::Vector3d e = vec3(e0, "propagate_axis", "e0");
-        const wb::TaylorOptions o = taylor_or_default(taylor);
+        const wb::TaylorOptions o = taylor_or_default(taylor, "propagate_axis");
         py::gil_scoped_release release;
         return wb::propagate_axis(p, tau0, tau1, e, o);
       },
@@ -374,7 +374,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "axis_fundamental_matrix",
       [](const wb::ReducedParams& p, double tau0, double tau1, const py::object& taylor) {
-        const wb::TaylorOptions o = taylor_or_default(taylor);
+        const wb::TaylorOptions o = taylor_or_default(taylor, "axis_fundamental_matrix");
         py::gil_scoped_release release;
         return wb::axis_fundamental_matrix(p, tau0, tau1, o);
       },
@@ -398,7 +398,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "half_period_residual",
       [](const wb::ReducedParams& p, double theta0, double psi0, const py::object& taylor) {
-        const wb::TaylorOptions o = taylor_or_default(taylor);
+        const wb::TaylorOptions o = taylor_or_default(taylor, "half_period_residual");
         py::gil_scoped_release release;
         return wb::half_period_residual(p, theta0, psi0, o);
       },
@@ -442,7 +442,7 @@ void bind_biped_reduced(py::module_& m) {
       [](const wb::ReducedParams& p, double theta0, double psi0, double phi0, py::handle taus,
          const py::object& taylor) {
         const Eigen::VectorXd t = as_vector(taus, "integrate_reduced", "taus");
-        const wb::TaylorOptions o = taylor_or_default(taylor);
+        const wb::TaylorOptions o = taylor_or_default(taylor, "integrate_reduced");
         py::gil_scoped_release release;
         return wb::integrate_reduced(p, theta0, psi0, phi0, t, o);
       },
@@ -473,7 +473,7 @@ void bind_biped_reduced(py::module_& m) {
              o.max_iterations = max_iterations;
              o.ly0_guess = optional_guess(ly0_guess, where, "ly0_guess");
              o.psi0_guess = optional_guess(psi0_guess, where, "psi0_guess");
-             o.taylor = taylor_or_default(taylor);
+             o.taylor = taylor_or_default(taylor, where);
              validate_periodic(o, where);
              return o;
            }),
@@ -546,8 +546,10 @@ void bind_biped_reduced(py::module_& m) {
          const py::object& method) {
         constexpr const char* where = "find_periodic_gait";
         wb::PeriodicOptions o;
-        if (!options.is_none()) o = options.cast<wb::PeriodicOptions>();
-        if (!method.is_none()) o.method = parse_method(method.cast<std::string>(), where);
+        if (!options.is_none())
+          o = cast_arg<wb::PeriodicOptions>(options, where, "options", "a walker.biped.PeriodicOptions or None");
+        if (!method.is_none())
+          o.method = parse_method(cast_arg<std::string>(method, where, "method", "'newton', 'fixed_point' or None"), where);
         py::gil_scoped_release release;
         return wb::find_periodic_gait(n0, n1, K0, theta0, o);
       },
@@ -572,7 +574,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "monodromy_matrix",
       [](const wb::ReducedParams& p, const py::object& taylor) {
-        const wb::TaylorOptions o = taylor_or_default(taylor);
+        const wb::TaylorOptions o = taylor_or_default(taylor, "monodromy_matrix");
         py::gil_scoped_release release;
         return wb::monodromy_matrix(p, o);
       },

@@ -208,7 +208,8 @@ void bind_biped_balancer(py::module_& m) {
              }
              std::optional<wb::DistanceSwitch> ds;
              if (!switch_distance.is_none())
-               ds = wb::DistanceSwitch{vec3(switch_direction, w, "switch_direction"), switch_distance.cast<double>()};
+               ds = wb::DistanceSwitch{vec3(switch_direction, w, "switch_direction"),
+                                       cast_arg<double>(switch_distance, w, "switch_distance", "a number [m] or None")};
              const Eigen::VectorXd sw = switch_times.is_none() ? Eigen::VectorXd() : as_vector(switch_times, w, "switch_times");
              return wb::FootprintTrack(F, L, start, sw, double_support, load_transfer(transfer, w), ds);
            }),
@@ -253,7 +254,8 @@ void bind_biped_balancer(py::module_& m) {
         s.y0 = y0;
         s.x0 = x0;
         s.steps = steps;
-        if (!Delta0.is_none()) s.Delta0 = Delta0.cast<double>();
+        if (!Delta0.is_none())
+          s.Delta0 = cast_arg<double>(Delta0, "comfortable_gait_track", "Delta0", "a number [m] or None");
         s.start = start;
         s.double_support = double_support;
         s.transfer = load_transfer(transfer, "comfortable_gait_track");

@@ -216,7 +216,7 @@ void bind_hexapod_physical(py::module_& m) {
         o.joint_stiffness = joint_stiffness;
         if (!tripod.is_none()) o.tripod = leg_list(tripod, w, "tripod");
         o.l0_elevation = l0_elevation;
-        if (!length_unit.is_none()) o.length_unit = length_unit.cast<double>();
+        if (!length_unit.is_none()) o.length_unit = cast_arg<double>(length_unit, w, "length_unit", "a number [m] or None");
         return wh::msu_hexapod(o);
       },
       py::kw_only(), py::arg("tau") = 0.6, py::arg("knee") = "up", py::arg("sensor") = "shank",
@@ -237,7 +237,7 @@ void bind_hexapod_physical(py::module_& m) {
         constexpr const char* w = "leg_stance";
         require(leg >= 0 && leg < static_cast<int>(h.legs.size()), arg_context(w, "leg"), "must be in 0 .. ",
                 h.legs.size() - 1, ", got ", leg);
-        const wh::KneeBranch k = knee.is_none() ? h.knee : knee_branch(knee.cast<std::string>(), w);
+        const wh::KneeBranch k = knee.is_none() ? h.knee : knee_branch(cast_arg<std::string>(knee, w, "knee", "'up', 'down' or None"), w);
         return stance_dict(wh::leg_stance(h.legs[static_cast<std::size_t>(leg)], reach, depth, k, {}, leg));
       },
       py::arg("machine"), py::arg("leg"), py::arg("reach"), py::arg("depth"), py::arg("knee") = py::none(),
@@ -325,14 +325,16 @@ void bind_hexapod_physical(py::module_& m) {
 
   m.def(
       "stability_map",
-      [](const wh::PhysicalHexapod& h, py::handle reach, py::handle depth, std::vector<double> gains,
+      [](const wh::PhysicalHexapod& h, py::handle reach, py::handle depth, py::handle gains,
          py::handle stance_legs, int threads, py::handle length_unit, py::object progress) {
         constexpr const char* w = "stability_map";
         wh::StabilityMapOptions o;
-        o.gains = std::move(gains);
+        as_sequence(gains, w, "gains", "gains k");  // a list, tuple or 1-d array (not a 0-d array)
+        const Eigen::VectorXd g = as_vector(gains, w, "gains");
+        o.gains.assign(g.data(), g.data() + g.size());
         o.stance_legs = leg_list(stance_legs, w, "stance_legs");
         o.threads = threads;
-        if (!length_unit.is_none()) o.length_unit = length_unit.cast<double>();
+        if (!length_unit.is_none()) o.length_unit = cast_arg<double>(length_unit, w, "length_unit", "a number [m] or None");
         if (!progress.is_none()) {
           o.progress = [progress](std::size_t done, std::size_t total) {
             py::gil_scoped_acquire acquire;
@@ -344,7 +346,7 @@ void bind_hexapod_physical(py::module_& m) {
         py::gil_scoped_release release;
         return wh::stability_map(h, r, d, o);
       },
-      py::arg("machine"), py::arg("reach"), py::arg("depth"), py::kw_only(), py::arg("gains") = std::vector<double>{40.0},
+      py::arg("machine"), py::arg("reach"), py::arg("depth"), py::kw_only(), py::arg_v("gains", py::make_tuple(40.0), "(40.0,)"),
       py::arg("stance_legs") = py::none(), py::arg("threads") = 0, py::arg("length_unit") = py::none(),
       py::arg("progress") = py::none(),
       "Stability map (§6.5) over the grid reach × depth for each gain: the full system's stability "

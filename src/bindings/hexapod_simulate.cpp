@@ -42,10 +42,7 @@ std::vector<wh::Forcing> as_forces(py::handle obj, const char* where) {
   std::vector<wh::Forcing> out;
   if (obj.is_none()) return out;
   if (py::isinstance<wh::Forcing>(obj)) return {obj.cast<wh::Forcing>()};
-  if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj))
-    fail<InvalidArgument>(arg_context(where, "forces"),
-                          "must be a walker.hexapod.Forcing or a sequence of them");
-  const auto seq = py::reinterpret_borrow<py::sequence>(obj);
+  const auto seq = as_sequence(obj, where, "forces", "walker.hexapod.Forcing (or one Forcing)");
   for (std::size_t i = 0; i < seq.size(); ++i) {
     if (!py::isinstance<wh::Forcing>(seq[i]))
       fail<InvalidArgument>(arg_context(where, "forces"), "item ", i,

@@ -64,10 +64,9 @@ py::dict crossing_dict(const wl::Crossing& c) {
 }
 
 std::vector<wl::AffineQep> families(py::handle objs, const char* where) {
-  require(py::isinstance<py::sequence>(objs) && !py::isinstance<py::str>(objs), arg_context(where, "families"),
-          "must be a sequence of AffineQep / SmallMotionModel");
+  const py::sequence seq = as_sequence(objs, where, "families", "AffineQep / SmallMotionModel");
   std::vector<wl::AffineQep> out;
-  for (py::handle h : objs) out.push_back(family(h, where, "families[" + std::to_string(out.size()) + "]"));
+  for (py::handle h : seq) out.push_back(family(h, where, "families[" + std::to_string(out.size()) + "]"));
   return out;
 }
 

@@ -5,11 +5,6 @@ roots exactly on the imaginary axis (closed forms), repeated roots (error bounds
 exact roots), a singular or nearly singular M in the QEP (closed forms), a stance 1e-9 from a
 singular set of the physical hexapod, impossible CVODE tolerances, and the reduced biped model
 (4.7) driven to θ = ±π/2 (closed form θ(τ) of (4.7) with ψ ≡ 0).
-
-Tests marked ``NEEDS_REBUILD`` check a fix made in the C++ headers (include/walker/...) by the
-same change; the installed extension ``walker._core`` is built from the sources by
-``scripts/setup.sh`` only, so they fail until it is rebuilt. They are strict xfails: after the
-rebuild they XPASS, which fails the run until the mark is removed.
 """
 from __future__ import annotations
 
@@ -20,10 +15,6 @@ import pytest
 
 import walker
 from walker import biped, hexapod, linalg, locus, ode, poly
-
-NEEDS_REBUILD = pytest.mark.xfail(
-    strict=True, reason="C++ fix in include/walker (issue 9 edge cases): passes once walker._core "
-                        "is rebuilt by scripts/setup.sh; then remove this mark")
 
 HALF_PI = math.pi / 2
 
@@ -243,7 +234,6 @@ def test_stance_threshold_is_1e_6_times_l1_plus_l2() -> None:
         hexapod.leg_stance(h, 1, l0 + l1 + l2 - 0.99 * tol, 0.0)
 
 
-@NEEDS_REBUILD
 def test_stance_exactly_on_a_singular_set_is_singular_not_unreachable() -> None:
     h = hexapod.msu_hexapod()
     with pytest.raises(walker.InvalidArgumentError) as e:

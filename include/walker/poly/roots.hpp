@@ -291,7 +291,7 @@ class RootSolver {
       zi_[0] = 0;
     } else if (m == 2) {
       quadratic(a_[2], a_[1], a_[0], zr_[0], zi_[0], zr_[1], zi_[1]);
-    } else {
+    } else if (m >= 3) {  // m == 0 (only zero roots, already stored): nothing to solve
       bool ok = false;
       if (m <= 4 && closed_form_start_) {
         ok = closed_form_start(m) && aberth(m, std::min(opts_.max_iterations, 25));
