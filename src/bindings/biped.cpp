@@ -17,6 +17,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -66,8 +67,21 @@ py::object map_tau(py::handle tau, const char* where, F&& f) {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < n; ++i) o[i] = f(in[i]);
   }
+  for (py::ssize_t i = 0; i < n; ++i)  // a finite tau with an inf/NaN value: the closed form overflowed
+    require<NumericalError>(!std::isfinite(in[i]) || std::isfinite(o[i]), where, ": the value at tau = ", in[i],
+                            " overflows the floating-point range (", o[i], "): parameters too large");
   if (a.ndim() == 0) return py::float_(o[0]);
   return std::move(out);
+}
+
+/// A closed form of finite scalar arguments: InvalidArgument for a non-finite argument,
+/// NumericalError when the value overflows.
+double closed_form(const char* where, std::initializer_list<std::pair<const char*, double>> args, double value) {
+  for (const auto& a : args)
+    require(std::isfinite(a.second), arg_context(where, a.first), "is not finite (", a.second, ")");
+  require<NumericalError>(std::isfinite(value), where, ": the value overflows the floating-point range (", value,
+                          "): parameters too large");
+  return value;
 }
 
 /// (fx(τ), fy(τ)) for a function returning DeltaL, as map_tau.
@@ -325,7 +339,14 @@ void bind_biped_reduced(py::module_& m) {
   m.def("axis_omega", &wb::axis_omega, py::arg("tau"), py::arg("params"),
         "Ω(τ) = (n1 l_x, n0 l_y, n0 l_z) at time tau for the ReducedParams params: the symmetry\n"
         "axis obeys e' = Ω × e (biped.md §9).");
-  m.def("axis_from_angles", &wb::axis_from_angles, py::arg("theta"), py::arg("psi"),
+  m.def("axis_from_angles",
+        [](double theta, double psi) {
+          for (const auto& a : {std::pair<const char*, double>{"theta", theta}, {"psi", psi}})
+            require(std::isfinite(a.second), arg_context("axis_from_angles", a.first), "is not finite (", a.second,
+                    ")");
+          return wb::axis_from_angles(theta, psi);
+        },
+        py::arg("theta"), py::arg("psi"),
         "The symmetry axis e = Q (0, 0, 1)ᵀ = (sin θ, −cos θ sin ψ, cos θ cos ψ) for the Euler\n"
         "angles theta (θ) and psi (ψ) [rad].");
   m.def(
@@ -609,9 +630,12 @@ void bind_biped_reduced(py::module_& m) {
       py::arg("tau"), py::arg("n1"), py::arg("psi0") = 0.0,
       "First approximation (4.10) ψ1 = n1 τ(τ−2)/2 + ψ0 (psi0 [rad]) on [0, 2), continued by ψ(τ) → −ψ(ξ).\n"
       "Vectorised over tau.");
-  m.def("ly0_first", &wb::ly0_first, py::arg("n1"),
+  m.def("ly0_first", [](double n1) { return closed_form("ly0_first", {{"n1", n1}}, wb::ly0_first(n1)); },
+        py::arg("n1"),
         "The paper's mean momentum l_y⁰ ≈ −(2/315) n1² (§11).");
-  m.def("ly0_first_resummed", &wb::ly0_first_resummed, py::arg("n1"),
+  m.def("ly0_first_resummed",
+        [](double n1) { return closed_form("ly0_first_resummed", {{"n1", n1}}, wb::ly0_first_resummed(n1)); },
+        py::arg("n1"),
         "l_y⁰ ≈ −(2/315) n1² / (1 − n1²/15) (§11; requires n1² < 15).");
   m.def(
       "theta_second_correction",
@@ -657,7 +681,11 @@ void bind_biped_reduced(py::module_& m) {
       "The spin (4.12): φ − φ0 = (n1 n0/180) τ² {(K0 − 1) Φ1(τ) − K0 Φ2(τ)} on [0, 2],\n"
       "Φ1 = 2(3τ³ − 15τ² + 25τ − 15), Φ2 = 9τ³ − 45τ² + 70τ − 30, continued by (4.13)\n"
       "φ(τ) → φ(2) + φ0 − φ(τ − 2) on [2, 4) (period 4), phi0 = φ0 [rad]. Vectorised over tau.");
-  m.def("delta_phi_approx", &wb::delta_phi_approx, py::arg("n0"), py::arg("n1"), py::arg("K0"),
+  m.def("delta_phi_approx",
+        [](double n0, double n1, double K0) {
+          return closed_form("delta_phi_approx", {{"n0", n0}, {"n1", n1}, {"K0", K0}}, wb::delta_phi_approx(n0, n1, K0));
+        },
+        py::arg("n0"), py::arg("n1"), py::arg("K0"),
         "The spin per step of (4.12): Δφ = φ(2) − φ0 ≈ (2/45) n0 n1 (1 − 2K0) [rad], for the\n"
         "dimensionless n0, n1 and K0 = A/C.");
 }

@@ -42,8 +42,9 @@ wh::SensorModel sensor_model(const std::string& s, const char* where) {
 
 std::vector<int> leg_list(py::handle obj, const char* where, const char* name) {
   std::vector<int> out;
-  if (obj.is_none()) return out;
+  if (obj.is_none()) return out;  // None: every leg (C++: an empty list)
   const Eigen::VectorXd v = as_vector(obj, where, name);
+  require(v.size() > 0, arg_context(where, name), "is empty (give None for every leg, or at least 3 leg indices)");
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     require(v[i] == std::floor(v[i]), arg_context(where, name), "entry ", i, " is not an integer leg index");
     out.push_back(static_cast<int>(v[i]));

@@ -91,4 +91,4 @@ def test_cli_plot_maps_writes_a_png(tmp_path):
     r = subprocess.run([sys.executable, "-m", "walker", "plot", "maps", "--grid", "8", "--out", str(out)],
                        capture_output=True, text=True, check=True)
     assert out.stat().st_size > 10_000
-    assert "points" in r.stderr and "figure written" in r.stdout
+    assert "figure written" in r.stderr and "fast_degree from" in r.stdout   # (no progress bar off a terminal)

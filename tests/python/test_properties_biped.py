@@ -352,9 +352,6 @@ _ = walker
 import pytest  # noqa: E402
 
 
-@pytest.mark.xfail(strict=True, reason="bug: spline_trajectory with 2 or 3 points builds a trajectory that raises "
-                                       "NumericalError 'non-finite r0' at every t (4+ points work); it should "
-                                       "interpolate or reject the points at construction")
 @pytest.mark.parametrize("n", [2, 3])
 def test_regression_spline_trajectory_few_points_interpolates(n):
     times = np.arange(n) * 0.1
@@ -367,16 +364,11 @@ def test_regression_spline_trajectory_few_points_interpolates(n):
     np.testing.assert_allclose(r, [0.05, 0.0, 1.0], atol=1e-12)  # the points lie on a line
 
 
-@pytest.mark.xfail(strict=True, reason="bug: axis_from_angles(nan, 0) returns [nan, nan, nan] instead of raising "
-                                       "InvalidArgumentError (theta_first etc. do check)")
 def test_regression_axis_from_angles_nan_raises():
     with pytest.raises(walker.InvalidArgumentError):
         biped.axis_from_angles(float("nan"), 0.0)
 
 
-@pytest.mark.xfail(strict=True, reason="bug (binding): an Optional argument of the wrong type (taylor=1.0, "
-                                       "PeriodicOptions(ly0_guess=''), find_periodic_gait(options=1.0)) raises a bare "
-                                       "RuntimeError 'Unable to cast Python instance ... to C++ type '?''")
 @pytest.mark.parametrize("call", [
     lambda: biped.monodromy_matrix(GAIT.params, taylor=1.0),
     lambda: biped.propagate_axis(GAIT.params, 0.0, 1.0, [0.0, 0.0, 1.0], taylor=1.0),
@@ -389,8 +381,6 @@ def test_regression_optional_argument_wrong_type_names_argument(call):
         call()
 
 
-@pytest.mark.xfail(strict=True, reason="bug: ly0_first(1e200) returns -inf and phi_approx(-4, 5, 1.8e308, 0.1) NaN "
-                                       "(overflow of the closed forms for huge finite parameters, not reported)")
 def test_regression_closed_forms_overflow_raises():
     for call in (lambda: biped.ly0_first(1e200), lambda: biped.phi_approx(-4.0, 5.0, 1.7976931348623157e308, 0.1)):
         try:
@@ -400,9 +390,6 @@ def test_regression_closed_forms_overflow_raises():
         assert np.isfinite(v)
 
 
-@pytest.mark.xfail(strict=True, reason="bug (hang): propagate_axis(ReducedParams(5, 2.97, 0.1), 0, 1e12, e0) runs for "
-                                       "ever (work linear in |tau1 - tau0|: axis_fundamental_matrix to 1e6 takes 7 s, "
-                                       "-1.2e21 hung the property test); it needs a step budget or an interval check")
 def test_regression_axis_propagation_long_interval_terminates():
     import subprocess
     import sys

@@ -511,9 +511,6 @@ _ = (walker, special_floats)
 import pytest  # noqa: E402
 
 
-@pytest.mark.xfail(strict=True, reason="bug (binding): msu_hexapod(length_unit='') raises a bare RuntimeError "
-                                       "'Unable to cast Python instance of type <class 'str'> to C++ type '?'' "
-                                       "that names no argument (also length_unit=[1], stability_map(length_unit=''))")
 @pytest.mark.parametrize("call", [lambda: hexapod.msu_hexapod(length_unit=""),
                                   lambda: hexapod.msu_hexapod(length_unit=[1]),
                                   lambda: hexapod.stability_map(MSU, [0.16], [0.15], length_unit="")],
@@ -523,24 +520,17 @@ def test_regression_msu_hexapod_length_unit_wrong_type_names_argument(call):
         call()
 
 
-@pytest.mark.xfail(strict=True, reason="bug (binding): leg_stance(machine, 0, 0.16, 0.15, knee=1.0) raises a bare "
-                                       "RuntimeError 'Unable to cast ... to C++ type '?'' naming no argument")
 def test_regression_leg_stance_knee_wrong_type_names_argument():
     with pytest.raises((TypeError, walker.InvalidArgumentError), match="knee"):
         hexapod.leg_stance(MSU, 0, 0.16, 0.15, knee=1.0)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: msu_hexapod(joint_stiffness=nan) and joint_stiffness=-1.0 are "
-                                       "accepted (the machine stores them); every other parameter is validated")
 @pytest.mark.parametrize("value", [float("nan"), -1.0, float("inf")])
 def test_regression_msu_hexapod_joint_stiffness_validated(value):
     with pytest.raises(walker.InvalidArgumentError, match="joint_stiffness"):
         hexapod.msu_hexapod(joint_stiffness=value)
 
 
-@pytest.mark.xfail(strict=True, reason="bug (binding): simulate(model, k, times, forces=np.array(nan)) raises "
-                                       "TypeError 'len() of unsized object' naming no argument (simulate_slow too, "
-                                       "and stability_map(..., gains=np.array(40.0)))")
 @pytest.mark.parametrize("fn", [
     lambda m: hexapod.simulate(m, 40.0, [0.0, 0.01], forces=np.array(np.nan)),
     lambda m: hexapod.simulate_slow(m, 40.0, [0.0, 0.01], forces=np.array(np.nan)),
@@ -552,9 +542,6 @@ def test_regression_simulate_forces_0d_array_names_argument(fn):
         fn(model)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: build_model(machine, 0.08, 0.25, stance_legs=[]) returns the model with "
-                                       "all 6 legs (an empty list is taken as None) instead of raising: a model needs >= 3 "
-                                       "stance legs (found by the fuzz profile)")
 def test_regression_build_model_empty_stance_legs_raises():
     with pytest.raises(walker.InvalidArgumentError, match="stance_legs"):
         hexapod.build_model(MSU, 0.162, 0.1507, [])

@@ -209,8 +209,6 @@ def test_regression_stance_boundaries_gain_wrong_type_names_argument(bad):
         locus.stance_boundaries(MSU, [0.162], [0.1507], kw["kmin"], kw["kmax"], k_ref=k_ref)
 
 
-@pytest.mark.xfail(strict=True, reason="bug (binding): imaginary_axis_crossings_batch(np.array(nan), 0, 1) raises "
-                                       "TypeError 'iteration over a 0-d array' naming no argument (root_locus_batch too)")
 @pytest.mark.parametrize("fn", [lambda: locus.imaginary_axis_crossings_batch(np.array(np.nan), 0.0, 1.0),
                                 lambda: locus.root_locus_batch(np.array(1.0), [0.0, 1.0])], ids=["crossings", "loci"])
 def test_regression_batch_0d_array_names_argument(fn):

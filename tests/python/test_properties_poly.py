@@ -311,19 +311,14 @@ def test_regression_roots_subnormal_constant_term_converges_backward_error():
     assert len(z) == 3 and np.all(backward_error(p, z) <= 64 * 4 * EPS)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: hurwitz_minors([1e155, 0, 0, 0, 0]) returns NaN (0 * inf) "
-                                       "instead of scaling or raising walker.NumericalError")
 def test_regression_hurwitz_minors_huge_scale_no_silent_nan():
     assert _finite_or_raises(poly.hurwitz_minors, [1e155, 0.0, 0.0, 0.0, 0.0])
 
 
-@pytest.mark.xfail(strict=True, reason="bug: hurwitz_minors([1e103, 0, 0, 1e103]) returns -inf (overflow)")
 def test_regression_hurwitz_minors_huge_scale_no_silent_inf():
     assert _finite_or_raises(poly.hurwitz_minors, [1e103, 0.0, 0.0, 1e103])
 
 
-@pytest.mark.xfail(strict=True, reason="bug: routh_array([1e147, 0, 0, 1e147]) returns inf (the eps-replaced "
-                                       "zero pivot times 1e147 overflows)")
 def test_regression_routh_array_huge_scale_no_silent_inf():
     assert _finite_or_raises(poly.routh_array, [1e147, 0.0, 0.0, 1e147])
 
@@ -342,9 +337,6 @@ def test_regression_routh_count_subnormal_coefficient_matches_roots(p, expected)
     assert (c.left, c.imaginary, c.right) == expected
 
 
-@pytest.mark.xfail(strict=True, reason="bug: roots([1e-170, -1e139]) returns [inf] (the root 1e309 overflows) "
-                                       "and stability_degree([1.1125e-308, 2]) returns inf, instead of raising "
-                                       "walker.NumericalError")
 def test_regression_roots_overflow_raises_not_inf():
     for p in ([1e-170, -1e139], [1.1125369292536007e-308, 2.0]):
         assert _finite_or_raises(poly.roots, p)

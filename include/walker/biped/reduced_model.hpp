@@ -255,10 +255,18 @@ inline void propagate(const ReducedParams& p, double t0, double t1, Block<K>& X,
   }
 }
 
+/// Longest interval |tau1 - tau0| the propagators accept (dimensionless time).
+constexpr double kMaxInterval = 1e5;
+
 inline void check_interval(const ReducedParams& p, double t0, double t1, const char* where) {
   validate(p, where);
   require(std::isfinite(t0), arg_context(where, "tau0"), "is not finite (", t0, ")");
   require(std::isfinite(t1), arg_context(where, "tau1"), "is not finite (", t1, ")");
+  // The work grows with |tau1 - tau0| (a 4-periodic Omega: a few Taylor steps per period); beyond
+  // 1e5 (25 000 periods, ~1 s) the caller should use the monodromy matrix Phi(4)^m instead.
+  require(std::abs(t1 - t0) <= kMaxInterval, arg_context(where, "tau1"), "is ", std::abs(t1 - t0),
+          " from tau0; intervals longer than ", kMaxInterval,
+          " are refused (use monodromy_matrix powers for many periods)");
 }
 
 }  // namespace detail

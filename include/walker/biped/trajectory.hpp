@@ -105,18 +105,22 @@ inline SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::Vect
     require(times[j] > times[j - 1], arg_context(where, "times"),
             "must be strictly increasing (times[", j, "] = ", times[j], " <= times[", j - 1,
             "] = ", times[j - 1], ")");
-  using Spline = Eigen::Spline<double, 3, 3>;
+  using Spline = Eigen::Spline<double, 3>;  // runtime degree (the fixed Degree = 3 type broke below 4 points)
   const double t0 = times[0], span = times[n - 1] - times[0];
   const Eigen::RowVectorXd u = ((times.array() - t0) / span).transpose();
   const Eigen::DenseIndex degree = std::min<Eigen::DenseIndex>(3, n - 1);
   auto spline = std::make_shared<const Spline>(
       Eigen::SplineFitting<Spline>::Interpolate(Eigen::MatrixXd(points), degree, u));
   return SuspensionTrajectory(
-      [spline, t0, span](double t) {
+      [spline, t0, span, degree](double t) {
         const double ut = (t - t0) / span;
         const double uc = std::clamp(ut, 0.0, 1.0);
-        const Eigen::Matrix3Xd d = spline->derivatives(uc, 2);
-        SuspensionState s{d.col(0), d.col(1) / span, d.col(2) / (span * span)};
+        // derivatives beyond the degree are zero: Eigen's derivatives() must not be asked for
+        // them (a degree-1 or -2 spline from 2 or 3 points returned non-finite values)
+        const Eigen::DenseIndex order = std::min<Eigen::DenseIndex>(2, degree);
+        const Eigen::Matrix3Xd d = spline->derivatives(uc, order);
+        SuspensionState s{d.col(0), d.col(1) / span,
+                          order >= 2 ? Eigen::Vector3d(d.col(2) / (span * span)) : Eigen::Vector3d::Zero()};
         const double dt = (ut - uc) * span;  // ≠ 0 only outside the samples
         if (dt != 0) {
           s.r += s.v * dt + 0.5 * s.a * dt * dt;

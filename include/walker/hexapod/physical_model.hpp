@@ -517,6 +517,9 @@ inline PhysicalHexapod msu_hexapod(const MsuOptions& o = {}) {
     h.legs.push_back(leg);
   }
   h.sensor.model = o.sensor;
+  // every option is checked, also the one the chosen sensor model does not use (it is stored)
+  require(std::isfinite(o.joint_stiffness) && o.joint_stiffness > 0,
+          arg_context("msu_hexapod", "joint_stiffness"), "must be finite and > 0, got ", o.joint_stiffness);
   require(std::isfinite(o.axial_ratio) && o.axial_ratio > 0,
           arg_context("msu_hexapod", "axial_ratio"), "must be finite and > 0, got ",
           o.axial_ratio);

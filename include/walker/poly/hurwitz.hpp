@@ -324,6 +324,10 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> routh_array(const Polynomi
     for (Eigen::Index j = 0; j + 1 < cols; ++j)
       R(r, j) = (R(r - 1, 0) * R(r - 2, j + 1) - R(r - 2, 0) * R(r - 1, j + 1)) / R(r - 1, 0);
   }
+  // the epsilon rule or huge coefficients can overflow: say so rather than return inf/NaN
+  require<NumericalError>(R.allFinite(), "routh_array: argument 'p': an entry of the Routh array overflows "
+                          "the floating-point range (the epsilon rule on a zero pivot, or huge coefficients); "
+                          "routh_count gives the exact root count");
   return R;
 }
 
@@ -343,6 +347,9 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> hurwitz_minors(const Polynomial<Scalar>
     const Mat Hk = H.topLeftCorner(k, k);
     minors[k - 1] = Hk.partialPivLu().determinant();
   }
+  require<NumericalError>(minors.allFinite(), "hurwitz_minors: argument 'p': a Hurwitz minor overflows the "
+                          "floating-point range (coefficients too large for products of degree n); "
+                          "is_hurwitz / routh_count decide stability without it");
   return minors;
 }
 

@@ -308,6 +308,11 @@ class RootSolver {
     }
     finish(m);
     pair_conjugates(m);
+    for (int i = 0; i < m; ++i)  // a root beyond the double range (e.g. 1e-170 z - 1e139)
+      if (!std::isfinite(zr_[i]) || !std::isfinite(zi_[i]))
+        fail<NumericalError>(where, ": a root of '", name,
+                             "' overflows the floating-point range (|z| > ",
+                             std::numeric_limits<Scalar>::max(), "); rescale the variable");
     // exact zero roots from trailing zeros
     for (int i = 0; i < t; ++i) {
       zr_[m + i] = 0;
@@ -693,7 +698,8 @@ class RootSolver {
 
 /// All roots of p (ASCENDING coefficients) in the documented order, with inclusion radii.
 /// Throws InvalidArgument for the zero/constant polynomial or a zero leading coefficient
-/// (unless options.strip_leading_zeros), NumericalError if Aberth does not converge.
+/// (unless options.strip_leading_zeros), NumericalError if Aberth does not converge or a root
+/// overflows the floating-point range.
 template <class Scalar>
 Roots<Scalar> roots(const Polynomial<Scalar>& p, const RootOptions& options = {}) {
   RootSolver<Scalar> solver(p.degree(), options);

@@ -2,7 +2,6 @@
 Small motions of a walking machine (Gorinevsky & Shneider)
 """
 from __future__ import annotations
-import collections.abc
 import numpy
 import numpy.typing
 import typing
@@ -1234,7 +1233,7 @@ def stability_degree_asymptote(leg: IsotropicLeg, Mn: typing.SupportsFloat | typ
     Leading term of (3.7) for large k: (c beta0 + gamma beta) / (2 k c Mn) [1/s], for the
     IsotropicLeg leg, modal mass Mn [kg] and gain k > 0.
     """
-def stability_map(machine: PhysicalHexapod, reach: typing.Any, depth: typing.Any, *, gains: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [40.0], stance_legs: typing.Any = None, threads: typing.SupportsInt | typing.SupportsIndex = 0, length_unit: typing.Any = None, progress: typing.Any = None) -> StabilityMap:
+def stability_map(machine: PhysicalHexapod, reach: typing.Any, depth: typing.Any, *, gains: typing.Any = (40.0,), stance_legs: typing.Any = None, threads: typing.SupportsInt | typing.SupportsIndex = 0, length_unit: typing.Any = None, progress: typing.Any = None) -> StabilityMap:
     """
     Stability map (§6.5) over the grid reach × depth for each gain: the full system's stability degree, the reduced fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar forms, and the exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular sets. Runs in C++ threads with the GIL released; progress(done, total) is called from the calling thread (Ctrl-C cancels).
     
