@@ -2,12 +2,12 @@
 # valgrind memcheck over one representative C++ test binary (issue 9): no leaks (definite or
 # indirect), no invalid reads or writes, no uses of uninitialised values. Built in
 # build/valgrind at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
-# compile time) from the test files of four domains:
+# compile time) from the test files of three domains (the hexapod model group was dropped to keep
+# CI under 25 minutes: its build alone took ~4 min; the QEP paths it uses run in test_linalg_qep):
 #   test_poly_roots.cpp, test_poly_batch.cpp   Aberth roots, closed forms, the batch pools
 #   test_linalg_qep.cpp                        the QEP: companion / QZ paths, eigenvectors
 #   test_ode_smoke.cpp, test_ode_integrator.cpp CVODE (SUNContext, N_Vector, SUNMatrix,
 #                                              events, errors thrown through CVODE callbacks)
-#   test_hexapod_model.cpp                     small hexapod models, characteristic roots
 # Excluded by Catch2 filter, each for a reason of valgrind's, not of the code:
 #  * too slow under memcheck (~40x): "qep invariant: stiff-leg case ..." (tens of seconds even
 #    in Release); the same QEP paths (scaling, balancing, QZ) run in the other QEP cases.
@@ -28,7 +28,7 @@ JOBS="${JOBS:-2}"
 t0=$SECONDS
 cmake -S . -B build/valgrind -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
       -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
-      -DWALKER_TEST_GLOB="test_poly_roots.cpp;test_poly_batch.cpp;test_linalg_qep.cpp;test_ode_smoke.cpp;test_ode_integrator.cpp;test_hexapod_model.cpp" \
+      -DWALKER_TEST_GLOB="test_poly_roots.cpp;test_poly_batch.cpp;test_linalg_qep.cpp;test_ode_smoke.cpp;test_ode_integrator.cpp" \
       >/dev/null
 cmake --build build/valgrind -j "$JOBS" --target walker_tests
 t1=$SECONDS

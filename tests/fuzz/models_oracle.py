@@ -39,10 +39,7 @@ class OracleViolation(AssertionError):
 # tests/fuzz/corpus/models/ replayed as an xfail(strict=True) test by
 # tests/python/test_fuzz_corpus.py. name -> (corpus files, space-separated; regular expression)
 KNOWN_BUGS = {
-    "smallmotion-symmetrise-overflow": (
-        "bug_matrix_leg_entry_1e308.toml",
-        r"loads\(dumps\(m\)\) raised ModelFileError: roundtrip\.toml: (body\.A|legs\[\d+\]\.\w+)\[\d+\]\[\d+\]: "
-        r"must be finite, got (inf|-inf|nan)"),
+    # none open (fixed: fix_matrix_leg_entry_1e308.toml, linalg::sym overflowed to inf for entries ~1e308)
 }
 
 

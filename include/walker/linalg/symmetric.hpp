@@ -25,16 +25,19 @@
 
 namespace walker::linalg {
 
-/// sym X = (X + X')/2.
+/// sym X = (X + X')/2, computed as X/2 + X'/2 (no overflow for entries near the largest double;
+/// the same bits as (X + X')/2 except for subnormal entries).
 template <class Derived>
 typename Derived::PlainObject sym(const Eigen::MatrixBase<Derived>& X) {
-  return (X + X.transpose()) / typename Derived::Scalar(2);
+  const typename Derived::Scalar h(0.5);
+  return h * X + h * X.transpose();
 }
 
-/// asym X = (X - X')/2.
+/// asym X = (X - X')/2, computed as X/2 - X'/2.
 template <class Derived>
 typename Derived::PlainObject asym(const Eigen::MatrixBase<Derived>& X) {
-  return (X - X.transpose()) / typename Derived::Scalar(2);
+  const typename Derived::Scalar h(0.5);
+  return h * X - h * X.transpose();
 }
 
 /// Relative asymmetry ||X - X'||_F / ||X||_F (0 for the zero matrix; +inf if X is not square).
