@@ -50,6 +50,7 @@ void bind_errors(py::module_& m) {
   t.solver = make_type(m, "SolverError", py::make_tuple(t.numerical),
                        "An external solver (SUNDIALS CVODE) failed; see .flag and .flag_name.");
 
+  // NOLINTNEXTLINE(performance-unnecessary-value-param): pybind11's ExceptionTranslator is the function pointer type void (*)(std::exception_ptr)
   py::register_exception_translator([](std::exception_ptr p) {
     auto& ty = types();
     try {

@@ -370,7 +370,7 @@ void bind_small_motion(py::module_& m) {
       .def_property_readonly("B_q", &wh::SmallMotionModel::B_q, "B_q = sum L_i'B_i^0 L_i (2.10).")
       .def_property_readonly("G_q", &wh::SmallMotionModel::G_q, "G_q = sum L_i'G_i L_i (2.10).")
       .def("__repr__", [](const wh::SmallMotionModel& s) {
-        const Eigen::Matrix<double, 6, 6> a = s.A();
+        const Eigen::Matrix<double, 6, 6>& a = s.A();
         return "SmallMotionModel(num_legs=" + std::to_string(s.num_legs()) +
                ", dimension=" + std::to_string(s.dimension()) + ", mass=" + repr_num(a(0, 0)) +
                ", symmetry_tol=" + repr_num(s.tolerances().symmetry) +

@@ -123,6 +123,7 @@ inline GaitFeasibility gait_feasibility(const BalancerMotion& m, const Footprint
 /// One leg's joints and joint torques over a motion (§6, (2.3)): column j ↔ motion.t(j).
 /// Joint 0 is the hip at O; the loaded leg's foot is its foothold; a swinging leg (whose foot
 /// trajectory the model does not prescribe) has NaN joints and zero torques (u_π = 0).
+// NOLINTNEXTLINE(bugprone-reserved-identifier): clang-tidy 14 flags the index variable __i0 of the implicit copy of the array member torque[3]
 struct LegMotion {
   Eigen::Matrix3Xd hip, knee, ankle, foot;  ///< ankle: 3-link legs only (NaN otherwise)
   Eigen::Matrix3Xd torque[3];               ///< u^0 (hip), u^1 (knee), u^2 (ankle, 3-link)

@@ -238,7 +238,7 @@ class IsotropicModel {
   /// definite; stored symmetrised); feet: N ≥ 3 foot positions r_i (body frame), not all on
   /// one line (so that L = Σ L_i'L_i is positive definite); leg: validated by leg.validate().
   IsotropicModel(const Eigen::Matrix<double, 6, 6>& A, std::vector<Eigen::Vector3d> feet,
-                 IsotropicLeg leg, double symmetry_tol = 1e-10)
+                 const IsotropicLeg& leg, double symmetry_tol = 1e-10)
       : feet_(std::move(feet)), leg_(leg) {
     constexpr const char* where = "IsotropicModel";
     leg_.validate(where);

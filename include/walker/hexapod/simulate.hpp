@@ -319,7 +319,8 @@ struct LinearForcedRhs {
     xdot.tail(n).noalias() = sys->A.bottomRows(n) * x;
     for (const Forcing& f : *forces) {
       const Eigen::Vector3d v = f.at(t);
-      xdot.tail(n).noalias() += sys->B.block<Eigen::Dynamic, 3>(n, 3 * f.leg, n, 3) * v;
+      const Eigen::Index col = 3 * static_cast<Eigen::Index>(f.leg);
+      xdot.tail(n).noalias() += sys->B.block<Eigen::Dynamic, 3>(n, col, n, 3) * v;
     }
   }
 };

@@ -52,6 +52,7 @@ inline void err_handler7(int /*line*/, const char* func, const char* /*file*/, c
   log->message = msg ? msg : "";
 }
 #else
+// NOLINTNEXTLINE(readability-non-const-parameter): SUNDIALS 6's CVErrHandlerFn takes char* msg
 inline void err_handler6(int /*code*/, const char* /*module*/, const char* func, char* msg,
                          void* data) {
   auto* log = static_cast<ErrorLog*>(data);
