@@ -11,7 +11,7 @@ BUILD_SAN := build/sanitize
 # Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
 export OPENBLAS_NUM_THREADS ?= 1
 
-.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip bench fuzz clean
+.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip test-tsan test-valgrind test-static bench fuzz clean
 
 setup:
 	@bash scripts/setup.sh
@@ -28,8 +28,19 @@ test-cpp: setup
 test-example: setup
 	@bash scripts/run_tests.sh example
 
+# the C++ tests and the whole Python suite under ASan + UBSan (make test runs a reduced Python selection)
 test-sanitize: setup
 	@bash scripts/run_tests.sh sanitize
+	@PYSAN_TESTS=tests/python bash scripts/run_tests.sh pysan
+
+test-tsan: setup
+	@bash scripts/run_tests.sh tsan
+
+test-valgrind: setup
+	@bash scripts/run_tests.sh valgrind
+
+test-static: setup
+	@STATIC_ALL=1 bash scripts/run_tests.sh static
 
 test-python: setup
 	@bash scripts/run_tests.sh python

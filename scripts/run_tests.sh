@@ -3,10 +3,20 @@
 #   cpp       Release build of the Catch2 tests, run by ctest
 #   example   install walker into a temporary prefix; build and run examples/controller
 #             against it with find_package(walker)
-#   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer
+#   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer (in the
+#             default run this is the C++ test run: the Release build (`cpp`) is left to
+#             `make test-cpp`, so CI compiles the C++ tests once and stays under 25 minutes;
+#             the Release code path is what the python and pip stages test)
 #   sundials7 the CVODE-layer Catch2 tests (test_ode*) compiled, linked and run against SUNDIALS 7.9 (the static
 #             libraries, headers and CMake package inside the PyPI wheel sundials4py)
-#   python    pytest on the package installed in .venv
+#   python    pytest on the package installed in .venv (incl. 10^4 hypothesis cases, the fuzz
+#             corpus replay, thread stress, the report in headless Chromium)
+#   pysan     pytest on walker._core built with ASan + UBSan (scripts/sanitize_python.sh): the
+#             error/edge/property tests (PYSAN_TESTS; `make test-sanitize` runs all of tests/python)
+#   tsan      ThreadSanitizer over the thread pools (scripts/tsan.sh)
+#   valgrind  memcheck over one C++ test binary (scripts/valgrind.sh)
+#   static    cppcheck on include/ and src/, clang-tidy on every header and 6 of the 13 binding TUs
+#             (STATIC_ALL=1 / `make test-static`: all of them) (scripts/static_analysis.sh)
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
 #             pybind11 and scikit-build-core from PyPI); import walker.poly works. When
 #             setup.sh built that wheel for the current sources (a fresh clone), the stage
@@ -15,7 +25,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(cpp example sanitize sundials7 python pip)
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize example sundials7 python pip tsan valgrind pysan)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
@@ -106,6 +116,32 @@ assert sorted(r.real.round(12)) == [1.0, 2.0], r
 print('fresh venv: walker', walker.__version__, 'imports; roots(z^2-3z+2) =', sorted(r.real))
 ")
     rm -rf "$tmp"
+    ;;
+  pysan)
+    section "Python tests against the ASan + UBSan extension"
+    # shellcheck disable=SC2086
+    bash scripts/sanitize_python.sh ${PYSAN_TESTS:-tests/python/test_errors.py tests/python/test_edge_cases.py \
+      tests/python/test_fuzz_corpus.py tests/python/test_properties_poly.py tests/python/test_properties_linalg_ode.py \
+      tests/python/test_properties_hexapod.py tests/python/test_properties_biped.py tests/python/test_properties_locus.py}
+    ;;
+  tsan)
+    section "ThreadSanitizer: the thread pools"
+    bash scripts/tsan.sh
+    ;;
+  valgrind)
+    section "valgrind memcheck: one C++ test binary"
+    bash scripts/valgrind.sh
+    ;;
+  static)
+    section "static analysis: cppcheck + clang-tidy"
+    # every header (one TU per domain) and, for CI time, clang-tidy on 6 of the 13 binding TUs
+    # (each takes ~35 s to parse); STATIC_ALL=1 (make test-static) analyses all of src/bindings
+    if [ "${STATIC_ALL:-0}" = 1 ]; then
+      bash scripts/static_analysis.sh
+    else
+      STATIC_BINDINGS="src/bindings/errors.cpp src/bindings/arrays.cpp src/bindings/module.cpp \
+src/bindings/ode.cpp src/bindings/linalg.cpp src/bindings/poly.cpp" bash scripts/static_analysis.sh
+    fi
     ;;
   *) echo "unknown stage: $stage" >&2; exit 2 ;;
   esac

@@ -18,7 +18,8 @@ fi
 
 DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git
               libeigen3-dev libsundials-dev catch2 libbenchmark-dev
-              chromium)  # headless: the report test loads report.html (tests/python/test_report.py)
+              chromium       # headless: the report test loads report.html (tests/python/test_report.py)
+              valgrind clang-tidy cppcheck)  # the hardening stages (scripts/run_tests.sh)
 
 PYTHON="${PYTHON:-python3}"
 python_ok() {
