@@ -84,7 +84,7 @@ TEST_CASE("hexapod edge: QEP with singular M = diag(1, 0) (QZ, Auto): the three 
 }
 
 TEST_CASE("hexapod edge: QEP with nearly singular M = diag(1, m2): QZ reports the huge "
-          "eigenvalue -1/m2 finite (m2 = 1e-12) or as inf (m2 = 1e-20, 1e-300); forced "
+          "eigenvalue -1/m2 finite (m2 = 1e-12) or as inf (m2 = 1e-20, 1e-300), forced "
           "Companion refuses rcond <= eps (before issue 9: roots 0, 0, -3 at m2 = 1e-300)") {
   for (double m2 : {1e-12, 1e-20, 1e-300}) {
     INFO("m2 = " << m2);
@@ -119,7 +119,7 @@ TEST_CASE("hexapod edge: QEP with nearly singular M = diag(1, m2): QZ reports th
 }
 
 TEST_CASE("hexapod edge: repeated QEP eigenvalues: semisimple -1, -1, -2, -2 to 1e-14 with "
-          "backward errors <= 4 eps; a defective double root (z + 1)^2 I is off by ~sqrt(eps), "
+          "backward errors <= 4 eps, a defective double root (z + 1)^2 I is off by ~sqrt(eps), "
           "its backward error stays tiny and its condition number is large (honest)") {
   const int n = 3;
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
@@ -177,7 +177,7 @@ TEST_CASE("hexapod edge: massless legs A_i = 0 (allowed, A_i >= 0): M_s stays po
 }
 
 TEST_CASE("hexapod edge: physical stances near the singular sets: a distance d is rejected iff "
-          "d < 1e-6 (l1 + l2) (default), d = 0 is 'singular stance', d < 0 'unreachable'; "
+          "d < 1e-6 (l1 + l2) (default), d = 0 is 'singular stance', d < 0 'unreachable', "
           "messages name the leg, the stance and the distance") {
   using namespace walker::hexapod;
   const PhysicalHexapod h = msu_hexapod();
