@@ -25,7 +25,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
 stages=("$@")
-[ ${#stages[@]} -gt 0 ] || stages=(static sanitize example sundials7 python pip tsan valgrind pysan)
+# tsan, valgrind and pysan are not in the default run yet: with them the clean-clone run takes
+# ~31 min, over CI's 25-minute budget (make test-tsan / test-valgrind / test-sanitize run them)
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize example sundials7 python pip)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
