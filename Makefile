@@ -28,7 +28,7 @@ test-cpp: setup
 test-example: setup
 	@bash scripts/run_tests.sh example
 
-# the C++ tests and the whole Python suite under ASan + UBSan (make test runs a reduced Python selection)
+# the C++ tests and the whole Python suite under ASan + UBSan (make test runs the C++ part only, for CI time)
 test-sanitize: setup
 	@bash scripts/run_tests.sh sanitize
 	@PYSAN_TESTS=tests/python bash scripts/run_tests.sh pysan
