@@ -28,6 +28,8 @@ def _stub_files(d: Path) -> list[str]:
 
 def test_checked_in_stubs_equal_a_fresh_pybind11_stubgen_run(tmp_path: Path) -> None:
     if importlib.util.find_spec("pybind11_stubgen") is None:
+        if os.environ.get("CI"):  # CI installs it through scripts/setup.sh: never skip there
+            pytest.fail("pybind11-stubgen is not importable in CI (scripts/setup.sh installs it)")
         pytest.skip("pybind11-stubgen is not importable (scripts/setup.sh installs it into .venv)")
     run = subprocess.run(["bash", str(ROOT / "scripts" / "gen_stubs.sh"), str(tmp_path)],
                          env={**os.environ, "PYTHON": sys.executable}, capture_output=True, text=True)
