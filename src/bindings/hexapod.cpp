@@ -477,7 +477,8 @@ void bind_small_motion(py::module_& m) {
         return Eigen::VectorXcd(wh::dominant_roots(r, count));
       },
       py::arg("roots"), py::arg("count"),
-      "The `count` entries of the 1-D complex `roots` with the largest real parts.");
+      "The `count` entries of the 1-D complex `roots` with the largest real parts (ties: smaller\n"
+      "|imag| first). A NaN entry raises InvalidArgumentError; +-inf entries are ordered.");
 }
 
 // ------------------------------------------------------------------ fast/slow split, Metelitsyn (§4)

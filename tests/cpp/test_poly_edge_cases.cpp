@@ -141,3 +141,43 @@ TEST_CASE("poly edge: repeated roots of several multiplicities and scales: every
   ex.push_back(cd(2));
   edge_poly_check_bounds(q, ex, 1e-1);
 }
+
+TEST_CASE("poly edge: a subnormal constant term, z^3 + z + c with c = 2.2e-313, 1e-310, 5e-324: "
+          "roots converge to +-i and -c (closed form -c (1 - c^2 + ...)), every error_bound "
+          "contains its root and is not 0 for the subnormal one") {
+  // regression (issue 9, hypothesis): "Aberth iteration did not converge in 200 iterations".
+  // p'/p overflowed next to the subnormal root, and the relative step test could not hold on
+  // the subnormal grid.
+  for (double c : {2.2250738585e-313, 1e-310, 5e-324}) {
+    const Poly p = Poly::from_descending((Eigen::VectorXd(4) << 1.0, 0.0, 1.0, c).finished());
+    edge_poly_check_bounds(p, {cd(0, 1), cd(0, -1), cd(-c, 0)}, 1e-14);
+    const Roots<double> r = roots(p);
+    for (Eigen::Index i = 0; i < 3; ++i)
+      if (r.values[i].imag() == 0) {
+        CHECK(r.values[i].real() == -c);
+        CHECK(r.error_bound[i] > 0);
+      }
+  }
+}
+
+TEST_CASE("poly edge: routh_count with a tiny coefficient next to O(1) ones (1e-100, subnormal) "
+          "equals the count of roots far from the axis (numpy's roots as reference)") {
+  // regression (issue 9, hypothesis): the Sturm chain's 1e100-sized quotients left entries
+  // within their double-double bounds, which were read as zeros: (2, 2, 1) and (1, 2, 2).
+  struct Case { std::vector<double> desc; int left, imaginary, right; };
+  const std::vector<Case> cases = {
+      {{1.0, 1.1125369292536007e-308, 0.0, 0.0, 0.0, -10.0}, 2, 0, 3},  // z^5 = 10: 1 + 2 right
+      {{1.0, 1e-100, 0.0, 1.0, -10.0, 1.0}, 1, 0, 4},  // -1.877, 0.054 +- 1.778i, 1.668, 0.101
+      {{1.0, 1e-100, 1.0}, 2, 0, 0},                   // -5e-101 +- i: the chain decides it
+      {{1.0, 0.0, 1.0}, 0, 2, 0},                      // +-i exactly
+  };
+  for (const Case& k : cases) {
+    const Poly p = Poly::from_descending(Eigen::Map<const Eigen::VectorXd>(
+        k.desc.data(), static_cast<Eigen::Index>(k.desc.size())));
+    const RouthCount c = routh_count(p);
+    INFO("p (descending) = " << p.descending().transpose());
+    CHECK(c.left == k.left);
+    CHECK(c.imaginary == k.imaginary);
+    CHECK(c.right == k.right);
+  }
+}

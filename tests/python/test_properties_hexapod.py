@@ -545,3 +545,10 @@ def test_regression_simulate_forces_0d_array_names_argument(fn):
 def test_regression_build_model_empty_stance_legs_raises():
     with pytest.raises(walker.InvalidArgumentError, match="stance_legs"):
         hexapod.build_model(MSU, 0.162, 0.1507, [])
+
+
+@pytest.mark.parametrize("roots", [[np.nan], [-1.0, complex(0.0, np.nan)]])
+def test_regression_dominant_roots_nan_raises(roots):
+    # was: [nan] returned as the dominant root (found under the clang ASan build's run)
+    with pytest.raises(walker.InvalidArgumentError, match="argument 'roots': entry"):
+        hexapod.dominant_roots(roots, 1)

@@ -303,12 +303,16 @@ def _finite_or_raises(fn, p):
     return bool(np.all(np.isfinite(out)))
 
 
-@pytest.mark.xfail(strict=True, reason="bug: roots([1, 0, 1, 2.2250738585e-313]) raises NumericalError "
-                                       "'Aberth iteration did not converge in 200 iterations' (subnormal constant term)")
 def test_regression_roots_subnormal_constant_term_converges_backward_error():
-    p = [1.0, 0.0, 1.0, 2.2250738585e-313]
-    z = poly.roots(p)
-    assert len(z) == 3 and np.all(backward_error(p, z) <= 64 * 4 * EPS)
+    # was: NumericalError "Aberth iteration did not converge" (p'/p overflowed next to the
+    # subnormal root, and the relative step test cannot hold on the subnormal grid)
+    for c in (2.2250738585e-313, 1e-310, 5e-324):
+        p = [1.0, 0.0, 1.0, c]
+        z = poly.roots(p)
+        assert len(z) == 3 and np.all(backward_error(p, z) <= 64 * 4 * EPS), (c, z)
+        # closed form: the real root is -c (1 - c^2 + ...), i.e. -c on the float grid
+        real = z[np.abs(z.imag) == 0].real
+        assert len(real) == 1 and abs(real[0] + c) <= 5e-324, (c, real)
 
 
 def test_regression_hurwitz_minors_huge_scale_no_silent_nan():
@@ -323,16 +327,15 @@ def test_regression_routh_array_huge_scale_no_silent_inf():
     assert _finite_or_raises(poly.routh_array, [1e147, 0.0, 0.0, 1e147])
 
 
-@pytest.mark.xfail(strict=True, reason="bug: routh_count([1, 1.1125369292536007e-308, 0, 0, 0, -10]) returns "
-                                       "left=2 imaginary=2 right=1 (truth 2, 0, 3), and routh_count([1, 1e-100, 0, 1, "
-                                       "-10, 1]) left=1 imaginary=2 right=2 (truth 1, 0, 4; with 0 instead of 1e-100 "
-                                       "it is right)")
 @pytest.mark.parametrize("p, expected", [
     ([1.0, 1.1125369292536007e-308, 0.0, 0.0, 0.0, -10.0], (2, 0, 3)),
     # (fuzz profile) a tiny *normal* coefficient: numpy's roots -1.877, 0.054 +- 1.778i, 1.668, 0.101
     ([1.0, 1e-100, 0.0, 1.0, -10.0, 1.0], (1, 0, 4)),
 ], ids=["subnormal", "tiny-normal"])
 def test_regression_routh_count_subnormal_coefficient_matches_roots(p, expected):
+    # was: left=2 imaginary=2 right=1 and left=1 imaginary=2 right=2: the chain's 1e100-sized
+    # quotients left entries within their double-double bounds, read as zeros; now root
+    # inclusions decide such counts when they keep every root off the axis
     c = poly.routh_count(p)
     assert (c.left, c.imaginary, c.right) == expected
 

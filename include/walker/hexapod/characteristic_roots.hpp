@@ -75,6 +75,10 @@ inline Eigen::VectorXcd dominant_roots(const Eigen::Ref<const Eigen::VectorXcd>&
                                        Eigen::Index count) {
   require(count >= 0 && count <= roots.size(), arg_context("dominant_roots", "count"),
           "must lie in [0, ", roots.size(), "], got ", count);
+  // NaN has no order (the sort's comparator needs one); ±inf (infinite eigenvalues) does
+  for (Eigen::Index i = 0; i < roots.size(); ++i)
+    require(!std::isnan(roots[i].real()) && !std::isnan(roots[i].imag()),
+            arg_context("dominant_roots", "roots"), "entry ", i, " is NaN: ", roots[i]);
   std::vector<Eigen::Index> idx(static_cast<std::size_t>(roots.size()));
   std::iota(idx.begin(), idx.end(), Eigen::Index(0));
   auto key_less = [&roots](Eigen::Index a, Eigen::Index b) {

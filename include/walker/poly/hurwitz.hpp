@@ -263,6 +263,40 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normalised(const Polynomial<Scalar>& p,
   return a;
 }
 
+/// The counts from root inclusions, when they decide them: every nonzero root's inclusion
+/// disc (roots(): radius error_bound, a disc that contains a root of p) misses the imaginary
+/// axis and the discs are pairwise disjoint, so the m discs hold m distinct roots, i.e. all of
+/// them, each on a known side. Exact zero roots (trailing zero coefficients) count as
+/// imaginary. False when some disc meets the axis or another disc, or roots() fails.
+template <class Scalar>
+bool count_by_root_inclusions(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& a, RouthCount& rc) {
+  Roots<Scalar> r;
+  try {
+    r = roots(Polynomial<Scalar>(a));
+  } catch (const NumericalError&) {
+    return false;
+  }
+  RouthCount out;
+  const Eigen::Index m = r.values.size();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const std::complex<Scalar> z = r.values[i];
+    const Scalar rad = r.error_bound[i];
+    if (z == std::complex<Scalar>(0) && rad == Scalar(0)) {  // exact zero root
+      ++out.imaginary;
+      out.degenerate = true;
+      continue;
+    }
+    if (!(std::abs(z.real()) > rad)) return false;  // the disc meets the axis (or NaN)
+    for (Eigen::Index j = 0; j < i; ++j) {
+      if (r.values[j] == std::complex<Scalar>(0) && r.error_bound[j] == Scalar(0)) continue;
+      if (!(std::abs(z - r.values[j]) > rad + r.error_bound[j])) return false;
+    }
+    (z.real() < 0 ? out.left : out.right) += 1;
+  }
+  rc = out;
+  return true;
+}
+
 }  // namespace detail
 
 /// Root counts (left / imaginary / right) by the exact generalised Routh–Sturm method above.
@@ -276,6 +310,12 @@ RouthCount routh_count(const Polynomial<Scalar>& p) {
   if (!uncertain && ok) return rc;
   uncertain = false;
   rc = detail::routh_count_in<detail::DoubleDouble>(a, uncertain, ok);
+  // Still uncertain in double-double (entries within their bounds are taken as zero): the
+  // chain may be wrong when its quotients are huge, e.g. a tiny coefficient (1e-100 or
+  // subnormal) next to O(1) ones (issue 9). Root inclusions that keep every root off the axis
+  // decide the count exactly; when they do not, roots are within the bounds of the axis and
+  // the degenerate reading above stands.
+  if ((uncertain || !ok) && detail::count_by_root_inclusions<Scalar>(a, rc)) return rc;
   if (!ok)
     fail<NumericalError>("routh_count: inconsistent root counts even in double-double "
                          "arithmetic (degree ", a.size() - 1, ")");

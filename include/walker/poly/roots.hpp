@@ -535,6 +535,18 @@ class RootSolver {
     detail::crecip(e.pr, e.pi, ipr, ipi);
     const Scalar qr = e.dr * ipr - e.di * ipi - sr;  // p'/p - S
     const Scalar qi = e.dr * ipi + e.di * ipr - si;
+    if (!std::isfinite(qr) || !std::isfinite(qi)) {
+      // p'/p overflowed (|p| below ~1e-308 |p'|: z next to a root in the subnormal range, issue
+      // 9): the same correction in Bini's form w = N / (1 - N S), N = p/p', which stays finite
+      Scalar idr, idi;  // 1/p'
+      detail::crecip(e.dr, e.di, idr, idi);
+      const Scalar nr = e.pr * idr - e.pi * idi, ni = e.pr * idi + e.pi * idr;
+      Scalar rr, ri;  // 1/(1 - N S)
+      detail::crecip(Scalar(1) - (nr * sr - ni * si), -(nr * si + ni * sr), rr, ri);
+      wr = nr * rr - ni * ri;
+      wi = nr * ri + ni * rr;
+      return;
+    }
     if (qr == Scalar(0) && qi == Scalar(0)) {
       wr = wi = 0;
       return;
@@ -567,10 +579,13 @@ class RootSolver {
         // rounding-limited accuracy pbound/|p'| (near the float grid limit |p| can exceed its
         // bound at every float, and the iterate oscillates between neighbours). A zero step —
         // 1/(p'/p - S) underflowed — is a stall, not convergence: the root stays active.
+        // In the subnormal range the float grid is absolute (spacing denorm_min), coarser than
+        // eps * |z|: a step of a few grid points is converged there (issue 9: the root
+        // -2.2e-313 of z^3 + z + 2.2e-313 never met the relative test).
         const Scalar aw = detail::cabs(wr, wi);
         const Scalar az = detail::cabs(zr_[i], zi_[i]);
         if ((wr != Scalar(0) || wi != Scalar(0)) &&
-            (aw <= 4 * kEps * az ||
+            (aw <= 4 * kEps * az || aw <= 4 * std::numeric_limits<Scalar>::denorm_min() ||
              (aw <= std::sqrt(kEps) * az && aw * detail::cabs(e.dr, e.di) <= 2 * e.pbound))) {
           state_[i] = 2;
           --active;
@@ -625,6 +640,9 @@ class RootSolver {
         rad_[i] = std::min(rad_[i], cl);
       }
       if (m == 1) rad_[i] = std::max(rad_[i], kEps * std::abs(zr_[i]));
+      // the float grid's absolute spacing: a subnormal root is not exact because its residual
+      // underflowed to 0 (issue 9)
+      rad_[i] = std::max(rad_[i], std::numeric_limits<Scalar>::denorm_min());
     }
   }
 

@@ -1077,7 +1077,8 @@ def characteristic_roots(model: SmallMotionModel, k: typing.SupportsFloat | typi
     """
 def dominant_roots(roots: typing.Any, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, 1]"]:
     """
-    The `count` entries of the 1-D complex `roots` with the largest real parts.
+    The `count` entries of the 1-D complex `roots` with the largest real parts (ties: smaller
+    |imag| first). A NaN entry raises InvalidArgumentError; +-inf entries are ordered.
     """
 def fast_metelitsyn(model: SmallMotionModel, k: typing.SupportsFloat | typing.SupportsIndex) -> MetelitsynMargins:
     """
