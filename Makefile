@@ -6,8 +6,6 @@ SHELL := /bin/bash
 JOBS ?= 2
 VENV := .venv
 PY := $(VENV)/bin/python
-BUILD := build/cpp
-BUILD_SAN := build/sanitize
 # Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
 export OPENBLAS_NUM_THREADS ?= 1
 
@@ -28,7 +26,8 @@ test-cpp: setup
 test-example: setup
 	@bash scripts/run_tests.sh example
 
-# the C++ tests and the whole Python suite under ASan + UBSan (make test runs the C++ part only, for CI time)
+# the C++ tests and the whole Python suite under ASan + UBSan (make test runs the Python tests'
+# error/edge/fuzz-corpus/property selection, for CI time)
 test-sanitize: setup
 	@bash scripts/run_tests.sh sanitize
 	@PYSAN_TESTS=tests/python bash scripts/run_tests.sh pysan
@@ -40,7 +39,7 @@ test-valgrind: setup
 	@bash scripts/run_tests.sh valgrind
 
 test-static: setup
-	@STATIC_ALL=1 bash scripts/run_tests.sh static
+	@bash scripts/run_tests.sh static
 
 test-python: setup
 	@bash scripts/run_tests.sh python

@@ -11,12 +11,13 @@
 #             libraries, headers and CMake package inside the PyPI wheel sundials4py)
 #   python    pytest on the package installed in .venv (incl. 10^4 hypothesis cases, the fuzz
 #             corpus replay, thread stress, the report in headless Chromium)
-#   pysan     pytest on walker._core built with ASan + UBSan (scripts/sanitize_python.sh): the
-#             error/edge/property tests (PYSAN_TESTS; `make test-sanitize` runs all of tests/python)
+#   pysan     pytest on walker._core built with ASan + UBSan (scripts/sanitize_python.sh; the
+#             sanitize stage's build tree): the error/edge/fuzz-corpus/property tests
+#             (PYSAN_TESTS; `make test-sanitize` runs all of tests/python)
 #   tsan      ThreadSanitizer over the thread pools (scripts/tsan.sh)
 #   valgrind  memcheck over one C++ test binary (scripts/valgrind.sh)
-#   static    cppcheck on include/ and src/, clang-tidy on every header and 6 of the 13 binding TUs
-#             (STATIC_ALL=1 / `make test-static`: all of them) (scripts/static_analysis.sh)
+#   static    cppcheck on include/ and src/, clang-tidy on every header and every binding file
+#             (scripts/static_analysis.sh)
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
 #             pybind11 and scikit-build-core from PyPI); import walker.poly works. When
 #             setup.sh built that wheel for the current sources (a fresh clone), the stage
@@ -25,9 +26,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
 stages=("$@")
-# tsan, valgrind and pysan are not in the default run yet: with them the clean-clone run takes
-# ~31 min, over CI's 25-minute budget (make test-tsan / test-valgrind / test-sanitize run them)
-[ ${#stages[@]} -gt 0 ] || stages=(static sanitize example sundials7 python pip)
+# The default run is every stage but `cpp` (the Release C++ build, `make test-cpp`): CI compiles
+# the C++ tests once, under ASan + UBSan. The sanitizer and valgrind builds use clang 14, which
+# compiles them in about half GCC's time (scripts/sanitizer_env.sh); that is what fits all of
+# them in CI's 25 minutes.
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan valgrind example sundials7 python pip)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
@@ -61,12 +64,16 @@ for stage in "${stages[@]}"; do
     ;;
   sanitize)
     section "C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-    # -O1 without -g: full sanitizer coverage at a fraction of the -O2 -g compile time.
-    cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
-          -DWALKER_BUILD_TESTS=ON -DWALKER_SANITIZE=ON >/dev/null
-    cmake --build build/sanitize -j "$JOBS"
+    # -O1 without -g: full sanitizer coverage at a fraction of the -O2 -g compile time; clang 14
+    # by default (about half GCC's compile time here). The same build tree holds the sanitized
+    # walker._core of the pysan stage, built here too (scripts/sanitizer_env.sh).
+    # shellcheck source=scripts/sanitizer_env.sh
+    source scripts/sanitizer_env.sh
+    b=$(san_configure_asan .venv/bin/python)
+    echo "sanitizer build: $SAN_CXX in $b"
+    cmake --build "$b" -j "$JOBS"
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build/sanitize -j "$JOBS" --output-on-failure
+      ctest --test-dir "$b" -j "$JOBS" --output-on-failure
     ;;
   sundials7)
     section "C++ tests against SUNDIALS 7.9 (CVODES from the sundials4py wheel)"
@@ -136,14 +143,8 @@ print('fresh venv: walker', walker.__version__, 'imports; roots(z^2-3z+2) =', so
     ;;
   static)
     section "static analysis: cppcheck + clang-tidy"
-    # every header (one TU per domain) and, for CI time, clang-tidy on 6 of the 13 binding TUs
-    # (each takes ~35 s to parse); STATIC_ALL=1 (make test-static) analyses all of src/bindings
-    if [ "${STATIC_ALL:-0}" = 1 ]; then
-      bash scripts/static_analysis.sh
-    else
-      STATIC_BINDINGS="src/bindings/errors.cpp src/bindings/arrays.cpp src/bindings/module.cpp \
-src/bindings/ode.cpp src/bindings/linalg.cpp src/bindings/poly.cpp" bash scripts/static_analysis.sh
-    fi
+    # every header (one TU per domain) and every binding file (one unity TU)
+    bash scripts/static_analysis.sh
     ;;
   *) echo "unknown stage: $stage" >&2; exit 2 ;;
   esac

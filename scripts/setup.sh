@@ -19,7 +19,10 @@ fi
 DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git
               libeigen3-dev libsundials-dev catch2 libbenchmark-dev
               chromium       # headless: the report test loads report.html (tests/python/test_report.py)
-              valgrind clang-tidy cppcheck)  # the hardening stages (scripts/run_tests.sh)
+              valgrind clang-tidy cppcheck  # the hardening stages (scripts/run_tests.sh)
+              # clang builds the sanitizer/valgrind stages (scripts/sanitizer_env.sh): its ASan/TSan
+              # runtimes, and the OpenMP that Debian's SUNDIALSConfig.cmake requires of a compiler
+              clang-14 libclang-rt-14-dev libomp-14-dev)
 
 PYTHON="${PYTHON:-python3}"
 python_ok() {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ThreadSanitizer over walker's std::thread pools (issue 9): the Catch2 tests that run them,
-# built in build/tsan with -fsanitize=thread, then run with halt_on_error (any report fails).
+# built in build/tsan-clang with -fsanitize=thread, then run with halt_on_error (any report fails).
 #
 # The pools: walker::locus::detail::parallel_for (root_locus, root_locus_adaptive,
 # imaginary_axis_crossings' refinements, stable_intervals, the *_batch functions), the
@@ -25,16 +25,19 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
 t0=$SECONDS
-cmake -S . -B build/tsan -G Ninja -DCMAKE_BUILD_TYPE=None \
+# shellcheck source=scripts/sanitizer_env.sh
+source scripts/sanitizer_env.sh   # clang 14 by default (compile time); SAN_CXX=g++ for GCC's TSan
+B=build/tsan-$SAN_KIND
+cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER="$SAN_CXX" \
       -DCMAKE_CXX_FLAGS="-O1 -fsanitize=thread -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
       -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
       -DWALKER_TEST_GLOB="test_locus_threads_stress.cpp;test_poly_batch.cpp;test_ode_integrator.cpp" \
       >/dev/null
-cmake --build build/tsan -j "$JOBS" --target walker_tests
+cmake --build "$B" -j "$JOBS" --target walker_tests
 t1=$SECONDS
 # halt_on_error: the first report fails the run (exit code 66); second_deadlock_stack: both
 # stacks of a lock-order inversion.
 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:exitcode=66${TSAN_OPTIONS:+:$TSAN_OPTIONS}" \
-  build/tsan/tests/cpp/walker_tests "[threads]" --warn NoTests "$@"
+  "$B"/tests/cpp/walker_tests "[threads]" --warn NoTests "$@"
 printf '[tsan: build %ds, run %ds]\n' $((t1 - t0)) $((SECONDS - t1))

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # valgrind memcheck over one representative C++ test binary (issue 9): no leaks (definite or
 # indirect), no invalid reads or writes, no uses of uninitialised values. Built in
-# build/valgrind at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
+# build/valgrind-clang at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
 # compile time) from the test files of three domains (the hexapod model group was dropped to keep
 # CI under 25 minutes: its build alone took ~4 min; the QEP paths it uses run in test_linalg_qep):
 #   test_poly_roots.cpp, test_poly_batch.cpp   Aberth roots, closed forms, the batch pools
@@ -26,15 +26,21 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${JOBS:-2}"
 t0=$SECONDS
-cmake -S . -B build/valgrind -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
+# clang 14 like the sanitizer stages (compile time, scripts/sanitizer_env.sh; no sanitizer here);
+# -gdwarf-4: valgrind 3.19 (Debian 12) cannot read clang 14's default DWARF 5 line tables
+# ("debuginfo reader: Possibly corrupted debuginfo file ... Giving up")
+# shellcheck source=scripts/sanitizer_env.sh
+source scripts/sanitizer_env.sh
+B=build/valgrind-$SAN_KIND
+cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1 -gdwarf-4" -DCMAKE_CXX_COMPILER="$SAN_CXX" \
       -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
       -DWALKER_TEST_GLOB="test_poly_roots.cpp;test_poly_batch.cpp;test_linalg_qep.cpp;test_ode_smoke.cpp;test_ode_integrator.cpp" \
       >/dev/null
-cmake --build build/valgrind -j "$JOBS" --target walker_tests
+cmake --build "$B" -j "$JOBS" --target walker_tests
 t1=$SECONDS
 valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite,indirect \
          --show-leak-kinds=definite,indirect --error-exitcode=1 --num-callers=30 \
-         build/valgrind/tests/cpp/walker_tests --warn NoTests \
+         "$B"/tests/cpp/walker_tests --warn NoTests \
          '~"qep invariant: stiff-leg case*"~"qep: the eigenvalues-only companion path does not allocate*"~"batch: RootSolver::solve performs no heap allocation*"~"roots: Wilkinson-20*"~"roots: all coefficients scaled by 1e+200*"~"roots: coefficients spanning 1e-150*"' \
          "$@"
 printf '[valgrind: build %ds, run %ds]\n' $((t1 - t0)) $((SECONDS - t1))

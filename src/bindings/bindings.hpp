@@ -64,6 +64,11 @@ Eigen::MatrixXd as_matrix(pybind11::handle obj, const char* where, const char* n
 Eigen::VectorXd as_vector(pybind11::handle obj, const char* where, const char* name,
                           Eigen::Index size = -1);
 
+/// as_vector with length 3, as a fixed-size 3-vector (positions, axes, angular momenta).
+inline Eigen::Vector3d as_vector3(pybind11::handle obj, const char* where, const char* name) {
+  return as_vector(obj, where, name, 3);
+}
+
 /// The Python type name of obj (for messages: "got str").
 std::string type_name(pybind11::handle obj);
 

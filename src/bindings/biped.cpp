@@ -164,10 +164,6 @@ std::string params_repr(const wb::ReducedParams& p) {
   return os.str();
 }
 
-Eigen::Vector3d vec3(py::handle obj, const char* where, const char* name) {
-  return as_vector(obj, where, name, 3);
-}
-
 // ------------------------------------------------------------------ the reduced model
 
 void bind_biped_reduced(py::module_& m) {
@@ -352,7 +348,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "angles_from_axis",
       [](py::handle e) {
-        const wb::AxisAngles a = wb::angles_from_axis(vec3(e, "angles_from_axis", "e"));
+        const wb::AxisAngles a = wb::angles_from_axis(as_vector3(e, "angles_from_axis", "e"));
         return py::make_tuple(a.theta, a.psi);
       },
       py::arg("e"),
@@ -361,7 +357,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "reduced_rhs",
       [](double tau, py::handle y, const wb::ReducedParams& p) {
-        return wb::reduced_rhs(tau, vec3(y, "reduced_rhs", "y"), p);
+        return wb::reduced_rhs(tau, as_vector3(y, "reduced_rhs", "y"), p);
       },
       py::arg("tau"), py::arg("y"), py::arg("params"),
       "(θ', ψ', φ') of the reduced equations (4.7), general form with l_z, at y = (θ, ψ, φ):\n"
@@ -372,7 +368,7 @@ void bind_biped_reduced(py::module_& m) {
   m.def(
       "phi_rate",
       [](double tau, py::handle e, const wb::ReducedParams& p) {
-        return wb::phi_rate(tau, vec3(e, "phi_rate", "e"), p);
+        return wb::phi_rate(tau, as_vector3(e, "phi_rate", "e"), p);
       },
       py::arg("tau"), py::arg("e"), py::arg("params"),
       "φ' of (4.7) at time tau in terms of the unit axis e (valid off the poles e_x = ±1), for\n"
@@ -381,7 +377,7 @@ void bind_biped_reduced(py::module_& m) {
       "propagate_axis",
       [](const wb::ReducedParams& p, double tau0, double tau1, py::handle e0,
          const py::object& taylor) {
-        const Eigen::Vector3d e = vec3(e0, "propagate_axis", "e0");
+        const Eigen::Vector3d e = as_vector3(e0, "propagate_axis", "e0");
         const wb::TaylorOptions o = taylor_or_default(taylor, "propagate_axis");
         py::gil_scoped_release release;
         return wb::propagate_axis(p, tau0, tau1, e, o);

@@ -25,10 +25,6 @@ namespace wb = walker::biped;
 namespace walker::bindings {
 namespace {
 
-Eigen::Vector3d vec3(py::handle obj, const char* where, const char* name) {
-  return as_vector(obj, where, name, 3);
-}
-
 /// (3, n) columns → (n, 3) rows.
 Eigen::MatrixXd rows(const Eigen::Matrix3Xd& m) { return m.transpose(); }
 
@@ -81,8 +77,8 @@ wb::LegGeometry leg_geometry(py::handle lengths, const std::string& knee_s, py::
     fail<DimensionError>(arg_context(where, "lengths"), "must have 2 or 3 links, got ", l.size());
   g.lengths.assign(l.data(), l.data() + l.size());
   g.knee = knee(knee_s, where);
-  g.reference = vec3(reference, where, "reference");
-  g.ankle_direction = vec3(ankle_direction, where, "ankle_direction");
+  g.reference = as_vector3(reference, where, "reference");
+  g.ankle_direction = as_vector3(ankle_direction, where, "ankle_direction");
   return g;
 }
 
@@ -107,7 +103,7 @@ void bind_biped_balancer(py::module_& m) {
                        "InvalidArgumentError naming the argument.")
       .def(py::init([](double mass, double g, py::handle inertia, py::handle rho) {
              return wb::Body(mass, g, as_matrix(inertia, "Body", "inertia", 3, 3),
-                             rho.is_none() ? Eigen::Vector3d::Zero() : vec3(rho, "Body", "rho"));
+                             rho.is_none() ? Eigen::Vector3d::Zero() : as_vector3(rho, "Body", "rho"));
            }),
            py::arg("mass"), py::arg("g"), py::arg("inertia"), py::arg("rho") = py::none())
       .def_static("symmetric", &wb::Body::symmetric, py::arg("mass"), py::arg("g"), py::arg("A"), py::arg("C"),
@@ -142,7 +138,7 @@ void bind_biped_balancer(py::module_& m) {
   m.def(
       "uniform_line",
       [](py::handle start, py::handle velocity) {
-        return wb::uniform_line(vec3(start, "uniform_line", "start"), vec3(velocity, "uniform_line", "velocity"));
+        return wb::uniform_line(as_vector3(start, "uniform_line", "start"), as_vector3(velocity, "uniform_line", "velocity"));
       },
       py::arg("start"), py::arg("velocity"),
       "r0(t) = start + velocity t ((4.1) generalised): start [m], velocity [m/s] (3-vectors).");
@@ -152,7 +148,7 @@ void bind_biped_balancer(py::module_& m) {
       "bobbing_line",
       [](py::handle start, py::handle velocity, py::handle amplitude, double omega, double phase) {
         constexpr const char* w = "bobbing_line";
-        return wb::bobbing_line(vec3(start, w, "start"), vec3(velocity, w, "velocity"), vec3(amplitude, w, "amplitude"),
+        return wb::bobbing_line(as_vector3(start, w, "start"), as_vector3(velocity, w, "velocity"), as_vector3(amplitude, w, "amplitude"),
                                 omega, phase);
       },
       py::arg("start"), py::arg("velocity"), py::arg("amplitude"), py::arg("omega"), py::arg("phase") = 0.0,
@@ -208,7 +204,7 @@ void bind_biped_balancer(py::module_& m) {
              }
              std::optional<wb::DistanceSwitch> ds;
              if (!switch_distance.is_none())
-               ds = wb::DistanceSwitch{vec3(switch_direction, w, "switch_direction"),
+               ds = wb::DistanceSwitch{as_vector3(switch_direction, w, "switch_direction"),
                                        cast_arg<double>(switch_distance, w, "switch_distance", "a number [m] or None")};
              const Eigen::VectorXd sw = switch_times.is_none() ? Eigen::VectorXd() : as_vector(switch_times, w, "switch_times");
              return wb::FootprintTrack(F, L, start, sw, double_support, load_transfer(transfer, w), ds);
@@ -277,7 +273,7 @@ void bind_biped_balancer(py::module_& m) {
       .def(py::init([](py::handle q, py::handle omega_body) {
              wb::BalancerState s;
              s.q = as_vector(q, "BalancerState", "q", 4);
-             s.omega_body = vec3(omega_body, "BalancerState", "omega_body");
+             s.omega_body = as_vector3(omega_body, "BalancerState", "omega_body");
              return s;
            }),
            py::arg_v("q", Eigen::Vector4d(1, 0, 0, 0), "(1.0, 0.0, 0.0, 0.0)"),
@@ -285,7 +281,7 @@ void bind_biped_balancer(py::module_& m) {
       .def_static(
           "from_euler",
           [](double psi, double theta, double phi, py::handle w) {
-            return wb::BalancerState::from_euler(psi, theta, phi, vec3(w, "BalancerState.from_euler", "omega_body"));
+            return wb::BalancerState::from_euler(psi, theta, phi, as_vector3(w, "BalancerState.from_euler", "omega_body"));
           },
           py::arg("psi"), py::arg("theta"), py::arg("phi"),
           py::arg_v("omega_body", Eigen::Vector3d::Zero(), "(0.0, 0.0, 0.0)"),
@@ -295,7 +291,7 @@ void bind_biped_balancer(py::module_& m) {
           "from_momentum",
           [](const wb::Body& b, py::handle Q, py::handle L) {
             return wb::BalancerState::from_momentum(b, as_matrix(Q, "BalancerState.from_momentum", "Q", 3, 3),
-                                                    vec3(L, "BalancerState.from_momentum", "L"));
+                                                    as_vector3(L, "BalancerState.from_momentum", "L"));
           },
           py::arg("body"), py::arg("Q"), py::arg("L"),
           "Attitude Q (3x3 rotation) with ω_b = I⁻¹ Qᵀ L for the angular momentum L about O\n"
@@ -412,8 +408,8 @@ void bind_biped_balancer(py::module_& m) {
       "standing_still_momentum",
       [](const wb::Body& b, py::handle r0, py::handle r_support, py::handle L0, double t) {
         constexpr const char* w = "standing_still_momentum";
-        return Eigen::Vector3d(wb::standing_still_momentum(b, vec3(r0, w, "r0"), vec3(r_support, w, "r_support"),
-                                                           vec3(L0, w, "L0"), t));
+        return Eigen::Vector3d(wb::standing_still_momentum(b, as_vector3(r0, w, "r0"), as_vector3(r_support, w, "r_support"),
+                                                           as_vector3(L0, w, "L0"), t));
       },
       py::arg("body"), py::arg("r0"), py::arg("r_support"), py::arg("L0"), py::arg("t"),
       "(3.1): L(t) = L(0) + t (r0 - r_ν) × P (ρ = 0, any inertia) [kg m²/s]: body: Body; r0: the fixed "
@@ -423,7 +419,7 @@ void bind_biped_balancer(py::module_& m) {
   m.def(
       "friction_margin",
       [](py::handle R, py::handle n, double K) {
-        return wb::friction_margin(vec3(R, "friction_margin", "R"), vec3(n, "friction_margin", "n"), K);
+        return wb::friction_margin(as_vector3(R, "friction_margin", "R"), as_vector3(n, "friction_margin", "n"), K);
       },
       py::arg("R"), py::arg("n"), py::arg("K"),
       "(2.1): K (R·n) - |R - n (R·n)| [N] for the reaction R [N], the unit ground normal n and the "
@@ -432,7 +428,7 @@ void bind_biped_balancer(py::module_& m) {
       "push_quantity",
       [](py::handle R, py::handle r0, py::handle rs, py::handle v) {
         constexpr const char* w = "push_quantity";
-        return wb::push_quantity(vec3(R, w, "R"), vec3(r0, w, "r0"), vec3(rs, w, "r_support"), vec3(v, w, "r0dot"));
+        return wb::push_quantity(as_vector3(R, w, "R"), as_vector3(r0, w, "r0"), as_vector3(rs, w, "r_support"), as_vector3(v, w, "r0dot"));
       },
       py::arg("R"), py::arg("r0"), py::arg("r_support"), py::arg("r0dot"),
       "(2.2): (R·τ̂)(e_ν·τ̂) for the reaction R [N], the suspension point r0 [m] moving with r0dot "
@@ -441,8 +437,8 @@ void bind_biped_balancer(py::module_& m) {
       "two_link_ik",
       [](py::handle hip, py::handle foot, double l0, double l1, const std::string& k, py::handle ref) {
         constexpr const char* w = "two_link_ik";
-        const wb::TwoLinkJoints J = wb::two_link_ik(vec3(hip, w, "hip"), vec3(foot, w, "foot"), l0, l1, knee(k, w),
-                                                    vec3(ref, w, "reference"));
+        const wb::TwoLinkJoints J = wb::two_link_ik(as_vector3(hip, w, "hip"), as_vector3(foot, w, "foot"), l0, l1, knee(k, w),
+                                                    as_vector3(ref, w, "reference"));
         py::dict d;
         d["hip"] = J.hip;
         d["knee"] = J.knee;
@@ -464,8 +460,8 @@ void bind_biped_balancer(py::module_& m) {
          py::handle ref) {
         constexpr const char* w = "three_link_ik";
         const wb::ThreeLinkJoints J =
-            wb::three_link_ik(vec3(hip, w, "hip"), vec3(foot, w, "foot"), l0, l1, l2, vec3(c, w, "ankle_direction"),
-                              knee(k, w), vec3(ref, w, "reference"));
+            wb::three_link_ik(as_vector3(hip, w, "hip"), as_vector3(foot, w, "foot"), l0, l1, l2, as_vector3(c, w, "ankle_direction"),
+                              knee(k, w), as_vector3(ref, w, "reference"));
         py::dict d;
         d["hip"] = J.hip;
         d["knee"] = J.knee;
@@ -486,7 +482,7 @@ void bind_biped_balancer(py::module_& m) {
         constexpr const char* w = "gait_feasibility";
         wb::FeasibilityOptions o;
         o.friction = friction;
-        o.normal = vec3(normal, w, "normal");
+        o.normal = as_vector3(normal, w, "normal");
         o.require_push = require_push;
         if (!leg_lengths.is_none()) {
           o.check_reach = true;

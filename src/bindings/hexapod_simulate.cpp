@@ -21,10 +21,6 @@ namespace wh = walker::hexapod;
 namespace walker::bindings {
 namespace {
 
-Eigen::Vector3d vec3(py::handle obj, const char* where, const char* name) {
-  return as_vector(obj, where, name, 3);
-}
-
 wh::SimulationOptions sim_options(const char* where, const std::string& method, double rtol,
                                   double atol, bool analytic_jacobian, long max_steps,
                                   double max_step) {
@@ -72,14 +68,14 @@ void bind_hexapod_simulate(py::module_& m) {
       .def_static(
           "step",
           [](int leg, py::handle F, double t0) {
-            return wh::Forcing::step(leg, vec3(F, "Forcing.step", "F"), t0);
+            return wh::Forcing::step(leg, as_vector3(F, "Forcing.step", "F"), t0);
           },
           py::arg("leg"), py::arg("F"), py::arg("t0") = 0.0,
           "Step on stance leg `leg` (0-based): f = F (3-vector [N]) for t >= t0 [s], 0 before.")
       .def_static(
           "pulse",
           [](int leg, py::handle impulse, double t0, double duration) {
-            return wh::Forcing::pulse(leg, vec3(impulse, "Forcing.pulse", "impulse"), t0,
+            return wh::Forcing::pulse(leg, as_vector3(impulse, "Forcing.pulse", "impulse"), t0,
                                       duration);
           },
           py::arg("leg"), py::arg("impulse"), py::arg("t0"), py::arg("duration"),
@@ -89,8 +85,8 @@ void bind_hexapod_simulate(py::module_& m) {
           "harmonic",
           [](int leg, py::handle a, double omega, py::handle b) {
             const Eigen::Vector3d bv = b.is_none() ? Eigen::Vector3d::Zero()
-                                                   : vec3(b, "Forcing.harmonic", "sin_amplitude");
-            return wh::Forcing::harmonic(leg, vec3(a, "Forcing.harmonic", "cos_amplitude"), bv,
+                                                   : as_vector3(b, "Forcing.harmonic", "sin_amplitude");
+            return wh::Forcing::harmonic(leg, as_vector3(a, "Forcing.harmonic", "cos_amplitude"), bv,
                                          omega);
           },
           py::arg("leg"), py::arg("cos_amplitude"), py::arg("omega"),

@@ -174,7 +174,7 @@ void bind_ode(py::module_& m) {
 
         wo::Integrator I(
             n,
-            [f, n](double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+            [f](double t, const Eigen::Ref<const Eigen::VectorXd>& y,
                    Eigen::Ref<Eigen::VectorXd> dy) {
               py::gil_scoped_acquire gil;
               copy_result(f(t, to_array(y)), dy, "solve", "f");

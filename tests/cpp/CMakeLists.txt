@@ -16,10 +16,12 @@ if(WALKER_TEST_UNITY)
   foreach(src IN LISTS WALKER_TEST_SOURCES)
     get_filename_component(name "${src}" NAME_WE)
     string(REGEX REPLACE "^test_([a-z0-9]+)_.*$" "\\1" domain "${name}")
-    # the hexapod analyses are the expensive headers: two groups, one per core
-    if(name MATCHES "^test_(linalg_qep|hexapod_simulate|hexapod_frequency_response|hexapod_physical)$")
+    # the hexapod analyses (and the root loci over them) are the expensive headers: two groups,
+    # one per core. Every extra TU that includes them pays their instantiation again (~90 s
+    # under clang ASan), so the locus tests join these groups rather than forming their own.
+    if(name MATCHES "^test_(linalg_qep|hexapod_simulate|hexapod_frequency_response|hexapod_physical|locus)$")
       set(domain hexapod_a)
-    elseif(domain STREQUAL "hexapod")
+    elseif(domain STREQUAL "hexapod" OR domain STREQUAL "locus")
       set(domain hexapod_b)
     endif()
     set_source_files_properties("${src}" PROPERTIES UNITY_GROUP "${domain}")

@@ -6,7 +6,16 @@
 
 #include <cstdlib>
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// A sanitizer owns malloc: GCC says so with __SANITIZE_ADDRESS__ / __SANITIZE_THREAD__, clang
+// (14 defines neither macro) with __has_feature.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define WALKER_TEST_SANITIZER_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define WALKER_TEST_SANITIZER_MALLOC 1
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(WALKER_TEST_SANITIZER_MALLOC)
 #define WALKER_TEST_COUNT_ALLOCS 1
 #else
 #define WALKER_TEST_COUNT_ALLOCS 0

@@ -40,7 +40,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-MatrixXd random_orthogonal(std::mt19937& g, Eigen::Index n) {
+MatrixXd locus_random_orthogonal(std::mt19937& g, Eigen::Index n) {
   std::normal_distribution<double> N;
   MatrixXd X(n, n);
   for (Eigen::Index j = 0; j < n; ++j)
@@ -139,7 +139,7 @@ struct Blocks {
   std::vector<double> d, a, b;
   AffineQep qep(std::mt19937& g) const {
     const auto n = static_cast<Eigen::Index>(d.size());
-    const MatrixXd Q = random_orthogonal(g, n);
+    const MatrixXd Q = locus_random_orthogonal(g, n);
     auto rot = [&](const std::vector<double>& v) {
       VectorXd x(n);
       for (Eigen::Index i = 0; i < n; ++i) x[i] = v[static_cast<std::size_t>(i)];
