@@ -124,3 +124,58 @@ TEST_CASE("biped edge: find_periodic_gait with parameters whose axis meets the p
   CHECK(std::isfinite(g.delta_phi));
   CHECK(g.residual <= 1e-12);
 }
+
+TEST_CASE("biped edge: standing_still_momentum (3.1) with a non-finite argument raises naming it, "
+          "and an overflowing L(t) raises NumericalError") {
+  // regression (issue 9, the hypothesis fuzz profile): t = NaN returned L = (nan, nan, nan)
+  using walker::biped::Body;
+  const Body body = Body::symmetric(70, 9.81, 10, 4);
+  const Eigen::Vector3d r0(0.1, 0, 1), foot(0, 0, 0), L0(0, 0, 0);
+  const double nan = std::nan("");
+  CHECK_THROWS_WITH(walker::biped::standing_still_momentum(body, r0, foot, L0, nan),
+                    Catch::Contains("argument 't': is not finite"));
+  CHECK_THROWS_WITH(walker::biped::standing_still_momentum(body, Eigen::Vector3d(nan, 0, 1), foot, L0, 1.0),
+                    Catch::Contains("argument 'r0'"));
+  CHECK_THROWS_AS(walker::biped::standing_still_momentum(body, r0, foot, L0, 1e308),
+                  walker::NumericalError);
+  // closed form: L(1) = (r0 - foot) x P, P = (0, 0, -M g)
+  const Eigen::Vector3d L = walker::biped::standing_still_momentum(body, r0, foot, L0, 1.0);
+  CHECK(L.isApprox(r0.cross(Eigen::Vector3d(0, 0, -70 * 9.81))));
+}
+
+TEST_CASE("biped edge: dimensionless_parameters of finite but huge GaitPhysical values raise "
+          "NumericalError instead of returning n0 = inf") {
+  // regression (issue 9, the hypothesis fuzz profile): V = 1.7e308 gave n0 = inf
+  walker::biped::GaitPhysical g{700, 1.7e308, 1.2, 0.1, 70, 4};
+  CHECK_THROWS_AS(walker::biped::dimensionless_parameters(g), walker::NumericalError);
+  g.V = 1.0;
+  g.A = 1e-300;
+  g.C = 1e300;  // K0 = A / C underflows to 0
+  CHECK_THROWS_WITH(walker::biped::dimensionless_parameters(g), Catch::Contains("K0 = 0"));
+  g = {700, 1.0, 1.2, 0.1, 70, 4};  // closed form n0 = P V T0^3 / A, T0 = T / 4
+  CHECK(walker::biped::dimensionless_parameters(g).n0 == Approx(700 * 0.3 * 0.3 * 0.3 / 70));
+}
+
+TEST_CASE("biped edge: floquet_multipliers of a badly scaled monodromy (entries 1e-38 next to -10) "
+          "equal the closed form 0, 1.5e +- i sqrt(10e) to O(e) (numpy's balanced eigvals agree)") {
+  // regression (issue 9, the hypothesis fuzz profile): unbalanced, Eigen's EigenSolver returned
+  // the real pair +-9.1e-8 for +-3.43e-19 i
+  const double e = 1.1754943508222875e-38;
+  Eigen::Matrix3d A;
+  A << e, e, e, e, e, e, e, -10, e;
+  // char. polynomial λ (λ² - 3e λ + e² + 10 e) (trace 3e, principal 2x2 minors 0, 0, e² + 10e,
+  // det 0): λ = 0 and 1.5 e ± i sqrt(10 e + e² - 2.25 e²)
+  const double c2 = 10 * e;
+  const Eigen::Vector3cd z = walker::biped::floquet_multipliers(A);
+  int pair = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (z[i].imag() != 0) {
+      ++pair;
+      CHECK(std::abs(std::abs(z[i].imag()) - std::sqrt(c2)) <= 1e-12 * std::sqrt(c2));
+      CHECK(std::abs(z[i].real()) <= 1e-30);
+    } else {
+      CHECK(std::abs(z[i]) <= 1e-30);
+    }
+  }
+  CHECK(pair == 2);
+}

@@ -12,6 +12,7 @@
 #include "catch.hpp"
 
 #include <walker/hexapod/characteristic_roots.hpp>
+#include <walker/hexapod/fast_slow.hpp>
 #include <walker/hexapod/isotropic_model.hpp>
 #include <walker/hexapod/physical_model.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
@@ -278,4 +279,44 @@ TEST_CASE("hexapod edge (crossing): the isotropic model at k = -1 - gamma/c = -1
   CHECK_FALSE((std::signbit(isd) && isd == 0.0));  // never -0.0
   const walker::hexapod::SmallMotionModel model = iso.to_small_motion_model();
   CHECK(walker::hexapod::stability_degree(model, ks) <= 1e-9);
+}
+
+TEST_CASE("hexapod edge: a finite gain so large that K0 + k K1 overflows (k = DBL_MAX) raises an "
+          "error naming k in fast_reduced, slow_reduced and QuadraticEigenSolver::compute_affine") {
+  // regression (issue 9, the hypothesis fuzz profile): these returned NaN roots or named the
+  // inner QEP's 'M' instead of the caller's k
+  std::mt19937 g(91);
+  const walker::hexapod::SmallMotionModel model = walker_test::random_model(g);
+  const double k = std::numeric_limits<double>::max();
+  REQUIRE(model.legs()[0].C.cwiseAbs().maxCoeff() > 1.0);  // so (1 + k) C overflows
+  REQUIRE(model.A_F().cwiseAbs().maxCoeff() > 1.0);        // so k A_F overflows
+  CHECK_THROWS_WITH(walker::hexapod::fast_reduced(model, k), Catch::Contains("fast_reduced: argument 'k'"));
+  CHECK_THROWS_WITH(walker::hexapod::slow_reduced(model, k), Catch::Contains("slow_reduced: argument 'k'"));
+  walker::linalg::QuadraticEigenSolver s;
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(2, 2);
+  s.set_mass_damping(I, I);
+  CHECK_THROWS_WITH(s.compute_affine(I, 1e10 * I, 1e300), Catch::Contains("compute_affine: argument 'k'"));
+  CHECK(s.compute_affine(I, I, 3.0).values.size() == 4);  // the solver is still usable
+  // P finite but det P_s beyond the range: NumericalError, not det_Ps = inf
+  CHECK_THROWS_AS(walker::hexapod::slow_reduced(model, 1e300), walker::NumericalError);
+  // and a gain that stays finite is unaffected
+  CHECK_NOTHROW(walker::hexapod::slow_reduced(model, 1e6));
+}
+
+TEST_CASE("hexapod edge: imaginary_axis_crossings over a p range beyond +-1e150 raises naming pmin "
+          "or pmax; over [0, 1e20] the one crossing D(p) = 0 of 1.5 z^2 + (1 - 2p) z + 1 is "
+          "refined (closed form p = 0.5, omega = sqrt(1/1.5))") {
+  // regressions (issue 9, the hypothesis fuzz profile): pmax = 1e300 added a spurious crossing
+  // at p = 7.6e284 with dre_dp = NaN (the slopes (L1) overflow); pmax = 1e20 reported the
+  // crossing unrefined at p = 0.25 (the p tolerance's floor was 1e-3 of the span). Over
+  // [0, 1e100] a spurious real crossing near 6e29 remains: the heavily damped QEP's small root
+  // (tau ~ 1e29, the open QEP limitation in test_properties_linalg_ode.py) changes sign.
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Constant(1, 1, 1.0), zero = Eigen::MatrixXd::Zero(1, 1);
+  walker::locus::AffineQep q{1.5 * one, zero, one, -2.0 * one, one, zero};
+  CHECK_THROWS_WITH(walker::locus::imaginary_axis_crossings(q, 0.0, 1e300), Catch::Contains("argument 'pmax'"));
+  CHECK_THROWS_WITH(walker::locus::imaginary_axis_crossings(q, -1e151, 0.0), Catch::Contains("argument 'pmin'"));
+  const auto c = walker::locus::imaginary_axis_crossings(q, 0.0, 1e20);
+  REQUIRE(c.size() == 1);
+  CHECK(c[0].p == Approx(0.5).epsilon(1e-10));           // D(p) = 1 - 2p = 0
+  CHECK(c[0].omega == Approx(std::sqrt(1 / 1.5)).epsilon(1e-10));  // z = +-i sqrt(K/M)
 }

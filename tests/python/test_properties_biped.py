@@ -401,3 +401,20 @@ def test_regression_axis_propagation_long_interval_terminates():
         subprocess.run([sys.executable, "-c", code], timeout=3.0, check=True)
     except subprocess.TimeoutExpired:
         raise AssertionError("propagate_axis(..., 0, 1e12, ...) still running after 3 s")
+
+
+# the hypothesis fuzz profile's findings (issue 9): finite arguments whose result overflows,
+# and a NaN time that came back as a NaN momentum
+def test_regression_gait_physical_huge_speed_raises_not_inf():
+    g = biped.GaitPhysical(P=700.0, V=1.7e308, T=0.8, y0=0.1, A=20.0, C=5.0)
+    with pytest.raises(walker.NumericalError, match="overflow"):
+        biped.dimensionless_parameters(g)
+
+
+@pytest.mark.parametrize("kw, name", [(dict(t=float("nan")), "t"), (dict(r0=[np.nan, 0, 1]), "r0"),
+                                      (dict(L0=[np.inf, 0, 0]), "L0")])
+def test_regression_standing_still_momentum_nonfinite_argument_named(kw, name):
+    args = dict(body=BODY, r0=[0.1, 0.0, 1.0], r_support=[0.0, 0.0, 0.0], L0=[0.0, 0.0, 0.0], t=1.0)
+    args.update(kw)
+    with pytest.raises(walker.InvalidArgumentError, match=f"argument '{name}'"):
+        biped.standing_still_momentum(**args)

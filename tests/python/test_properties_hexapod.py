@@ -123,13 +123,30 @@ def _model_ops(data, k, form, relayout):
     return model
 
 
+def _as_list(v):
+    """v as nested lists; a value numpy cannot make an array of (the harness's garbage, e.g.
+    ragged) is passed on as it is, for the library to reject (the harness raised numpy's
+    ValueError itself before: the hypothesis fuzz profile)."""
+    try:
+        return np.asarray(v).tolist()
+    except (ValueError, TypeError):
+        return v
+
+
+def _as_fortran(v):
+    try:
+        return np.asfortranarray(v)
+    except (ValueError, TypeError):
+        return v
+
+
 @st.composite
 def model_ops_call(draw) -> Call:
     data = draw(model_data())
     k = draw(_k)
     form = draw(st.one_of(st.just(OMIT), _forms))
     kinds = draw(st.sampled_from(["same", "list", "fortran"]))
-    relayout = {"same": lambda v: v, "list": lambda v: np.asarray(v).tolist(), "fortran": np.asfortranarray}[kinds]
+    relayout = {"same": lambda v: v, "list": _as_list, "fortran": _as_fortran}[kinds]
     if draw(st.integers(0, 2)) == 0:  # corrupt one matrix of one leg (or the body inertia)
         i = draw(st.integers(-1, len(data["legs"]) - 1))
         g = draw(st.one_of(garbage(), st.sampled_from(["neg", "asym", "nan", "shape"])))
@@ -430,7 +447,11 @@ REGISTRY = {
     "walker.hexapod.stability_degree_asymptote": Entry(hexapod.stability_degree_asymptote, calls(iso_legs, floats(1.0, 100.0), _k)),
     "walker.hexapod.section4_estimates": Entry(hexapod.section4_estimates, calls(iso_legs, floats(1.0, 100.0), _k)),
     # the small-motion model
-    "walker.hexapod.Leg": Entry(_leg_ops, leg_call(), weight=0.5),
+    # Leg is plain data: shapes are checked, values (finite, symmetric, definite) by the
+    # SmallMotionModel built from it, whose messages name the leg index (documented; the
+    # SmallMotionModel entry checks that), so a NaN entry may come back in the Leg
+    "walker.hexapod.Leg": Entry(_leg_ops, leg_call(), weight=0.5,
+                                nonfinite_ok=(r"result\.(r|L|A|A0|A_star|B|B0|C|G)$",)),
     "walker.hexapod.SmallMotionModel": Entry(_model_ops, model_ops_call(), weight=0.5),
     "walker.hexapod.characteristic_roots": Entry(hexapod.characteristic_roots, calls(
         models, _k, eigenvectors=opt(st.booleans()), left_eigenvectors=opt(st.booleans()), method=opt(_methods),
@@ -552,3 +573,26 @@ def test_regression_dominant_roots_nan_raises(roots):
     # was: [nan] returned as the dominant root (found under the clang ASan build's run)
     with pytest.raises(walker.InvalidArgumentError, match="argument 'roots': entry"):
         hexapod.dominant_roots(roots, 1)
+
+
+# the hypothesis fuzz profile's findings (issue 9): finite arguments whose result overflows
+@pytest.mark.parametrize("fn", [hexapod.fast_reduced, hexapod.slow_reduced])
+def test_regression_reduced_problems_huge_gain_name_k(fn):
+    # was: NaN roots (fast) / an error naming the inner QEP's 'M' (slow)
+    model = hexapod.build_model(MSU, *MSU_STANCE)["model"]
+    with pytest.raises(walker.InvalidArgumentError, match="argument 'k'.*overflows"):
+        fn(model, np.finfo(float).max)
+
+
+def test_regression_compute_affine_huge_gain_names_k():
+    s = walker.linalg.QuadraticEigenSolver()
+    eye = np.eye(2)
+    s.set_mass_damping(eye, eye)
+    with pytest.raises(walker.InvalidArgumentError, match="argument 'k'.*overflows"):
+        s.compute_affine(eye, 1e10 * eye, 1e300)
+
+
+def test_regression_stability_degree_asymptote_tiny_k_raises_not_inf():
+    leg = hexapod.IsotropicLeg(**MODERATE)
+    with pytest.raises(walker.NumericalError, match="overflows"):
+        hexapod.stability_degree_asymptote(leg, 10.0, 5e-324)

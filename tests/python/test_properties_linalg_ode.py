@@ -39,7 +39,7 @@ def qep_data(draw, n_max: int = 4):
     return tuple(draw(layout(X)) for X in (M, D, K))
 
 
-def _qep_check(res, M, D, K, method_requested=None) -> None:
+def _qep_check(res, M, D, K, method_requested=None, scaled=True) -> None:
     M, D, K = (np.asarray(X, dtype=float) for X in (M, D, K))
     n = M.shape[0]
     z = res.values
@@ -66,13 +66,17 @@ def _qep_check(res, M, D, K, method_requested=None) -> None:
         # backward stable (Tisseur 2000; measured ~1e-15) unless heavily damped: with
         # ||D|| >> sqrt(||M|| ||K||) the FLV-scaled linearisation is not backward stable for the
         # small eigenvalues (bug, test_regression_qep_heavily_damped_*): not checked there meanwhile
+        # Only with the scaling on (the default): the header states backward stability of the
+        # FLV-scaled linearisation; scale=False with K = 1.4e-45 returns 0, 0 for +-3e-23 i
+        # (the fuzz profile), which is what the scaling is for
         tau = nD / np.sqrt(nM * nK) if nM * nK > 0 else np.inf
-        if tau <= 100.0:
+        if tau <= 100.0 and scaled:
             assert np.all(be <= 1e-9), (be, tau)
 
 
 def qep_check(res, call: Call) -> None:
-    _qep_check(res, *call.args[:3], method_requested=call.kwargs.get("method"))
+    _qep_check(res, *call.args[:3], method_requested=call.kwargs.get("method"),
+               scaled=call.kwargs.get("scale", True) is not False)
 
 
 def _solver_ops(n, M, D, K, K1, k, method):

@@ -86,9 +86,13 @@ def _check_roots(z: np.ndarray, c: np.ndarray) -> None:
     # exact zero trailing coefficients give exact zero roots
     nz = len(c) - len(np.trim_zeros(c, "b"))
     assert np.count_nonzero(z == 0) >= nz, (z, c)
-    # backward stability: |p(z)| / sum |a_i||z|^i is a small multiple of eps
-    be = backward_error(c, z)
-    assert np.all(be <= 64 * len(c) * EPS), (be, z, c)
+    # backward stability: |p(z)| / sum |a_i||z|^i is a small multiple of eps, up to the residual
+    # |p'(z)| * 2^-1074 that rounding z to the (absolute) subnormal grid leaves (a root below
+    # ~1e-308 is only as accurate as that grid: roots([1, 2, 5e-324]) -> 0 for -2.5e-324)
+    res, mag = horner_long(c, z)
+    dres, _ = horner_long(np.polyder(c) if len(c) > 1 else np.zeros(1), z)
+    grid = np.abs(dres) * 2.0 * np.nextafter(0.0, 1.0)
+    assert np.all(res <= 64 * len(c) * EPS * mag + grid), (backward_error(c, z), z, c)
 
 
 def check_roots(out, call: Call) -> None:
@@ -153,8 +157,14 @@ def check_is_hurwitz(out, call: Call) -> None:
 
 
 def check_stability_degree(out, call: Call) -> None:
+    # documented: exactly 0 when routh_count puts roots on the axis and none to the right,
+    # else -max Re of roots() (the fuzz profile found 1e-128 (z + 1)(z^2 + 1): out = 0)
     z = poly.roots(call.args[0])
-    assert out == -np.max(z.real) if len(z) else True
+    rc = poly.routh_count(call.args[0])
+    if rc.right == 0 and rc.imaginary > 0:
+        assert out == 0.0, (out, rc)
+    else:
+        assert out == -np.max(z.real), (out, z)
 
 
 def check_hurwitz_minors(out, call: Call) -> None:

@@ -85,7 +85,15 @@ inline BalancerAcceleration balancer_acceleration(const Body& body, const Eigen:
 inline Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Vector3d& r0,
                                                const Eigen::Vector3d& r_support,
                                                const Eigen::Vector3d& L0, double t) {
-  return L0 + t * (r0 - r_support).cross(body.gravity_force());  // (3.1)
+  constexpr const char* where = "standing_still_momentum";
+  require_finite(r0, where, "r0");
+  require_finite(r_support, where, "r_support");
+  require_finite(L0, where, "L0");
+  require(std::isfinite(t), arg_context(where, "t"), "is not finite (", t, ")");
+  const Eigen::Vector3d L = L0 + t * (r0 - r_support).cross(body.gravity_force());  // (3.1)
+  require<NumericalError>(L.allFinite(), where, ": L(t) overflows the floating-point range (t = ", t,
+                          ", |r0 - r_support| = ", (r0 - r_support).norm(), ")");
+  return L;
 }
 
 }  // namespace walker::biped

@@ -20,6 +20,7 @@
 #include <walker/biped/approximations.hpp>
 #include <walker/biped/reduced_model.hpp>
 #include <walker/error.hpp>
+#include <walker/linalg/detail/balance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -397,7 +398,13 @@ inline Eigen::Matrix3d monodromy_matrix(const ReducedParams& p, const TaylorOpti
 /// Floquet multipliers = eigenvalues of the monodromy matrix (for a rotation: 1, e^{±iα}).
 inline Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
   require_finite(monodromy, "floquet_multipliers", "monodromy");
-  Eigen::EigenSolver<Eigen::Matrix3d> es(monodromy, false);
+  // balanced first (D^-1 A D, D powers of 2: the same eigenvalues), as LAPACK's dgeev does:
+  // Eigen's EigenSolver does not balance, and entries 1e-38 next to -10 gave real multipliers
+  // +-9e-8 for +-3.4e-19 i (the hypothesis fuzz profile, issue 9)
+  Eigen::MatrixXd balanced = monodromy;
+  Eigen::VectorXd scaling = Eigen::VectorXd::Ones(3);
+  linalg::detail::balance(balanced, scaling);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(balanced, false);
   require<NumericalError>(es.info() == Eigen::Success,
                           "floquet_multipliers: the eigenvalue iteration did not converge");
   return es.eigenvalues();

@@ -80,6 +80,9 @@ inline FastReduced fast_reduced(const SmallMotionModel& model, double k, bool co
   f.Lambda -= U.transpose() * X;                             // Λ1 (2.5)
   f.Lambda = linalg::sym(f.Lambda);
   f.Ncal.noalias() -= k * (X.transpose() * V);               // 𝓝1 (2.5)
+  // finite k can still overflow 𝓝 (k = 1e300, the hypothesis fuzz profile, issue 9)
+  require(f.Ncal.allFinite(), arg_context("fast_reduced", "k"),
+          "the stiffness term (1+k) C - k U'A_q^{-1}L'C (2.5) overflows the floating-point range at k = ", k);
   if (compute_roots) f.roots = linalg::quadratic_eigen(f.Lambda, f.Mcal, f.Ncal).values;  // (2.4)
   return f;
 }
@@ -93,11 +96,18 @@ inline SlowReduced slow_reduced(const SmallMotionModel& model, double k) {
   s.Bq = model.B_q();
   s.Gq = model.G_q();
   s.P = s.Aq + k * s.AF;
+  // finite k can still overflow P (k = 1e300, the hypothesis fuzz profile, issue 9)
+  require(s.P.allFinite(), arg_context("slow_reduced", "k"),
+          "P = A_q + k A_F (2.10) overflows the floating-point range at k = ", k);
   s.Ps = linalg::sym(s.P);
   s.Pa = linalg::asym(s.P);
   s.min_eig_Ps = linalg::lambda_min(s.Ps);
   s.Ps_positive_definite = s.min_eig_Ps > 0;
   s.det_Ps = s.Ps.determinant();
+  // det of a finite P_s can overflow (k = 1e300: 6 eigenvalues ~ 1e300; the hypothesis fuzz
+  // profile, issue 9)
+  require<NumericalError>(std::isfinite(s.det_Ps), "slow_reduced: det P_s overflows the "
+                          "floating-point range at k = ", k, " (λmin(P_s) = ", s.min_eig_Ps, ")");
   s.roots = linalg::quadratic_eigen(s.P, s.Bq, s.Gq).values;  // (2.10)
   return s;
 }

@@ -295,6 +295,9 @@ class QuadraticEigenSolver {
     check_stiffness(K1, where, "K1");
     if (!std::isfinite(k)) fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
     K_ = K0 + k * K1;
+    // finite K0, K1 and k can still overflow (k = 1e300, the hypothesis fuzz profile, issue 9)
+    if (!K_.allFinite())
+      fail<InvalidArgument>(arg_context(where, "k"), "K0 + k K1 overflows the floating-point range at k = ", k);
     return run(opts, where);
   }
 

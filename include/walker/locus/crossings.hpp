@@ -21,6 +21,7 @@
 //       by the roots at its midpoint; a crossing point has a root on the axis (never stable);
 //       pmin and pmax are tested directly (closed ends when stable).
 // Every function takes an AffineQep or a QepCallback (locus/qep_callback.hpp).
+// Range: |pmin|, |pmax| <= 1e150 (the slopes (L1) overflow beyond).
 // Limitation: a root through infinity (det M(p) = 0, possible only when M1 != 0) is not a
 // crossing here; such families should be split at the real roots of det(M0 + p M1).
 #pragma once
@@ -150,6 +151,12 @@ inline void check_range(double pmin, double pmax, const char* where) {
   require(std::isfinite(pmax), arg_context(where, "pmax"), "is not finite (", pmax, ")");
   require(pmin < pmax, arg_context(where, "pmin"), "must be < pmax, got pmin = ", pmin,
           ", pmax = ", pmax);
+  // The refinement's slopes dz/dp (L1) square z, which grows like p: past ~1e150 they overflow
+  // (pmax = 1e300 reported a spurious crossing at p = 7.6e284 with dre_dp = NaN: the hypothesis
+  // fuzz profile, issue 9)
+  constexpr double kMaxAbsP = 1e150;
+  require(std::abs(pmin) <= kMaxAbsP, arg_context(where, "pmin"), "must lie in [-1e150, 1e150], got ", pmin);
+  require(std::abs(pmax) <= kMaxAbsP, arg_context(where, "pmax"), "must lie in [-1e150, 1e150], got ", pmax);
 }
 
 /// z is the lower copy of a conjugate pair (its upper partner carries the crossing). A real root
@@ -185,7 +192,9 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
     }
   if (brs.empty()) return {};
   const double span = std::abs(loc.p[loc.p.size() - 1] - loc.p[0]);
-  const double pscale = 1e-3 * span;
+  // the absolute floor of the p tolerance: 1e-3 span, at most 1 (a span of 1e20 made it 1e17
+  // and a crossing at p = 0.5 was reported unrefined at 0.25: the hypothesis fuzz profile)
+  const double pscale = std::min(1e-3 * span, 1.0);
   const unsigned T = detail::resolve_threads(options.threads);
   std::vector<detail::PointSolver> solvers;
   for (unsigned w = 0; w < std::min<std::size_t>(T, brs.size()); ++w)

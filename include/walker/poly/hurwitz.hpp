@@ -28,7 +28,10 @@
 // FLOATING POINT: every chain coefficient carries a first-order running rounding-error bound.
 // A leading coefficient whose magnitude is not above its bound has an uncertain sign; then the
 // whole count is recomputed in double-double arithmetic (detail/double_double.hpp, ~106 bits).
-// What remains uncertain: an entry still within its double-double bound is taken as EXACTLY
+// Still uncertain in double-double (huge quotients, e.g. a coefficient 1e-100 or subnormal
+// next to O(1) ones, can leave entries within their bounds): when roots()' inclusion discs
+// are disjoint and all miss the axis they decide the count, and it is returned if it differs
+// from the chain's. Otherwise an entry still within its double-double bound is taken as EXACTLY
 // zero (degenerate case). So a polynomial whose true chain entry is nonzero but below ~1e-30
 // relative (roots within ~1e-30 relative of the imaginary axis, or of forming a symmetric
 // pair) may be classified as having roots on the axis. Coefficients are taken as exact.
@@ -315,7 +318,13 @@ RouthCount routh_count(const Polynomial<Scalar>& p) {
   // subnormal) next to O(1) ones (issue 9). Root inclusions that keep every root off the axis
   // decide the count exactly; when they do not, roots are within the bounds of the axis and
   // the degenerate reading above stands.
-  if ((uncertain || !ok) && detail::count_by_root_inclusions<Scalar>(a, rc)) return rc;
+  // Where they agree with the chain, the chain's reading stands (with its degenerate flag: an
+  // exact zero first-column entry is degenerate although no root is on the axis).
+  RouthCount by_roots;
+  if ((uncertain || !ok) && detail::count_by_root_inclusions<Scalar>(a, by_roots) &&
+      (!ok || by_roots.left != rc.left || by_roots.imaginary != rc.imaginary ||
+       by_roots.right != rc.right))
+    return by_roots;
   if (!ok)
     fail<NumericalError>("routh_count: inconsistent root counts even in double-double "
                          "arithmetic (degree ", a.size() - 1, ")");
