@@ -304,7 +304,7 @@ TEST_CASE("hexapod edge: a finite gain so large that K0 + k K1 overflows (k = DB
 }
 
 TEST_CASE("hexapod edge: imaginary_axis_crossings over a p range beyond +-1e150 raises naming pmin "
-          "or pmax; over [0, 1e20] the one crossing D(p) = 0 of 1.5 z^2 + (1 - 2p) z + 1 is "
+          "or pmax, and over [0, 1e20] the one crossing D(p) = 0 of 1.5 z^2 + (1 - 2p) z + 1 is "
           "refined (closed form p = 0.5, omega = sqrt(1/1.5))") {
   // regressions (issue 9, the hypothesis fuzz profile): pmax = 1e300 added a spurious crossing
   // at p = 7.6e284 with dre_dp = NaN (the slopes (L1) overflow); pmax = 1e20 reported the
