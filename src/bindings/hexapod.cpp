@@ -476,7 +476,7 @@ void bind_small_motion(py::module_& m) {
         py::gil_scoped_release release;
         return Eigen::VectorXcd(wh::dominant_roots(r, count));
       },
-      py::arg("roots"), py::arg("count"),
+      py::arg("roots"), py::arg("count").noconvert(),
       "The `count` entries of the 1-D complex `roots` with the largest real parts (ties: smaller\n"
       "|imag| first). A NaN entry raises InvalidArgumentError; +-inf entries are ordered.");
 }
