@@ -9,7 +9,8 @@ PY := $(VENV)/bin/python
 # Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
 export OPENBLAS_NUM_THREADS ?= 1
 
-.PHONY: setup demo test test-cpp test-example test-sanitize test-python test-pip test-tsan test-valgrind test-static bench fuzz clean
+# test-<stage> goes through the pattern rule below (make skips implicit rules for .PHONY targets)
+.PHONY: setup demo test test-sanitize bench fuzz clean
 
 setup:
 	@bash scripts/setup.sh
@@ -20,32 +21,16 @@ demo: setup
 test: setup
 	@bash scripts/run_tests.sh
 
-test-cpp: setup
-	@bash scripts/run_tests.sh cpp
-
-test-example: setup
-	@bash scripts/run_tests.sh example
+# one stage of scripts/run_tests.sh: make test-cpp, test-example, test-tsan, test-valgrind,
+# test-static, test-python, test-pip, ...
+test-%: setup
+	@bash scripts/run_tests.sh $*
 
 # the C++ tests and the whole Python suite under ASan + UBSan (make test runs the Python tests'
 # error/edge/fuzz-corpus/property selection, for CI time)
 test-sanitize: setup
 	@bash scripts/run_tests.sh sanitize
 	@PYSAN_TESTS=tests/python bash scripts/run_tests.sh pysan
-
-test-tsan: setup
-	@bash scripts/run_tests.sh tsan
-
-test-valgrind: setup
-	@bash scripts/run_tests.sh valgrind
-
-test-static: setup
-	@bash scripts/run_tests.sh static
-
-test-python: setup
-	@bash scripts/run_tests.sh python
-
-test-pip: setup
-	@bash scripts/run_tests.sh pip
 
 bench: setup
 	@bash scripts/run_benchmarks.sh
