@@ -1075,7 +1075,7 @@ def characteristic_roots(model: SmallMotionModel, k: typing.SupportsFloat | typi
     'qz' (as quadratic_eigen); condition_numbers: eigenvalue condition numbers (implies both
     eigenvector sets). Releases the GIL.
     """
-def dominant_roots(roots: typing.Any, count: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, 1]"]:
+def dominant_roots(roots: typing.Any, count: int) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, 1]"]:
     """
     The `count` entries of the 1-D complex `roots` with the largest real parts (ties: smaller
     |imag| first). A NaN entry raises InvalidArgumentError; +-inf entries are ordered.
