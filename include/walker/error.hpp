@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -83,10 +84,24 @@ inline void require(bool condition, const Parts&... parts) {
   if (!condition) fail<E>(parts...);
 }
 
-/// Message prefix "where: argument 'name': " used by every argument check.
-inline std::string arg_context(const char* where, const char* name) {
-  return std::string(where) + ": argument '" + name + "': ";
+/// The message prefix "where: argument 'name': " of every argument check, held as two
+/// pointers and streamed only when a check fails: a passing require(cond, arg_context(...), ...)
+/// builds no string and does not allocate (the allocation-free loops call the same checks).
+/// Both strings must outlive the check (string literals do).
+struct ArgContext {
+  const char* where;
+  const char* name;
+  std::string str() const { return std::string(where) + ": argument '" + name + "': "; }
+  operator std::string() const { return str(); }  // NOLINT(google-explicit-constructor)
+};
+
+inline std::ostream& operator<<(std::ostream& os, const ArgContext& c) {
+  return os << c.where << ": argument '" << c.name << "': ";
 }
+
+/// The prefix "where: argument 'name': " (see ArgContext), e.g.
+///   require(n >= 3, arg_context("SmallMotionMatrices", "num_legs"), "got ", n);
+inline ArgContext arg_context(const char* where, const char* name) { return {where, name}; }
 
 /// Require every entry of an Eigen expression (or scalar range) to be finite.
 template <class Derived>

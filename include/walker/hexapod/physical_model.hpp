@@ -99,7 +99,7 @@ inline void require_finite_vec(const Eigen::Vector3d& v, const std::string& who,
 
 /// Validate one leg (InvalidArgument naming `where`, the leg index and the field).
 inline void validate(const PhysicalLeg& leg, const char* where = "validate", int index = -1) {
-  const std::string who = arg_context(where, "legs") +
+  const std::string who = arg_context(where, "legs").str() +
                           (index >= 0 ? "leg " + std::to_string(index) + ": " : std::string());
   detail::require_finite_vec(leg.suspension, who, "suspension");
   require(leg.side == 1.0 || leg.side == -1.0, who, "'side' must be +1 or -1, got ", leg.side);
