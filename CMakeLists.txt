@@ -30,17 +30,38 @@ option(WALKER_SUNDIALS_STATIC "Link the static SUNDIALS libraries (for wheels)" 
 set(WALKER_SUNDIALS_SOLVER cvode CACHE STRING "SUNDIALS integrator library: cvode or cvodes")
 option(WALKER_SANITIZE "Build tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+option(WALKER_BUILD_INSTANCES "Build the compiled double instances (walker::compiled)" ON)
+option(WALKER_WITH_SUNDIALS "Build the CVODE layer (walker::walker, walker::compiled)" ON)
+
 include(GNUInstallDirs)
 include(cmake/WalkerDependencies.cmake)
 
 # ---------------------------------------------------------------- the library
-add_library(walker INTERFACE)
-add_library(walker::walker ALIAS walker)
-target_include_directories(walker INTERFACE
+# Header-only targets (walker/instance.hpp: every analysis is a template, instantiated where
+# it is called):
+#   walker::core      every domain but the CVODE layer: Eigen only, no SUNDIALS
+#   walker::walker    everything, with SUNDIALS CVODE (walker/ode, hexapod/simulate.hpp,
+#                     biped/balancer_simulate.hpp)
+# Compiled instances (optional, WALKER_BUILD_INSTANCES): the double instances of those
+# templates in static libraries; linking one defines WALKER_PRECOMPILED, so the consumer's
+# translation units compile none of the bodies:
+#   walker::core_compiled   the instances of walker::core
+#   walker::compiled        all of them (with walker::core_compiled)
+
+add_library(walker_core INTERFACE)
+add_library(walker::core ALIAS walker_core)
+target_include_directories(walker_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(walker INTERFACE cxx_std_17)
-walker_link_dependencies(walker)
+target_compile_features(walker_core INTERFACE cxx_std_17)
+target_link_libraries(walker_core INTERFACE Eigen3::Eigen Threads::Threads)
+
+if(WALKER_WITH_SUNDIALS)
+  add_library(walker INTERFACE)
+  add_library(walker::walker ALIAS walker)
+  target_link_libraries(walker INTERFACE walker_core)
+  walker_link_sundials(walker)
+endif()
 
 # Warnings for walker's own targets (not for consumers).
 add_library(walker_warnings INTERFACE)
@@ -52,8 +73,32 @@ if(WALKER_SANITIZE)
   target_link_options(walker_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-
-target_link_libraries(walker INTERFACE Threads::Threads)
+if(WALKER_BUILD_INSTANCES)
+  # src/instances/*.cpp: each defines WALKER_INSTANTIATE_<key> for the headers it instantiates
+  # (one file per group of headers, so the library compiles in parallel). Never unity-built:
+  # a header included once under #pragma once cannot be instantiated by a second file.
+  set(_walker_core_instances poly linalg hexapod_model hexapod_physical biped locus)
+  set(_walker_ode_instances ode hexapod_simulate biped_simulate)
+  list(TRANSFORM _walker_core_instances REPLACE "(.+)" "src/instances/\\1.cpp")
+  list(TRANSFORM _walker_ode_instances REPLACE "(.+)" "src/instances/\\1.cpp")
+  include(cmake/WalkerInstanceCheck.cmake)
+  walker_check_instances(${_walker_core_instances} ${_walker_ode_instances})
+  add_library(walker_core_compiled STATIC ${_walker_core_instances})
+  add_library(walker::core_compiled ALIAS walker_core_compiled)
+  target_link_libraries(walker_core_compiled PUBLIC walker_core PRIVATE $<BUILD_INTERFACE:walker_warnings>)
+  target_compile_definitions(walker_core_compiled PUBLIC WALKER_PRECOMPILED)
+  set(_walker_compiled_targets walker_core_compiled)
+  if(WALKER_WITH_SUNDIALS)
+    add_library(walker_compiled STATIC ${_walker_ode_instances})
+    add_library(walker::compiled ALIAS walker_compiled)
+    target_link_libraries(walker_compiled PUBLIC walker walker_core_compiled
+                          PRIVATE $<BUILD_INTERFACE:walker_warnings>)
+    list(APPEND _walker_compiled_targets walker_compiled)
+  endif()
+  # PIC: the Python extension links them
+  set_target_properties(${_walker_compiled_targets} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                        UNITY_BUILD OFF)
+endif()
 
 # ---------------------------------------------------------------- Python
 if(WALKER_BUILD_PYTHON)
@@ -74,14 +119,33 @@ endif()
 if(WALKER_IS_TOP_LEVEL AND NOT SKBUILD)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY include/walker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS walker EXPORT walkerTargets)
-  install(EXPORT walkerTargets NAMESPACE walker:: FILE walkerTargets.cmake
+  # two export sets: the config loads the SUNDIALS one only when the ode component is wanted
+  set(_walker_core_export walker_core)
+  set(_walker_ode_export)
+  if(WALKER_WITH_SUNDIALS)
+    list(APPEND _walker_ode_export walker)
+  endif()
+  if(WALKER_BUILD_INSTANCES)
+    list(APPEND _walker_core_export walker_core_compiled)
+    if(WALKER_WITH_SUNDIALS)
+      list(APPEND _walker_ode_export walker_compiled)
+    endif()
+  endif()
+  install(TARGETS ${_walker_core_export} EXPORT walkerCoreTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT walkerCoreTargets NAMESPACE walker:: FILE walkerCoreTargets.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+  if(WALKER_WITH_SUNDIALS)
+    install(TARGETS ${_walker_ode_export} EXPORT walkerOdeTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(EXPORT walkerOdeTargets NAMESPACE walker:: FILE walkerOdeTargets.cmake
+            DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+  endif()
   configure_package_config_file(cmake/walkerConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/walkerConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/walkerConfigVersion.cmake
-    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/walkerConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/walkerConfigVersion.cmake
                 cmake/WalkerDependencies.cmake

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""walker.locus (root locus, issue 7) against the same computation written with numpy/scipy,
+"""walker.locus (root locus) against the same computation written with numpy/scipy,
 on the six-leg MSU hexapod (n = 24, 48 roots), ratios measured in one run; prints a markdown
 table.
 

@@ -38,7 +38,7 @@ echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 .venv/bin/python benchmarks/bench_hexapod_map.py --out "$out/bench_hexapod_map.md"
 
-# walker.locus (issue 7): a 10^4-gain tracked root locus (1 and 2 threads) against a scipy
+# walker.locus: a 10^4-gain tracked root locus (1 and 2 threads) against a scipy
 # eigvals loop + python-control's greedy sorting, and locus + all imaginary-axis crossings to
 # 1e-10 against the dense grid + scipy bisection, on the six-leg MSU machine
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"

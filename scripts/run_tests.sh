@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Every test of walker, in stages (all by default, or the ones named):
 #   cpp       Release build of the Catch2 tests, run by ctest
-#   example   install walker into a temporary prefix; build and run examples/controller
-#             against it with find_package(walker)
+#   example   build and install walker (with its compiled instances) into a temporary prefix;
+#             build and run examples/controller against it with find_package(walker), header-only
+#             (walker::walker) and precompiled (walker::compiled), and examples/core_consumer
+#             (find_package(walker COMPONENTS core), no SUNDIALS anywhere)
 #   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer (in the
 #             default run this is the C++ test run: the Release build (`cpp`) is left to
 #             `make test-cpp`, so CI compiles the C++ tests once and stays under 25 minutes;
 #             the Release code path is what the python and pip stages test)
-#   sundials7 the CVODE-layer Catch2 tests (test_ode*) compiled, linked and run against SUNDIALS 7.9 (the static
-#             libraries, headers and CMake package inside the PyPI wheel sundials4py)
+#   sundials7 the CVODE-layer Catch2 tests (test_ode*) compiled header-only, linked and run against
+#             SUNDIALS 7.9 (the static libraries, headers and CMake package inside the PyPI wheel
+#             sundials4py)
 #   python    pytest on the package installed in .venv (incl. 10^4 hypothesis cases, the fuzz
 #             corpus replay, thread stress, the report in headless Chromium)
 #   pysan     pytest on walker._core built with ASan + UBSan (scripts/sanitize_python.sh; the
@@ -48,18 +51,35 @@ for stage in "${stages[@]}"; do
     ctest --test-dir build/cpp -j "$JOBS" --output-on-failure
     ;;
   example)
-    section "installed package: examples/controller against find_package(walker)"
+    section "installed package: the examples against find_package(walker), header-only and precompiled"
     prefix=$(mktemp -d /tmp/walker-prefix.XXXXXX)
-    cmake -S . -B build/install -G Ninja -DWALKER_BUILD_TESTS=OFF >/dev/null
+    # the compiled instances (walker::compiled) are built here: Release, no tests
+    cmake -S . -B build/install -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=OFF >/dev/null
+    cmake --build build/install -j "$JOBS"
     cmake --install build/install --prefix "$prefix" >/dev/null
-    rm -rf build/example
+    rm -rf build/example build/core_consumer
     # warnings are errors; no build type: -O2 with assertions, which Eigen's
-    # EIGEN_RUNTIME_NO_MALLOC check needs (examples/controller/CMakeLists.txt). The program
+    # EIGEN_RUNTIME_NO_MALLOC check needs (examples/controller/CMakeLists.txt). Each program
     # exits non-zero if its online loop allocated or disagrees with the allocating path.
     cmake -S examples/controller -B build/example -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
           -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     cmake --build build/example -j "$JOBS"
+    echo "-- controller (header-only: walker::walker)"
     ./build/example/controller
+    echo "-- controller_compiled (walker::compiled)"
+    ./build/example/controller_compiled
+    # the analyses without SUNDIALS: find_package(walker COMPONENTS core) with SUNDIALS
+    # unfindable and its headers shadowed by #error stand-ins
+    cmake -S examples/core_consumer -B build/core_consumer -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+          -DCMAKE_DISABLE_FIND_PACKAGE_SUNDIALS=ON -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
+    cmake --build build/core_consumer -j "$JOBS"
+    if grep -qE 'libsundials|-lsundials' build/core_consumer/build.ninja; then
+      echo "examples/core_consumer links or includes SUNDIALS" >&2; exit 1
+    fi
+    echo "-- core_header_only (walker::core)"
+    ./build/core_consumer/core_header_only
+    echo "-- core_compiled (walker::core_compiled)"
+    ./build/core_consumer/core_compiled
     rm -rf "$prefix"
     ;;
   sanitize)
@@ -88,7 +108,7 @@ for stage in "${stages[@]}"; do
     fi
     cmake -S . -B "$s7/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
           -DSUNDIALS_DIR="$PWD/$s7/prefix/lib64/cmake/sundials" -DWALKER_SUNDIALS_SOLVER=cvodes \
-          -DWALKER_TEST_SUNDIALS4PY_SHIM=ON -DWALKER_TEST_GLOB="test_ode*.cpp" \
+          -DWALKER_TEST_SUNDIALS4PY_SHIM=ON -DWALKER_TEST_GLOB="test_ode*.cpp" -DWALKER_BUILD_INSTANCES=OFF \
           -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     grep -q '"7\.' "$s7/prefix/include/sundials/sundials_config.h"
     cmake --build "$s7/build" -j "$JOBS"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Static analysis (issue 9): cppcheck and clang-tidy over include/ and src/bindings, zero
+# Static analysis: cppcheck and clang-tidy over include/ and src/bindings, zero
 # findings (any finding fails the script, exit 1).
-#  1. cppcheck (warning, performance, portability) on include/ and src/bindings.
+#  1. cppcheck (warning, performance, portability) on include/, src/bindings and src/instances.
 #  2. clang-tidy with the check set in .clang-tidy (bugprone-*, performance-*, a bug-finding
 #     subset of readability-*; each disabled check justified there) over
 #     (a) every header of include/walker (the umbrella walker/walker.hpp, included by one of the
@@ -48,7 +48,7 @@ run_cppcheck() {
     if cppcheck --std=c++17 --language=c++ --enable=warning,performance,portability \
             --inline-suppr --error-exitcode=1 --suppress=missingIncludeSystem \
             --suppress=missingReturn \
-            --quiet -j "$JOBS" -I include include src/bindings; then
+            --quiet -j "$JOBS" -I include include src/bindings src/instances; then
         echo "cppcheck: 0 findings ($((SECONDS - t)) s)"
     else
         echo "cppcheck: FINDINGS above ($((SECONDS - t)) s)"; status=1

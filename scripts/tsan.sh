@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer over walker's std::thread pools (issue 9): the Catch2 tests that run them,
+# ThreadSanitizer over walker's std::thread pools: the Catch2 tests that run them,
 # built in build/tsan-clang with -fsanitize=thread, then run with halt_on_error (any report fails).
 #
 # The pools: walker::locus::detail::parallel_for (root_locus, root_locus_adaptive,
@@ -32,7 +32,7 @@ cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER="$SAN_C
       -DCMAKE_CXX_FLAGS="-O1 -fsanitize=thread -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
       -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
-      -DWALKER_TEST_GLOB="test_locus_threads_stress.cpp;test_poly_batch.cpp;test_ode_integrator.cpp" \
+      -DWALKER_TEST_GLOB="test_parallel_for.cpp;test_locus_threads_stress.cpp;test_poly_batch.cpp;test_ode_integrator.cpp" \
       >/dev/null
 cmake --build "$B" -j "$JOBS" --target walker_tests
 t1=$SECONDS

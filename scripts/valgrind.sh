@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# valgrind memcheck over one representative C++ test binary (issue 9): no leaks (definite or
+# valgrind memcheck over one representative C++ test binary: no leaks (definite or
 # indirect), no invalid reads or writes, no uses of uninitialised values. Built in
 # build/valgrind-clang at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
 # compile time) from the test files of three domains (the hexapod model group was dropped to keep

@@ -1,5 +1,7 @@
 // Counting replacements of every global operator new and delete: plain, array, nothrow,
-// aligned (C++17 std::align_val_t), aligned nothrow, and the sized deletes.
+// aligned (C++17 std::align_val_t), aligned nothrow, and the sized deletes; and, on glibc,
+// counting wrappers of malloc, calloc and realloc (forwarding to glibc's own), which see the
+// allocations of compiled code too (Eigen's go through std::malloc).
 #include "alloc_count.hpp"
 
 #include <atomic>
@@ -7,7 +9,7 @@
 #include <new>
 
 namespace {
-std::atomic<long> g_new{0}, g_delete{0};
+std::atomic<long> g_new{0}, g_delete{0}, g_malloc{0};
 
 void* allocate(std::size_t n) {
   g_new.fetch_add(1, std::memory_order_relaxed);
@@ -32,6 +34,14 @@ void* or_throw(void* p) {
 namespace controller {
 long operator_new_calls() { return g_new.load(); }
 long operator_delete_calls() { return g_delete.load(); }
+long malloc_calls() { return g_malloc.load(); }
+bool malloc_counted() {
+#ifdef __GLIBC__
+  return true;
+#else
+  return false;
+#endif
+}
 }  // namespace controller
 
 void* operator new(std::size_t n) { return or_throw(allocate(n)); }
@@ -59,3 +69,23 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
 void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+
+#ifdef __GLIBC__
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t n) noexcept {
+  g_malloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  g_malloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) noexcept {
+  g_malloc.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+}
+#endif

@@ -8,9 +8,10 @@
 // (1-based; one workspace per stance set: the sizes differ).
 //
 // Checks (the program's exit status):
-//   * no heap allocation in the loop: the counting operator new (alloc_count.cpp) sees 0
-//     calls, and Eigen's own check (EIGEN_RUNTIME_NO_MALLOC, set_is_malloc_allowed(false)
-//     around the loop; an Eigen heap allocation aborts the program) is active;
+//   * no heap allocation in the loop: the counting operator new and malloc (alloc_count.cpp)
+//     see 0 calls, and in the header-only build Eigen's own check (EIGEN_RUNTIME_NO_MALLOC,
+//     set_is_malloc_allowed(false) around the loop; an Eigen heap allocation aborts the
+//     program) is active as well;
 //   * every 10th tick is recomputed on the allocating library path — build_model(),
 //     stability_degree(), fast_metelitsyn(), slow_metelitsyn() — and must agree to 1e-10
 //     (relative to max(1, |value|)).
@@ -154,12 +155,17 @@ bool online_loop() {
   std::vector<double> t_update(kTicks), t_eval(kTicks);
   Worst worst_delta, worst_fast, worst_slow;
   int fast_holds = 0, slow_holds = 0, fast_exact = 0, slow_exact = 0, stable_ticks = 0;
-  {  // the counter counts
-    const long before = operator_new_calls();
+  {  // the counters count
+    const long before = operator_new_calls(), mbefore = malloc_calls();
     std::vector<int>* volatile p = new std::vector<int>(16);
     delete p;
     if (operator_new_calls() - before < 2) {
       std::printf("FAILED: the counting operator new does not count\n");
+      return false;
+    }
+    const Eigen::VectorXd v = Eigen::VectorXd::Ones(64);
+    if (malloc_counted() && malloc_calls() - mbefore < 3) {
+      std::printf("FAILED: the counting malloc does not count (%.0f)\n", v.sum());
       return false;
     }
   }
@@ -182,6 +188,7 @@ bool online_loop() {
 
   // ---- the loop: no allocation from here ...
   const long news_before = operator_new_calls(), deletes_before = operator_delete_calls();
+  const long mallocs_before = malloc_calls();
   const Clock::time_point loop_start = Clock::now();
   const std::clock_t cpu_start = std::clock();
   {
@@ -211,10 +218,11 @@ bool online_loop() {
   // ---- ... to here
   const long loop_news = operator_new_calls() - news_before;
   const long loop_deletes = operator_delete_calls() - deletes_before;
+  const long loop_mallocs = malloc_calls() - mallocs_before;
 
   // ---- a second pass with the bounds only (no allocation either; same bounds bit for bit)
   long bounds_differ = 0;
-  const long news_before2 = operator_new_calls();
+  const long news_before2 = operator_new_calls(), mallocs_before2 = malloc_calls();
   const std::clock_t cpu_start2 = std::clock();
   {
     const NoEigenMalloc no_malloc;
@@ -231,6 +239,7 @@ bool online_loop() {
   const double bounds_cpu_us =
       1e6 * static_cast<double>(std::clock() - cpu_start2) / CLOCKS_PER_SEC / kTicks;
   const long bounds_news = operator_new_calls() - news_before2;
+  const long bounds_mallocs = malloc_calls() - mallocs_before2;
 
   double sum_u = 0, sum_e = 0, max_tick = 0;
   for (int t = 0; t < kTicks; ++t) {
@@ -245,9 +254,10 @@ bool online_loop() {
               "loaded machine); %s the 1000 us budget of a 1 kHz loop\n",
               per_tick, sum_u / kTicks, sum_e / kTicks, loop_cpu_us / kTicks, max_tick,
               max_tick < 1000 ? "every tick within" : "not every tick within");
-  std::printf("heap allocations in the loop: %ld operator new, %ld operator delete; Eigen's "
-              "malloc check %s\n",
-              loop_news, loop_deletes, eigen_check);
+  std::printf("heap allocations in the loop: %ld operator new, %ld operator delete, %ld malloc "
+              "(%s); Eigen's malloc check %s\n",
+              loop_news, loop_deletes, loop_mallocs, malloc_counted() ? "counted" : "not counted",
+              eigen_check);
   std::printf("without the per-eigenvector test (bounds only): %.1f us CPU per tick, %ld "
               "operator new, %ld ticks whose bounds differ from the full pass\n",
               bounds_cpu_us, bounds_news, bounds_differ);
@@ -311,8 +321,12 @@ bool online_loop() {
                 bounds_differ);
     ok = false;
   }
-  if (!eigen_active) {
-    std::printf("FAILED: Eigen's malloc check was not active: build with EIGEN_RUNTIME_NO_MALLOC "
+  if (loop_mallocs != 0 || bounds_mallocs != 0) {
+    std::printf("FAILED: the loop called malloc %ld + %ld times\n", loop_mallocs, bounds_mallocs);
+    ok = false;
+  }
+  if (!eigen_active && !malloc_counted()) {
+    std::printf("FAILED: no malloc check was active: build with EIGEN_RUNTIME_NO_MALLOC "
                 "and without NDEBUG (examples/controller/CMakeLists.txt does)\n");
     ok = false;
   }

@@ -6,7 +6,10 @@
 //   walker/ode      SUNDIALS CVODE integration (6.x and 7.x)
 //   walker/hexapod  small motions of a walking machine with force feedback
 //   walker/biped    the biped balancer: comfortable gait, reduced model (4.7), periodic gait
+//   walker/locus    root loci and exact stability boundaries of QEP families over a gain
 // Errors: walker/error.hpp (one walker::Error hierarchy, thrown everywhere).
+// walker/core.hpp is the same without the time domain (no SUNDIALS); walker/instance.hpp says
+// how the analyses are compiled (on use, header-only; or once, in walker::compiled).
 #pragma once
 
 #include "walker/biped.hpp"

@@ -5,7 +5,12 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(_core MODULE
   module.cpp arrays.cpp errors.cpp poly.cpp ode.cpp linalg.cpp hexapod.cpp hexapod_simulate.cpp hexapod_physical.cpp
   biped.cpp biped_balancer.cpp locus.cpp)
-target_link_libraries(_core PRIVATE walker::walker walker_warnings)
+# the compiled instances: the binding TUs compile none of the analyses' bodies
+if(TARGET walker::compiled)
+  target_link_libraries(_core PRIVATE walker::compiled walker_warnings)
+else()
+  target_link_libraries(_core PRIVATE walker::walker walker_warnings)
+endif()
 target_compile_definitions(_core PRIVATE WALKER_VERSION_STRING="${PROJECT_VERSION}")
 
 if(NOT WALKER_SUNDIALS_STATIC)

@@ -7,7 +7,13 @@ set(WALKER_TEST_GLOB "test_*.cpp" CACHE STRING "Which tests/cpp sources form wal
 file(GLOB WALKER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${WALKER_TEST_GLOB})
 # alloc_counter.cpp: the malloc replacement behind tests/cpp/alloc_counter.hpp.
 add_executable(walker_tests ${WALKER_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cpp)
-target_link_libraries(walker_tests PRIVATE walker::walker walker_warnings Catch2::Catch2WithMain)
+# the compiled instances (WALKER_PRECOMPILED): the test TUs compile only the tests; the
+# header-only use is built and run by the example stage (examples/controller)
+if(TARGET walker::compiled)
+  target_link_libraries(walker_tests PRIVATE walker::compiled walker_warnings Catch2::Catch2WithMain)
+else()
+  target_link_libraries(walker_tests PRIVATE walker::walker walker_warnings Catch2::Catch2WithMain)
+endif()
 # Unity groups (CI time): the cost of a test TU is dominated by instantiating the Eigen solvers
 # behind the headers it includes, so the tests of one domain compile as one TU per group.
 option(WALKER_TEST_UNITY "Compile the tests of one domain as one translation unit" ON)
@@ -27,6 +33,15 @@ if(WALKER_TEST_UNITY)
     set_source_files_properties("${src}" PROPERTIES UNITY_GROUP "${domain}")
   endforeach()
 endif()
+# ctest's test discovery splits a test name at ';' into several tests that then fail (each
+# runs a filter that matches nothing): refuse such a name here, at configure time.
+foreach(src IN LISTS WALKER_TEST_SOURCES)
+  file(READ "${src}" _text)
+  string(REGEX MATCHALL "(TEST_CASE|SCENARIO)[A-Z_]*\\([^\")]*\"[^\"]*;[^\"]*\"" _bad "${_text}")
+  if(_bad)
+    message(FATAL_ERROR "${src}: a Catch2 test name contains ';' (ctest would split it): ${_bad}")
+  endif()
+endforeach()
 # --warn NoTests: a test-name filter that matches nothing (e.g. a ";" in a name) fails loudly.
 catch_discover_tests(walker_tests EXTRA_ARGS --warn NoTests)
 

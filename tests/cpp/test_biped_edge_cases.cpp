@@ -1,4 +1,4 @@
-// Numerical edge cases of the reduced biped model (4.7) with their stated behaviour (issue 9):
+// Numerical edge cases of the reduced biped model (4.7) with their stated behaviour:
 // θ driven to ±π/2 (the Euler-angle singularity). integrate_reduced / find_periodic_gait
 // either return finite, accurate angles (the axis form is regular) or raise NumericalError
 // naming θ and τ — never NaN.
@@ -127,7 +127,7 @@ TEST_CASE("biped edge: find_periodic_gait with parameters whose axis meets the p
 
 TEST_CASE("biped edge: standing_still_momentum (3.1) with a non-finite argument raises naming it, "
           "and an overflowing L(t) raises NumericalError") {
-  // regression (issue 9, the hypothesis fuzz profile): t = NaN returned L = (nan, nan, nan)
+  // regression (the hypothesis fuzz profile): t = NaN returned L = (nan, nan, nan)
   using walker::biped::Body;
   const Body body = Body::symmetric(70, 9.81, 10, 4);
   const Eigen::Vector3d r0(0.1, 0, 1), foot(0, 0, 0), L0(0, 0, 0);
@@ -145,7 +145,7 @@ TEST_CASE("biped edge: standing_still_momentum (3.1) with a non-finite argument 
 
 TEST_CASE("biped edge: dimensionless_parameters of finite but huge GaitPhysical values raise "
           "NumericalError instead of returning n0 = inf") {
-  // regression (issue 9, the hypothesis fuzz profile): V = 1.7e308 gave n0 = inf
+  // regression (the hypothesis fuzz profile): V = 1.7e308 gave n0 = inf
   walker::biped::GaitPhysical g{700, 1.7e308, 1.2, 0.1, 70, 4};
   CHECK_THROWS_AS(walker::biped::dimensionless_parameters(g), walker::NumericalError);
   g.V = 1.0;
@@ -158,7 +158,7 @@ TEST_CASE("biped edge: dimensionless_parameters of finite but huge GaitPhysical 
 
 TEST_CASE("biped edge: floquet_multipliers of a badly scaled monodromy (entries 1e-38 next to -10) "
           "equal the closed form 0, 1.5e +- i sqrt(10e) to O(e) (numpy's balanced eigvals agree)") {
-  // regression (issue 9, the hypothesis fuzz profile): unbalanced, Eigen's EigenSolver returned
+  // regression (the hypothesis fuzz profile): unbalanced, Eigen's EigenSolver returned
   // the real pair +-9.1e-8 for +-3.43e-19 i
   const double e = 1.1754943508222875e-38;
   Eigen::Matrix3d A;

@@ -1,5 +1,5 @@
 // Numerical edge cases of the QEP solver and the hexapod models with their stated behaviour
-// (issue 9): M singular or nearly singular (QZ path, infinite eigenvalues, the companion path
+//: M singular or nearly singular (QZ path, infinite eigenvalues, the companion path
 // refusing), repeated QEP eigenvalues with honest backward errors / condition numbers, the
 // massless leg A_i = 0, physical stances at and near the singular sets; a gain exactly at (or
 // computed at) an imaginary-axis crossing: hexapod::is_stable / stability_degree on the QEP,
@@ -86,7 +86,7 @@ TEST_CASE("hexapod edge: QEP with singular M = diag(1, 0) (QZ, Auto): the three 
 
 TEST_CASE("hexapod edge: QEP with nearly singular M = diag(1, m2): QZ reports the huge "
           "eigenvalue -1/m2 finite (m2 = 1e-12) or as inf (m2 = 1e-20, 1e-300), forced "
-          "Companion refuses rcond <= eps (before issue 9: roots 0, 0, -3 at m2 = 1e-300)") {
+          "Companion refuses rcond <= eps (before the fix: roots 0, 0, -3 at m2 = 1e-300)") {
   for (double m2 : {1e-12, 1e-20, 1e-300}) {
     INFO("m2 = " << m2);
     const EdgeDiagQep q(m2);
@@ -209,7 +209,7 @@ TEST_CASE("hexapod edge: physical stances near the singular sets: a distance d i
   CHECK(edge_hex_contains(message(1e-9, 0.2), "d_axis = 1.0000000000000001e-09"));
   CHECK(edge_hex_contains(message(l0 + l1 + l2 - 1e-9, 0.0), "near-singular"));
   CHECK(edge_hex_contains(message(l0 + std::abs(l1 - l2) + 1e-9, 0.0), "d_in = "));
-  // exactly on a singular set: reachable, but singular (before issue 9: "unreachable")
+  // exactly on a singular set: reachable, but singular (before the fix: "unreachable")
   msg = message(0.0, 0.2);
   CHECK(edge_hex_contains(msg, "singular stance"));
   CHECK(edge_hex_contains(msg, "d_axis = 0"));
@@ -283,7 +283,7 @@ TEST_CASE("hexapod edge (crossing): the isotropic model at k = -1 - gamma/c = -1
 
 TEST_CASE("hexapod edge: a finite gain so large that K0 + k K1 overflows (k = DBL_MAX) raises an "
           "error naming k in fast_reduced, slow_reduced and QuadraticEigenSolver::compute_affine") {
-  // regression (issue 9, the hypothesis fuzz profile): these returned NaN roots or named the
+  // regression (the hypothesis fuzz profile): these returned NaN roots or named the
   // inner QEP's 'M' instead of the caller's k
   std::mt19937 g(91);
   const walker::hexapod::SmallMotionModel model = walker_test::random_model(g);
@@ -306,7 +306,7 @@ TEST_CASE("hexapod edge: a finite gain so large that K0 + k K1 overflows (k = DB
 TEST_CASE("hexapod edge: imaginary_axis_crossings over a p range beyond +-1e150 raises naming pmin "
           "or pmax, and over [0, 1e20] the one crossing D(p) = 0 of 1.5 z^2 + (1 - 2p) z + 1 is "
           "refined (closed form p = 0.5, omega = sqrt(1/1.5))") {
-  // regressions (issue 9, the hypothesis fuzz profile): pmax = 1e300 added a spurious crossing
+  // regressions (the hypothesis fuzz profile): pmax = 1e300 added a spurious crossing
   // at p = 7.6e284 with dre_dp = NaN (the slopes (L1) overflow); pmax = 1e20 reported the
   // crossing unrefined at p = 0.25 (the p tolerance's floor was 1e-3 of the span). Over
   // [0, 1e100] a spurious real crossing near 6e29 remains: the heavily damped QEP's small root

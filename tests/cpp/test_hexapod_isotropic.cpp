@@ -393,7 +393,7 @@ TEST_CASE("isotropic errors: collinear feet, too few feet, bad A, invalid leg, b
   REQUIRE_THROWS_WITH(model.roots(nan), Catch::Contains("IsotropicModel::roots: argument 'k'"));
   REQUIRE_THROWS_WITH(model.quartics(nan), Catch::Contains("argument 'k'"));
   REQUIRE_THROWS_WITH(model.stability_degree_asymptote(0), Catch::Contains("argument 'k'"));
-  // regression (issue 9, hypothesis fuzz profile): k = 5e-324 returned +inf
+  // regression (hypothesis fuzz profile): k = 5e-324 returned +inf
   REQUIRE_THROWS_AS(model.stability_degree_asymptote(5e-324), walker::NumericalError);
   REQUIRE_THROWS_AS(model.L(3), walker::InvalidArgument);
   Eigen::VectorXcd wrong(5);

@@ -228,7 +228,7 @@ TEST_CASE("mode_pairs, dominant_roots, stability degree against hand-computed va
   CHECK(d[1] == std::complex<double>(-0.5, -0.1));
   CHECK(d[2] == std::complex<double>(-1, 2));
   REQUIRE_THROWS_WITH(dominant_roots(z, 6), Catch::Contains("dominant_roots: argument 'count'"));
-  // regression (issue 9, hypothesis under the clang ASan build): a NaN root came back as the
+  // regression (hypothesis under the clang ASan build): a NaN root came back as the
   // "dominant" one; NaN has no order, +-inf (an infinite eigenvalue) has
   Eigen::VectorXcd zn = z;
   zn[2] = std::complex<double>(std::nan(""), 0.0);

@@ -1,4 +1,4 @@
-// Numerical edge cases of walker::ode with their stated behaviour (issue 9): CVODE given an
+// Numerical edge cases of walker::ode with their stated behaviour: CVODE given an
 // impossible tolerance (rtol = 1e-300, atol = 0, rtol below machine epsilon) — a clear
 // InvalidArgument / SolverError naming the option, never a hang (integrator.hpp header).
 #include "catch.hpp"

@@ -1,4 +1,4 @@
-// Numerical edge cases of walker::poly with their stated behaviour (issue 9): roots exactly on
+// Numerical edge cases of walker::poly with their stated behaviour: roots exactly on
 // the imaginary axis (routh_count / is_hurwitz / stability_degree), repeated roots (roots()
 // and its error bounds against the exact roots of the closed forms).
 #include "test_util.hpp"
@@ -61,7 +61,7 @@ TEST_CASE("poly edge: a double pair at +-i, (z^2+1)^2, gives stability_degree ex
   CHECK(rc.imaginary == 4);
   CHECK(rc.right == 0);
   CHECK_FALSE(is_hurwitz(p));
-  CHECK(stability_degree(p) == 0.0);  // before issue 9: -7.45e-9 (from the computed roots)
+  CHECK(stability_degree(p) == 0.0);  // before the fix: -7.45e-9 (from the computed roots)
   const std::vector<cd> exact{cd(0, 1), cd(0, 1), cd(0, -1), cd(0, -1)};
   edge_poly_check_bounds(p, exact, 1e-6);
   // the computed roots themselves are off by ~sqrt(eps): roots() does not pretend otherwise
@@ -111,8 +111,8 @@ TEST_CASE("poly edge: an axis pair plus a right-half-plane root is not 'on the a
   CHECK(std::abs(stability_degree(h) - s) <= 1e-15);
 }
 
-TEST_CASE("poly edge: (z+1)^4 has finite error bounds containing the true error (before "
-          "issue 9: radii 27 and inf), stability_degree ~1") {
+TEST_CASE("poly edge: (z+1)^4 has finite error bounds containing the true error ("
+          "formerly radii 27 and inf), stability_degree ~1") {
   const Poly p = desc({1, 4, 6, 4, 1});
   edge_poly_check_bounds(p, {cd(-1), cd(-1), cd(-1), cd(-1)}, 1e-2);
   CHECK(routh_count(p).left == 4);
@@ -145,7 +145,7 @@ TEST_CASE("poly edge: repeated roots of several multiplicities and scales: every
 TEST_CASE("poly edge: a subnormal constant term, z^3 + z + c with c = 2.2e-313, 1e-310, 5e-324: "
           "roots converge to +-i and -c (closed form -c (1 - c^2 + ...)), every error_bound "
           "contains its root and is not 0 for the subnormal one") {
-  // regression (issue 9, hypothesis): "Aberth iteration did not converge in 200 iterations".
+  // regression (hypothesis): "Aberth iteration did not converge in 200 iterations".
   // p'/p overflowed next to the subnormal root, and the relative step test could not hold on
   // the subnormal grid.
   for (double c : {2.2250738585e-313, 1e-310, 5e-324}) {
@@ -162,7 +162,7 @@ TEST_CASE("poly edge: a subnormal constant term, z^3 + z + c with c = 2.2e-313, 
 
 TEST_CASE("poly edge: routh_count with a tiny coefficient next to O(1) ones (1e-100, subnormal) "
           "equals the count of roots far from the axis (numpy's roots as reference)") {
-  // regression (issue 9, hypothesis): the Sturm chain's 1e100-sized quotients left entries
+  // regression (hypothesis): the Sturm chain's 1e100-sized quotients left entries
   // within their double-double bounds, which were read as zeros: (2, 2, 1) and (1, 2, 2).
   struct Case { std::vector<double> desc; int left, imaginary, right; };
   const std::vector<Case> cases = {

@@ -238,7 +238,7 @@ def numpy_matrices(data: dict, k: float) -> tuple[np.ndarray, np.ndarray, np.nda
 
 
 # --------------------------------------------------------------------------- hypothesis profiles
-# (issue 9: the property-based tests, tests/python/test_properties_*.py.) Reproducible: a fixed
+# (the property-based tests, tests/python/test_properties_*.py.) Reproducible: a fixed
 # seed (derandomize=True) and no example database (database=None): the examples depend only on
 # the test code, so a CI failure replays exactly on any machine, and a run writes no files into
 # the tree. "walker-ci" (default) gives each registry entry weight * 115 examples (> 10^4 calls

@@ -1,4 +1,4 @@
-"""Numerical edge cases with stated behaviour (issue 9), through the Python API.
+"""Numerical edge cases with stated behaviour, through the Python API.
 
 Each test pins what the function concerned documents for an input on the edge of its domain:
 roots exactly on the imaginary axis (closed forms), repeated roots (error bounds against the
@@ -103,7 +103,7 @@ def test_isotropic_model_at_the_exact_zero_root_crossing_k_minus_1_25_is_not_sta
 
 
 def test_quadruple_root_error_bounds_are_finite_and_contain_the_true_error() -> None:
-    # (z + 1)^4: before issue 9 the bounds were 27, 28, 12 and inf
+    # (z + 1)^4: before the fix the bounds were 27, 28, 12 and inf
     z, bound = poly.roots([1.0, 4.0, 6.0, 4.0, 1.0], return_error=True)
     assert np.all(np.isfinite(bound)) and np.all(bound <= 1e-2)
     assert np.all(np.abs(z + 1.0) <= bound)
@@ -177,7 +177,7 @@ def test_qep_companion_refuses_an_exactly_singular_M() -> None:
 
 @pytest.mark.parametrize("m2", [1e-300, 1e-20])
 def test_qep_companion_refuses_a_numerically_singular_M(m2) -> None:
-    # before issue 9, m2 = 1e-300 returned the roots 0, 0, -3 for -1, -2, -2
+    # before the fix, m2 = 1e-300 returned the roots 0, 0, -3 for -1, -2, -2
     with pytest.raises(walker.NumericalError, match="numerically singular"):
         linalg.quadratic_eigen(*_diag_qep(m2), method="companion")
 

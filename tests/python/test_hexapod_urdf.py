@@ -1,4 +1,4 @@
-"""walker.urdf (issue 6, the URDF path) against named references: an independent numpy
+"""walker.urdf against named references: an independent numpy
 implementation of hexapod.md §6.3 written here (rods and point masses, the 9x9 leg mass
 matrix, the coordinate change, swing legs rigid), Pinocchio's own kinetic energy
 (computeKineticEnergy, forward kinematics, not the CRBA), Pinocchio's frame velocity and a
@@ -359,7 +359,7 @@ def test_missing_pinocchio_message(monkeypatch):
 def test_urdf_matches_cpp_builder(rho, h, knee, stance):
     """The C++ section-5 builder (walker.hexapod.build_model) and the URDF path through
     Pinocchio's CRBA (an independent multibody implementation) give the same A, A_i, A_i^*,
-    A_i^0 (and foot positions) to 1e-10 (issue 6)."""
+    A_i^0 (and foot positions) to 1e-10."""
     from walker import hexapod
 
     ref = urdf.msu_model(rho, h, knee, stance)

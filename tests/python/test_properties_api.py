@@ -1,4 +1,4 @@
-"""Coverage of the public API by the property-based tests (issue 9).
+"""Coverage of the public API by the property-based tests.
 
 The public names of walker.poly, walker.linalg, walker.hexapod, walker.ode, walker.biped,
 walker.locus, walker.models and walker.cli are read from each module's ``__all__`` and from its

@@ -403,7 +403,7 @@ def test_regression_axis_propagation_long_interval_terminates():
         raise AssertionError("propagate_axis(..., 0, 1e12, ...) still running after 3 s")
 
 
-# the hypothesis fuzz profile's findings (issue 9): finite arguments whose result overflows,
+# the hypothesis fuzz profile's findings: finite arguments whose result overflows,
 # and a NaN time that came back as a NaN momentum
 def test_regression_gait_physical_huge_speed_raises_not_inf():
     g = biped.GaitPhysical(P=700.0, V=1.7e308, T=0.8, y0=0.1, A=20.0, C=5.0)

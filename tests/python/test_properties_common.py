@@ -1,4 +1,4 @@
-"""Shared machinery of the property-based tests (tests/python/test_properties_*.py, issue 9).
+"""Shared machinery of the property-based tests (tests/python/test_properties_*.py).
 
 Every public callable of walker gets a registry entry: a hypothesis strategy of calls
 (positional and keyword arguments: mostly valid data in varied containers and layouts, with one

@@ -575,7 +575,7 @@ def test_regression_dominant_roots_nan_raises(roots):
         hexapod.dominant_roots(roots, 1)
 
 
-# the hypothesis fuzz profile's findings (issue 9): finite arguments whose result overflows
+# the hypothesis fuzz profile's findings: finite arguments whose result overflows
 @pytest.mark.parametrize("fn", [hexapod.fast_reduced, hexapod.slow_reduced])
 def test_regression_reduced_problems_huge_gain_name_k(fn):
     # was: NaN roots (fast) / an error naming the inner QEP's 'M' (slow)

@@ -1,4 +1,4 @@
-"""Thread stress (issue 9): the long computations called from 8 Python threads at once give
+"""Thread stress: the long computations called from 8 Python threads at once give
 results bit-identical to serial calls (invariant: no shared mutable state, and the C++ pools'
 results do not depend on their thread count), and the GIL is released inside them.
 
