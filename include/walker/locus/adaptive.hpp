@@ -18,6 +18,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/locus/root_locus.hpp>
 
 #include <Eigen/Core>
@@ -29,7 +30,8 @@
 namespace walker::locus {
 
 namespace detail {
-inline Eigen::Index real_root_count(const Eigen::VectorXcd& z) {
+template <class = void>
+Eigen::Index real_root_count(const Eigen::VectorXcd& z) {
   Eigen::Index c = 0;
   for (Eigen::Index i = 0; i < z.size(); ++i)
     if (finite(z[i]) && std::abs(z[i].imag()) <= 1e-10 * std::abs(z[i])) ++c;  // (rounding-split
@@ -61,9 +63,9 @@ inline bool hidden_crossing(double f0, double f1, double m0, double m1) {
 
 /// (A2) and (A4): an axis crossing on a branch, a hidden double crossing, or a real-axis
 /// collision, between the two states (step h; slopes NaN where unreliable).
-inline bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& s0,
-                      const Eigen::VectorXcd& w, const Eigen::VectorXcd& sw, double h,
-                      const std::vector<Eigen::Index>& perm) {
+template <class = void>
+bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& s0, const Eigen::VectorXcd& w,
+               const Eigen::VectorXcd& sw, double h, const std::vector<Eigen::Index>& perm) {
   for (Eigen::Index b = 0; b < z0.size(); ++b) {
     const auto j = perm[static_cast<std::size_t>(b)];
     const Complex a = z0[b], c = w[j];
@@ -172,5 +174,17 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
   L.rejected_steps = rejected;
   return L;
 }
+
+WALKER_INSTANCE(locus_adaptive, Eigen::Index detail::real_root_count<>(const Eigen::VectorXcd&))
+WALKER_INSTANCE(locus_adaptive,
+                bool detail::has_event<>(const Eigen::VectorXcd&, const Eigen::VectorXcd&,
+                                         const Eigen::VectorXcd&, const Eigen::VectorXcd&, double,
+                                         const std::vector<Eigen::Index>&))
+WALKER_INSTANCE(locus_adaptive,
+                RootLocus root_locus_adaptive<AffineQep>(const AffineQep&, double, double, double,
+                                                         const LocusOptions&))
+WALKER_INSTANCE(locus_adaptive,
+                RootLocus root_locus_adaptive<QepCallback>(const QepCallback&, double, double,
+                                                           double, const LocusOptions&))
 
 }  // namespace walker::locus

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -25,8 +26,9 @@ struct AffineQep {
 };
 
 /// The family with fixed M, D and K(p) = K0 + p K1 (M1 = D1 = 0).
-inline AffineQep stiffness_family(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
-                                  const Eigen::MatrixXd& K0, const Eigen::MatrixXd& K1) {
+template <class = void>
+AffineQep stiffness_family(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                           const Eigen::MatrixXd& K0, const Eigen::MatrixXd& K1) {
   AffineQep q;
   q.M0 = M;
   q.D0 = D;
@@ -39,7 +41,8 @@ inline AffineQep stiffness_family(const Eigen::MatrixXd& M, const Eigen::MatrixX
 
 /// Validate sizes (M0 square, n >= 1, the other five n x n: DimensionError) and finiteness
 /// (InvalidArgument), naming the matrix; returns n.
-inline Eigen::Index validate(const AffineQep& q, const char* where) {
+template <class = void>
+Eigen::Index validate(const AffineQep& q, const char* where) {
   const Eigen::Index n = q.M0.rows();
   require<DimensionError>(q.M0.cols() == n, arg_context(where, "qep.M0"), "must be square, got ",
                           q.M0.rows(), " x ", q.M0.cols());
@@ -57,8 +60,15 @@ inline Eigen::Index validate(const AffineQep& q, const char* where) {
 }
 
 /// True when M1 = D1 = 0 exactly (M, D fixed: one factorisation of M serves the whole sweep).
-inline bool has_fixed_mass_damping(const AffineQep& q) {
+template <class = void>
+bool has_fixed_mass_damping(const AffineQep& q) {
   return (q.M1.array() == 0.0).all() && (q.D1.array() == 0.0).all();
 }
+
+WALKER_INSTANCE(locus_affine_qep,
+                AffineQep stiffness_family<>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                             const Eigen::MatrixXd&, const Eigen::MatrixXd&))
+WALKER_INSTANCE(locus_affine_qep, Eigen::Index validate<>(const AffineQep&, const char*))
+WALKER_INSTANCE(locus_affine_qep, bool has_fixed_mass_damping<>(const AffineQep&))
 
 }  // namespace walker::locus

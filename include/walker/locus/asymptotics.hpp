@@ -7,6 +7,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/locus/root_locus.hpp>
 
 #include <Eigen/Core>
@@ -25,7 +26,8 @@ struct PowerFit {
 
 /// (P1) per column of L over the points with p >= p_from (at least two, p_from > 0, finite
 /// non-zero roots). Throws InvalidArgument otherwise.
-inline std::vector<PowerFit> branch_power_fits(const RootLocus& L, double p_from) {
+template <class = void>
+std::vector<PowerFit> branch_power_fits(const RootLocus& L, double p_from) {
   constexpr const char* where = "branch_power_fits";
   require(std::isfinite(p_from) && p_from > 0, arg_context(where, "p_from"),
           "must be finite and > 0, got ", p_from);
@@ -60,5 +62,8 @@ inline std::vector<PowerFit> branch_power_fits(const RootLocus& L, double p_from
   }
   return out;
 }
+
+WALKER_INSTANCE(locus_asymptotics,
+                std::vector<PowerFit> branch_power_fits<>(const RootLocus&, double))
 
 }  // namespace walker::locus

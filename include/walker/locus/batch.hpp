@@ -6,6 +6,7 @@
 // exception of the lowest failing family is rethrown.
 #pragma once
 
+#include <walker/instance.hpp>
 #include <walker/locus/adaptive.hpp>
 #include <walker/locus/crossings.hpp>
 #include <walker/locus/root_locus.hpp>
@@ -30,17 +31,19 @@ std::vector<R> for_each_family(const std::vector<AffineQep>& qeps, const LocusOp
 }  // namespace detail
 
 /// root_locus() of every family on the same grid.
-inline std::vector<RootLocus> root_locus_batch(const std::vector<AffineQep>& qeps,
-                                               const Eigen::VectorXd& ps,
-                                               const LocusOptions& options = {}) {
+template <class = void>
+std::vector<RootLocus> root_locus_batch(const std::vector<AffineQep>& qeps,
+                                        const Eigen::VectorXd& ps,
+                                        const LocusOptions& options = {}) {
   return detail::for_each_family<RootLocus>(
       qeps, options, [&](const AffineQep& q, const LocusOptions& o) { return root_locus(q, ps, o); });
 }
 
 /// root_locus_adaptive() of every family on [pmin, pmax] with tolerance tol.
-inline std::vector<RootLocus> root_locus_adaptive_batch(const std::vector<AffineQep>& qeps,
-                                                        double pmin, double pmax, double tol,
-                                                        const LocusOptions& options = {}) {
+template <class = void>
+std::vector<RootLocus> root_locus_adaptive_batch(const std::vector<AffineQep>& qeps,
+                                                 double pmin, double pmax, double tol,
+                                                 const LocusOptions& options = {}) {
   return detail::for_each_family<RootLocus>(qeps, options,
                                             [&](const AffineQep& q, const LocusOptions& o) {
                                               return root_locus_adaptive(q, pmin, pmax, tol, o);
@@ -48,7 +51,8 @@ inline std::vector<RootLocus> root_locus_adaptive_batch(const std::vector<Affine
 }
 
 /// imaginary_axis_crossings() of every family on [pmin, pmax].
-inline std::vector<std::vector<Crossing>> imaginary_axis_crossings_batch(
+template <class = void>
+std::vector<std::vector<Crossing>> imaginary_axis_crossings_batch(
     const std::vector<AffineQep>& qeps, double pmin, double pmax,
     const LocusOptions& options = {}) {
   return detail::for_each_family<std::vector<Crossing>>(
@@ -56,5 +60,17 @@ inline std::vector<std::vector<Crossing>> imaginary_axis_crossings_batch(
         return imaginary_axis_crossings(q, pmin, pmax, o);
       });
 }
+
+WALKER_INSTANCE(locus_batch,
+                std::vector<RootLocus> root_locus_batch<>(const std::vector<AffineQep>&,
+                                                          const Eigen::VectorXd&,
+                                                          const LocusOptions&))
+WALKER_INSTANCE(locus_batch,
+                std::vector<RootLocus> root_locus_adaptive_batch<>(const std::vector<AffineQep>&,
+                                                                   double, double, double,
+                                                                   const LocusOptions&))
+WALKER_INSTANCE(locus_batch,
+                std::vector<std::vector<Crossing>> imaginary_axis_crossings_batch<>(
+                    const std::vector<AffineQep>&, double, double, const LocusOptions&))
 
 }  // namespace walker::locus

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/locus/adaptive.hpp>
 #include <walker/locus/root_locus.hpp>
 
@@ -75,8 +76,9 @@ struct Bracket {
 inline int axis_side(double re) { return re < 0 ? -1 : 1; }
 
 /// (C2) for one bracket; solver of the calling worker.
-inline Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
-                                const LocusOptions& o) {
+template <class = void>
+Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
+                         const LocusOptions& o) {
   double a = br.a, b = br.b;
   Complex za = br.za, zb = br.zb, sa = br.sa, sb = br.sb;
   const int side_a = axis_side(za.real());
@@ -326,5 +328,39 @@ std::vector<StableInterval> stable_intervals(const Family& qep, double pmin, dou
   const auto cr = imaginary_axis_crossings(qep, pmin, pmax, options);
   return stable_intervals(qep, pmin, pmax, cr, options);
 }
+
+WALKER_INSTANCE(locus_crossings,
+                Crossing detail::refine_crossing<>(detail::PointSolver&, const detail::Bracket&,
+                                                   double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<Crossing> imaginary_axis_crossings<AffineQep>(
+                    const AffineQep&, const RootLocus&, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<Crossing> imaginary_axis_crossings<AffineQep>(
+                    const AffineQep&, double, double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                bool is_stable_at<AffineQep>(const AffineQep&, double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<StableInterval> stable_intervals<AffineQep>(
+                    const AffineQep&, double, double, const std::vector<Crossing>&,
+                    const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<StableInterval> stable_intervals<AffineQep>(
+                    const AffineQep&, double, double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<Crossing> imaginary_axis_crossings<QepCallback>(
+                    const QepCallback&, const RootLocus&, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<Crossing> imaginary_axis_crossings<QepCallback>(
+                    const QepCallback&, double, double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                bool is_stable_at<QepCallback>(const QepCallback&, double, const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<StableInterval> stable_intervals<QepCallback>(
+                    const QepCallback&, double, double, const std::vector<Crossing>&,
+                    const LocusOptions&))
+WALKER_INSTANCE(locus_crossings,
+                std::vector<StableInterval> stable_intervals<QepCallback>(
+                    const QepCallback&, double, double, const LocusOptions&))
 
 }  // namespace walker::locus

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -44,7 +45,8 @@ inline Eigen::Index validate(const QepCallback& f, const char* where) {
 
 namespace detail {
 /// Calls f at p and checks its output.
-inline void evaluate(const QepCallback& f, double p, QepPoint& pt) {
+template <class = void>
+void evaluate(const QepCallback& f, double p, QepPoint& pt) {
   f.at(p, pt);
   const Eigen::MatrixXd* mats[6] = {&pt.M, &pt.D, &pt.K, &pt.dM, &pt.dD, &pt.dK};
   const char* names[6] = {"M", "D", "K", "dM", "dD", "dK"};
@@ -61,7 +63,8 @@ inline void evaluate(const QepCallback& f, double p, QepPoint& pt) {
 
 /// A QepCallback from matrices(p, M, D, K) with the derivatives by central differences of step
 /// h = rel_step (1 + |p|) (error O(h²) for smooth families; rel_step > 0, default 1e-5).
-inline QepCallback with_central_differences(
+template <class = void>
+QepCallback with_central_differences(
     Eigen::Index n,
     std::function<void(double, Eigen::MatrixXd&, Eigen::MatrixXd&, Eigen::MatrixXd&)> matrices,
     double rel_step = 1e-5) {
@@ -87,5 +90,14 @@ inline QepCallback with_central_differences(
   };
   return f;
 }
+
+WALKER_INSTANCE(locus_qep_callback,
+                void detail::evaluate<>(const QepCallback&, double, QepPoint&))
+WALKER_INSTANCE(locus_qep_callback,
+                QepCallback with_central_differences<>(
+                    Eigen::Index,
+                    std::function<void(double, Eigen::MatrixXd&, Eigen::MatrixXd&,
+                                       Eigen::MatrixXd&)>,
+                    double))
 
 }  // namespace walker::locus

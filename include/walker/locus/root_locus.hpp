@@ -48,6 +48,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/assignment.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/locus/affine_qep.hpp>
@@ -132,93 +133,16 @@ struct PointData {
 
 /// Solves Q(·; p) with vectors and sensitivities, for an AffineQep or a QepCallback. One per
 /// thread.
-class PointSolver {
+template <class Lazy = void>
+class BasicPointSolver {
  public:
-  PointSolver(const AffineQep& q, linalg::QepMethod method)
-      : q_(&q), fixed_(has_fixed_mass_damping(q)) {
-    init(method);
-  }
-  PointSolver(const QepCallback& f, linalg::QepMethod method) : f_(&f), fixed_(false) {
+  BasicPointSolver(const AffineQep& q, linalg::QepMethod method);
+  BasicPointSolver(const QepCallback& f, linalg::QepMethod method) : f_(&f), fixed_(false) {
     init(method);
   }
 
   /// Roots at p; with vectors: also U and the sensitivities (L1).
-  void solve(double p, PointData& out, bool vectors = true) {
-    const linalg::QepOptions& o = vectors ? opts_ : vopts_;
-    const Eigen::MatrixXd *M1 = nullptr, *D1 = nullptr, *K1 = nullptr;
-    const linalg::QepResult* r;
-    if (f_) {
-      evaluate_callback(p);
-      r = &solver_.compute(pt_.M, pt_.D, pt_.K, o);
-      M1 = &pt_.dM;
-      D1 = &pt_.dD;
-      K1 = &pt_.dK;
-    } else {
-      const AffineQep& q = *q_;
-      K_ = q.K0 + p * q.K1;
-      if (fixed_) {
-        if (!md_set_) {
-          solver_.set_mass_damping(q.M0, q.D0);
-          md_set_ = true;
-        }
-        r = &solver_.compute_stiffness(K_, o);
-      } else {
-        M_ = q.M0 + p * q.M1;
-        D_ = q.D0 + p * q.D1;
-        r = &solver_.compute(M_, D_, K_, o);
-        M1 = &q.M1;
-        D1 = &q.D1;
-      }
-      K1 = &q.K1;
-    }
-    out.p = p;
-    out.z = r->values;
-    if (!vectors) return;
-    out.U = r->right;
-    const Eigen::MatrixXd& M = f_ ? pt_.M : (fixed_ ? q_->M0 : M_);
-    const Eigen::MatrixXd& D = f_ ? pt_.D : (fixed_ ? q_->D0 : D_);
-    const Eigen::Index N = out.z.size();
-    out.slope.resize(N);
-    MU_.noalias() = M.cast<Complex>() * out.U;
-    DU_.noalias() = D.cast<Complex>() * out.U;
-    K1U_.noalias() = K1->cast<Complex>() * out.U;
-    if (M1) {
-      M1U_.noalias() = M1->cast<Complex>() * out.U;
-      D1U_.noalias() = D1->cast<Complex>() * out.U;
-    }
-    const double nM = M.norm(), nD = D.norm();
-    out.multiple.assign(static_cast<std::size_t>(N), 0);
-    for (Eigen::Index j = 0; j < N; ++j)  // (T4)
-      for (Eigen::Index k = j + 1; k < N; ++k)
-        if (finite(out.z[j]) && finite(out.z[k]) &&
-            std::abs(out.z[j] - out.z[k]) <=
-                kMultipleTol * (std::abs(out.z[j]) + std::abs(out.z[k])) + 1e-300) {
-          out.multiple[static_cast<std::size_t>(j)] = 1;
-          out.multiple[static_cast<std::size_t>(k)] = 1;
-        }
-    for (Eigen::Index j = 0; j < N; ++j) {
-      const Complex z = out.z[j];
-      if (out.multiple[static_cast<std::size_t>(j)]) {
-        out.slope[j] = complex_nan();
-        continue;
-      }
-      if (j > 0 && z.imag() < 0 && z == std::conj(out.z[j - 1])) {  // exact conjugate partner
-        out.slope[j] = std::conj(out.slope[j - 1]);
-        continue;
-      }
-      if (!finite(z)) {
-        out.slope[j] = complex_nan();
-        continue;
-      }
-      const auto v = r->left.col(j);
-      const Complex den = v.dot((2.0 * z) * MU_.col(j) + DU_.col(j));  // vᴴ(2zM + D)u
-      Complex num = v.dot(K1U_.col(j));                                 // vᴴ(z²M1 + zD1 + K1)u
-      if (M1) num += v.dot((z * z) * M1U_.col(j) + z * D1U_.col(j));
-      const double guard = kSlopeGuard * (2.0 * std::abs(z) * nM + nD);
-      const Complex s = -num / den;
-      out.slope[j] = (std::abs(den) > guard && finite(s)) ? s : complex_nan();
-    }
-  }
+  void solve(double p, PointData& out, bool vectors = true);
 
  private:
   void init(linalg::QepMethod method) {
@@ -243,23 +167,100 @@ class PointSolver {
   QepPoint pt_;
   Eigen::MatrixXcd MU_, DU_, K1U_, M1U_, D1U_;
 };
+using PointSolver = BasicPointSolver<>;
+
+template <class Lazy>
+BasicPointSolver<Lazy>::BasicPointSolver(const AffineQep& q, linalg::QepMethod method)
+    : q_(&q), fixed_(has_fixed_mass_damping(q)) {
+  init(method);
+}
+
+template <class Lazy>
+void BasicPointSolver<Lazy>::solve(double p, PointData& out, bool vectors) {
+  const linalg::QepOptions& o = vectors ? opts_ : vopts_;
+  const Eigen::MatrixXd *M1 = nullptr, *D1 = nullptr, *K1 = nullptr;
+  const linalg::QepResult* r;
+  if (f_) {
+    evaluate_callback(p);
+    r = &solver_.compute(pt_.M, pt_.D, pt_.K, o);
+    M1 = &pt_.dM;
+    D1 = &pt_.dD;
+    K1 = &pt_.dK;
+  } else {
+    const AffineQep& q = *q_;
+    K_ = q.K0 + p * q.K1;
+    if (fixed_) {
+      if (!md_set_) {
+        solver_.set_mass_damping(q.M0, q.D0);
+        md_set_ = true;
+      }
+      r = &solver_.compute_stiffness(K_, o);
+    } else {
+      M_ = q.M0 + p * q.M1;
+      D_ = q.D0 + p * q.D1;
+      r = &solver_.compute(M_, D_, K_, o);
+      M1 = &q.M1;
+      D1 = &q.D1;
+    }
+    K1 = &q.K1;
+  }
+  out.p = p;
+  out.z = r->values;
+  if (!vectors) return;
+  out.U = r->right;
+  const Eigen::MatrixXd& M = f_ ? pt_.M : (fixed_ ? q_->M0 : M_);
+  const Eigen::MatrixXd& D = f_ ? pt_.D : (fixed_ ? q_->D0 : D_);
+  const Eigen::Index N = out.z.size();
+  out.slope.resize(N);
+  MU_.noalias() = M.cast<Complex>() * out.U;
+  DU_.noalias() = D.cast<Complex>() * out.U;
+  K1U_.noalias() = K1->cast<Complex>() * out.U;
+  if (M1) {
+    M1U_.noalias() = M1->cast<Complex>() * out.U;
+    D1U_.noalias() = D1->cast<Complex>() * out.U;
+  }
+  const double nM = M.norm(), nD = D.norm();
+  out.multiple.assign(static_cast<std::size_t>(N), 0);
+  for (Eigen::Index j = 0; j < N; ++j)  // (T4)
+    for (Eigen::Index k = j + 1; k < N; ++k)
+      if (finite(out.z[j]) && finite(out.z[k]) &&
+          std::abs(out.z[j] - out.z[k]) <=
+              kMultipleTol * (std::abs(out.z[j]) + std::abs(out.z[k])) + 1e-300) {
+        out.multiple[static_cast<std::size_t>(j)] = 1;
+        out.multiple[static_cast<std::size_t>(k)] = 1;
+      }
+  for (Eigen::Index j = 0; j < N; ++j) {
+    const Complex z = out.z[j];
+    if (out.multiple[static_cast<std::size_t>(j)]) {
+      out.slope[j] = complex_nan();
+      continue;
+    }
+    if (j > 0 && z.imag() < 0 && z == std::conj(out.z[j - 1])) {  // exact conjugate partner
+      out.slope[j] = std::conj(out.slope[j - 1]);
+      continue;
+    }
+    if (!finite(z)) {
+      out.slope[j] = complex_nan();
+      continue;
+    }
+    const auto v = r->left.col(j);
+    const Complex den = v.dot((2.0 * z) * MU_.col(j) + DU_.col(j));  // vᴴ(2zM + D)u
+    Complex num = v.dot(K1U_.col(j));                                 // vᴴ(z²M1 + zD1 + K1)u
+    if (M1) num += v.dot((z * z) * M1U_.col(j) + z * D1U_.col(j));
+    const double guard = kSlopeGuard * (2.0 * std::abs(z) * nM + nD);
+    const Complex s = -num / den;
+    out.slope[j] = (std::abs(den) > guard && finite(s)) ? s : complex_nan();
+  }
+}
 
 /// Branch state and the predictor–corrector step (T1)–(T3).
-class Tracker {
+template <class Lazy = void>
+class BasicTracker {
  public:
-  explicit Tracker(double vector_weight = 1.0) : vw_(vector_weight) {}
+  explicit BasicTracker(double vector_weight = 1.0) : vw_(vector_weight) {}
 
   /// Branches = the roots of d in solver order.
-  void start(const PointData& d) {
-    p_ = d.p;
-    z_ = d.z;
-    s_ = d.slope;
-    U_ = d.U;
-    age_.assign(static_cast<std::size_t>(d.z.size()), 0);
-    for (std::size_t b = 0; b < age_.size(); ++b)
-      if (d.multiple[b]) age_[b] = 2;  // never seen simple (T5)
-    has_prev_ = false;
-  }
+  void start(const PointData& d);
 
   /// The branch values one point before the current one (the secant predictor's second point).
   void set_previous(double p, const Eigen::VectorXcd& z) {
@@ -273,85 +274,14 @@ class Tracker {
   double p() const { return p_; }
 
   /// Predicted branch values at p_new (T1).
-  void predict(double p_new, Eigen::VectorXcd& zp) const {
-    const double h = p_new - p_;
-    const Eigen::Index N = z_.size();
-    zp.resize(N);
-    for (Eigen::Index b = 0; b < N; ++b) {
-      Complex s = s_[b];
-      if (!finite(s)) s = (has_prev_ && finite(z_[b]) && finite(zprev_[b]))
-                              ? (z_[b] - zprev_[b]) / (p_ - pprev_)
-                              : Complex(0.0, 0.0);
-      zp[b] = finite(z_[b]) ? z_[b] + h * s : z_[b];
-    }
-  }
+  void predict(double p_new, Eigen::VectorXcd& zp) const;
 
   /// Corrector (T2): perm[b] = index in d of branch b; err[b] = |z_pred − z| (T3), 0 for
   /// infinite–infinite. Returns max_b err[b] / (1 + |z_b|) over finite branches.
-  double assign(const PointData& d, std::vector<Eigen::Index>& perm, Eigen::VectorXd& err) {
-    const Eigen::Index N = z_.size();
-    require<DimensionError>(d.z.size() == N, "locus tracking: the number of roots changed (",
-                            N, " -> ", d.z.size(), ")");
-    predict(d.p, zp_);
-    double wmax = 0;
-    for (Eigen::Index j = 0; j < N; ++j)
-      if (finite(d.z[j])) wmax = std::max(wmax, std::abs(d.z[j]));
-    const double s0 = 1e-8 * wmax + 1e-300;
-    corr_.noalias() = U_.adjoint() * d.U;  // u_bᴴ û_j (unit vectors)
-    cost_.resize(N, N);
-    for (Eigen::Index j = 0; j < N; ++j) {
-      const bool fj = finite(d.z[j]);
-      for (Eigen::Index b = 0; b < N; ++b) {
-        const bool fb = finite(zp_[b]);
-        const bool vec_ok = !d.multiple[static_cast<std::size_t>(j)] &&
-                            age_[static_cast<std::size_t>(b)] <= 1;  // (T5)
-        const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j))) : 0.0;
-        if (fb && fj) {
-          const double dist = std::abs(d.z[j] - zp_[b]) / (std::abs(zp_[b]) + s0);
-          cost_(b, j) = std::min(dist, kDistCap) + vec;
-        } else if (!fb && !fj) {
-          cost_(b, j) = vec;
-        } else {
-          cost_(b, j) = kBigCost;
-        }
-      }
-    }
-    perm = linalg::optimal_assignment(cost_);
-    err.resize(N);
-    double emax = 0;
-    for (Eigen::Index b = 0; b < N; ++b) {
-      const Complex w = d.z[perm[static_cast<std::size_t>(b)]];
-      if (finite(w) && finite(zp_[b])) {
-        err[b] = std::abs(w - zp_[b]);
-        emax = std::max(emax, err[b] / (1.0 + std::abs(w)));
-      } else {
-        err[b] = finite(w) == finite(zp_[b]) ? 0.0 : std::numeric_limits<double>::infinity();
-        if (!(err[b] == 0)) emax = std::numeric_limits<double>::infinity();
-      }
-    }
-    return emax;
-  }
+  double assign(const PointData& d, std::vector<Eigen::Index>& perm, Eigen::VectorXd& err);
 
   /// Move the branches to d with the assignment perm.
-  void advance(const PointData& d, const std::vector<Eigen::Index>& perm) {
-    zprev_ = z_;
-    pprev_ = p_;
-    has_prev_ = true;
-    const Eigen::Index N = z_.size();
-    for (Eigen::Index b = 0; b < N; ++b) {
-      const Eigen::Index j = perm[static_cast<std::size_t>(b)];
-      z_[b] = d.z[j];
-      s_[b] = d.slope[j];
-      auto& age = age_[static_cast<std::size_t>(b)];
-      if (!d.multiple[static_cast<std::size_t>(j)]) {  // (T4)
-        U_.col(b) = d.U.col(j);
-        age = 0;
-      } else if (age < 2) {
-        ++age;
-      }
-    }
-    p_ = d.p;
-  }
+  void advance(const PointData& d, const std::vector<Eigen::Index>& perm);
 
  private:
   double vw_;
@@ -362,9 +292,104 @@ class Tracker {
   Eigen::MatrixXd cost_;
   std::vector<int> age_;  // points since U_.col(b) was refreshed, capped at 2 (T5)
 };
+using Tracker = BasicTracker<>;
+
+template <class Lazy>
+void BasicTracker<Lazy>::start(const PointData& d) {
+  p_ = d.p;
+  z_ = d.z;
+  s_ = d.slope;
+  U_ = d.U;
+  age_.assign(static_cast<std::size_t>(d.z.size()), 0);
+  for (std::size_t b = 0; b < age_.size(); ++b)
+    if (d.multiple[b]) age_[b] = 2;  // never seen simple (T5)
+  has_prev_ = false;
+}
+
+template <class Lazy>
+void BasicTracker<Lazy>::predict(double p_new, Eigen::VectorXcd& zp) const {
+  const double h = p_new - p_;
+  const Eigen::Index N = z_.size();
+  zp.resize(N);
+  for (Eigen::Index b = 0; b < N; ++b) {
+    Complex s = s_[b];
+    if (!finite(s)) s = (has_prev_ && finite(z_[b]) && finite(zprev_[b]))
+                            ? (z_[b] - zprev_[b]) / (p_ - pprev_)
+                            : Complex(0.0, 0.0);
+    zp[b] = finite(z_[b]) ? z_[b] + h * s : z_[b];
+  }
+}
+
+template <class Lazy>
+double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>& perm,
+                                  Eigen::VectorXd& err) {
+  const Eigen::Index N = z_.size();
+  require<DimensionError>(d.z.size() == N, "locus tracking: the number of roots changed (",
+                          N, " -> ", d.z.size(), ")");
+  predict(d.p, zp_);
+  double wmax = 0;
+  for (Eigen::Index j = 0; j < N; ++j)
+    if (finite(d.z[j])) wmax = std::max(wmax, std::abs(d.z[j]));
+  const double s0 = 1e-8 * wmax + 1e-300;
+  corr_.noalias() = U_.adjoint() * d.U;  // u_bᴴ û_j (unit vectors)
+  cost_.resize(N, N);
+  for (Eigen::Index j = 0; j < N; ++j) {
+    const bool fj = finite(d.z[j]);
+    for (Eigen::Index b = 0; b < N; ++b) {
+      const bool fb = finite(zp_[b]);
+      const bool vec_ok = !d.multiple[static_cast<std::size_t>(j)] &&
+                          age_[static_cast<std::size_t>(b)] <= 1;  // (T5)
+      const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j))) : 0.0;
+      if (fb && fj) {
+        const double dist = std::abs(d.z[j] - zp_[b]) / (std::abs(zp_[b]) + s0);
+        cost_(b, j) = std::min(dist, kDistCap) + vec;
+      } else if (!fb && !fj) {
+        cost_(b, j) = vec;
+      } else {
+        cost_(b, j) = kBigCost;
+      }
+    }
+  }
+  perm = linalg::optimal_assignment(cost_);
+  err.resize(N);
+  double emax = 0;
+  for (Eigen::Index b = 0; b < N; ++b) {
+    const Complex w = d.z[perm[static_cast<std::size_t>(b)]];
+    if (finite(w) && finite(zp_[b])) {
+      err[b] = std::abs(w - zp_[b]);
+      emax = std::max(emax, err[b] / (1.0 + std::abs(w)));
+    } else {
+      err[b] = finite(w) == finite(zp_[b]) ? 0.0 : std::numeric_limits<double>::infinity();
+      if (!(err[b] == 0)) emax = std::numeric_limits<double>::infinity();
+    }
+  }
+  return emax;
+}
+
+template <class Lazy>
+void BasicTracker<Lazy>::advance(const PointData& d, const std::vector<Eigen::Index>& perm) {
+  zprev_ = z_;
+  pprev_ = p_;
+  has_prev_ = true;
+  const Eigen::Index N = z_.size();
+  for (Eigen::Index b = 0; b < N; ++b) {
+    const Eigen::Index j = perm[static_cast<std::size_t>(b)];
+    z_[b] = d.z[j];
+    s_[b] = d.slope[j];
+    auto& age = age_[static_cast<std::size_t>(b)];
+    if (!d.multiple[static_cast<std::size_t>(j)]) {  // (T4)
+      U_.col(b) = d.U.col(j);
+      age = 0;
+    } else if (age < 2) {
+      ++age;
+    }
+  }
+  p_ = d.p;
+}
 
 /// (T6): the fast, vector-free grid step. Holds the branch values at the last three points.
-class FastStep {
+template <class Lazy = void>
+class BasicFastStep {
  public:
   void start(double p, const Eigen::VectorXcd& z) {
     count_ = 1;
@@ -387,67 +412,12 @@ class FastStep {
   const Eigen::VectorXcd& previous() const { return z_[1]; }
 
   /// Quadratic (Lagrange) extrapolation through the stored points to x.
-  void predict(double x, Eigen::VectorXcd& zp) const {
-    const Eigen::Index N = z_[0].size();
-    zp.resize(N);
-    double w[3] = {1, 0, 0};
-    if (count_ == 2) {
-      w[0] = (x - p_[1]) / (p_[0] - p_[1]);
-      w[1] = (x - p_[0]) / (p_[1] - p_[0]);
-    } else if (count_ == 3) {
-      w[0] = (x - p_[1]) * (x - p_[2]) / ((p_[0] - p_[1]) * (p_[0] - p_[2]));
-      w[1] = (x - p_[0]) * (x - p_[2]) / ((p_[1] - p_[0]) * (p_[1] - p_[2]));
-      w[2] = (x - p_[0]) * (x - p_[1]) / ((p_[2] - p_[0]) * (p_[2] - p_[1]));
-    }
-    for (Eigen::Index b = 0; b < N; ++b) {
-      Complex z = w[0] * z_[0][b];
-      for (int k = 1; k < count_; ++k) z += w[k] * z_[static_cast<std::size_t>(k)][b];
-      zp[b] = z;
-    }
-  }
+  void predict(double x, Eigen::VectorXcd& zp) const;
 
   /// One step to the roots w at x. true: perm (branch b -> index in w) and err (|w − z_pred|)
   /// are set and are the optimal assignment (file header (T6)); false: not conclusive.
   bool try_step(const Eigen::VectorXcd& w, double x, std::vector<Eigen::Index>& perm,
-                Eigen::VectorXd& err) {
-    predict(x, zp_);
-    const Eigen::Index N = w.size();
-    used_.assign(static_cast<std::size_t>(N), 0);
-    perm.assign(static_cast<std::size_t>(N), -1);
-    err.resize(N);
-    auto same = [&](Eigen::Index i, Eigen::Index j) {
-      return std::abs(w[i] - w[j]) <= kMultipleTol * (std::abs(w[i]) + std::abs(w[j])) + 1e-300;
-    };
-    for (Eigen::Index j = 0; j < N; ++j)
-      if (!finite(w[j])) return false;
-    for (Eigen::Index b = 0; b < N; ++b) {
-      const Complex zp = zp_[b];
-      if (!finite(zp)) return false;
-      Eigen::Index best = -1;
-      double d1 = std::numeric_limits<double>::infinity();
-      for (Eigen::Index j = 0; j < N; ++j) {
-        const double dist = std::abs(w[j] - zp);
-        if (dist < d1) {
-          d1 = dist;
-          best = j;
-        }
-      }
-      double d2 = std::numeric_limits<double>::infinity();
-      Eigen::Index pick = -1;  // an unused member of best's (near-)multiple cluster
-      for (Eigen::Index j = 0; j < N; ++j) {
-        if (same(j, best)) {
-          if (pick < 0 && !used_[static_cast<std::size_t>(j)]) pick = j;
-        } else {
-          d2 = std::min(d2, std::abs(w[j] - zp));
-        }
-      }
-      if (pick < 0 || !(kMarginFast * d1 < d2 || (d1 == 0 && d2 > 0))) return false;
-      used_[static_cast<std::size_t>(pick)] = 1;
-      perm[static_cast<std::size_t>(b)] = pick;
-      err[b] = std::abs(w[pick] - zp);
-    }
-    return true;
-  }
+                Eigen::VectorXd& err);
 
  private:
   int count_ = 0;
@@ -455,11 +425,74 @@ class FastStep {
   Eigen::VectorXcd z_[3], zp_;
   std::vector<char> used_;
 };
+using FastStep = BasicFastStep<>;
+
+template <class Lazy>
+void BasicFastStep<Lazy>::predict(double x, Eigen::VectorXcd& zp) const {
+  const Eigen::Index N = z_[0].size();
+  zp.resize(N);
+  double w[3] = {1, 0, 0};
+  if (count_ == 2) {
+    w[0] = (x - p_[1]) / (p_[0] - p_[1]);
+    w[1] = (x - p_[0]) / (p_[1] - p_[0]);
+  } else if (count_ == 3) {
+    w[0] = (x - p_[1]) * (x - p_[2]) / ((p_[0] - p_[1]) * (p_[0] - p_[2]));
+    w[1] = (x - p_[0]) * (x - p_[2]) / ((p_[1] - p_[0]) * (p_[1] - p_[2]));
+    w[2] = (x - p_[0]) * (x - p_[1]) / ((p_[2] - p_[0]) * (p_[2] - p_[1]));
+  }
+  for (Eigen::Index b = 0; b < N; ++b) {
+    Complex z = w[0] * z_[0][b];
+    for (int k = 1; k < count_; ++k) z += w[k] * z_[static_cast<std::size_t>(k)][b];
+    zp[b] = z;
+  }
+}
+
+template <class Lazy>
+bool BasicFastStep<Lazy>::try_step(const Eigen::VectorXcd& w, double x,
+                                   std::vector<Eigen::Index>& perm, Eigen::VectorXd& err) {
+  predict(x, zp_);
+  const Eigen::Index N = w.size();
+  used_.assign(static_cast<std::size_t>(N), 0);
+  perm.assign(static_cast<std::size_t>(N), -1);
+  err.resize(N);
+  auto same = [&](Eigen::Index i, Eigen::Index j) {
+    return std::abs(w[i] - w[j]) <= kMultipleTol * (std::abs(w[i]) + std::abs(w[j])) + 1e-300;
+  };
+  for (Eigen::Index j = 0; j < N; ++j)
+    if (!finite(w[j])) return false;
+  for (Eigen::Index b = 0; b < N; ++b) {
+    const Complex zp = zp_[b];
+    if (!finite(zp)) return false;
+    Eigen::Index best = -1;
+    double d1 = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const double dist = std::abs(w[j] - zp);
+      if (dist < d1) {
+        d1 = dist;
+        best = j;
+      }
+    }
+    double d2 = std::numeric_limits<double>::infinity();
+    Eigen::Index pick = -1;  // an unused member of best's (near-)multiple cluster
+    for (Eigen::Index j = 0; j < N; ++j) {
+      if (same(j, best)) {
+        if (pick < 0 && !used_[static_cast<std::size_t>(j)]) pick = j;
+      } else {
+        d2 = std::min(d2, std::abs(w[j] - zp));
+      }
+    }
+    if (pick < 0 || !(kMarginFast * d1 < d2 || (d1 == 0 && d2 > 0))) return false;
+    used_[static_cast<std::size_t>(pick)] = 1;
+    perm[static_cast<std::size_t>(b)] = pick;
+    err[b] = std::abs(w[pick] - zp);
+  }
+  return true;
+}
 
 /// (T6) fallback: d re-ordered so that root b is branch b of the values z (same p; the two
 /// solves agree to rounding, matched by optimal assignment on the distance).
-inline void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost,
-                       PointData& out) {
+template <class = void>
+void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost, PointData& out) {
   const Eigen::Index N = z.size();
   cost.resize(N, N);
   for (Eigen::Index b = 0; b < N; ++b)
@@ -524,7 +557,8 @@ void parallel_for(std::size_t n, unsigned threads, F&& f) {
 }
 
 /// The grid must be finite, non-empty and strictly monotone.
-inline void check_grid(const Eigen::VectorXd& ps, const char* where) {
+template <class = void>
+void check_grid(const Eigen::VectorXd& ps, const char* where) {
   require<DimensionError>(ps.size() >= 1, arg_context(where, "ps"), "is empty");
   require_finite(ps, where, "ps");
   if (ps.size() < 2) return;
@@ -542,7 +576,8 @@ inline void check_options(const LocusOptions& o, const char* where) {
 }
 
 /// Initialise the output arrays for n_p points and N roots.
-inline void init_locus(RootLocus& L, Eigen::Index np, Eigen::Index N) {
+template <class = void>
+void init_locus(RootLocus& L, Eigen::Index np, Eigen::Index N) {
   L.p.resize(np);
   L.roots.resize(np, N);
   L.slope.resize(np, N);
@@ -550,7 +585,8 @@ inline void init_locus(RootLocus& L, Eigen::Index np, Eigen::Index N) {
   L.max_predictor_error.setZero(N);
 }
 
-inline void store_row(RootLocus& L, Eigen::Index i, const Tracker& t, const Eigen::VectorXd* err) {
+template <class = void>
+void store_row(RootLocus& L, Eigen::Index i, const Tracker& t, const Eigen::VectorXd* err) {
   L.p[i] = t.p();
   L.roots.row(i) = t.values().transpose();
   L.slope.row(i) = t.slopes().transpose();
@@ -654,7 +690,8 @@ RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOp
 }
 
 /// Convenience: a uniform grid of `count` >= 2 points on [pmin, pmax].
-inline Eigen::VectorXd uniform_grid(double pmin, double pmax, Eigen::Index count) {
+template <class = void>
+Eigen::VectorXd uniform_grid(double pmin, double pmax, Eigen::Index count) {
   constexpr const char* where = "uniform_grid";
   require(std::isfinite(pmin) && std::isfinite(pmax) && pmin < pmax, arg_context(where, "pmin"),
           "needs finite pmin < pmax, got [", pmin, ", ", pmax, "]");
@@ -665,5 +702,25 @@ inline Eigen::VectorXd uniform_grid(double pmin, double pmax, Eigen::Index count
   ps[count - 1] = pmax;
   return ps;
 }
+
+WALKER_INSTANCE(locus_root_locus, class detail::BasicPointSolver<void>)
+WALKER_INSTANCE(locus_root_locus, class detail::BasicTracker<void>)
+WALKER_INSTANCE(locus_root_locus, class detail::BasicFastStep<void>)
+WALKER_INSTANCE(locus_root_locus,
+                void detail::order_like<>(const Eigen::VectorXcd&, detail::PointData&,
+                                          Eigen::MatrixXd&, detail::PointData&))
+WALKER_INSTANCE(locus_root_locus, void detail::check_grid<>(const Eigen::VectorXd&, const char*))
+WALKER_INSTANCE(locus_root_locus,
+                void detail::init_locus<>(RootLocus&, Eigen::Index, Eigen::Index))
+WALKER_INSTANCE(locus_root_locus,
+                void detail::store_row<>(RootLocus&, Eigen::Index, const detail::Tracker&,
+                                         const Eigen::VectorXd*))
+WALKER_INSTANCE(locus_root_locus,
+                RootLocus root_locus<AffineQep>(const AffineQep&, const Eigen::VectorXd&,
+                                                const LocusOptions&))
+WALKER_INSTANCE(locus_root_locus,
+                RootLocus root_locus<QepCallback>(const QepCallback&, const Eigen::VectorXd&,
+                                                  const LocusOptions&))
+WALKER_INSTANCE(locus_root_locus, Eigen::VectorXd uniform_grid<>(double, double, Eigen::Index))
 
 }  // namespace walker::locus

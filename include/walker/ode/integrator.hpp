@@ -69,6 +69,7 @@
 #include <vector>
 
 #include "walker/error.hpp"
+#include "walker/instance.hpp"
 #include "walker/ode/sundials.hpp"
 
 namespace walker::ode {
@@ -181,20 +182,15 @@ Eigen::Index first_non_finite(const V& v) {
 
 /// CVODE over y' = f(t, y), y ∈ R^n. Move-only; every solve() creates its own SUNContext and
 /// SUNDIALS objects (so separate Integrators share nothing).
-class Integrator {
+template <class Lazy = void>
+class BasicIntegrator {
  public:
-  Integrator(Eigen::Index n, RhsFunction f, IntegratorOptions options = {})
-      : n_(n), f_(std::move(f)), opt_(std::move(options)) {
-    constexpr const char* where = "Integrator";
-    require<DimensionError>(n_ > 0, arg_context(where, "n"), "must be positive, got ", n_);
-    require(static_cast<bool>(f_), arg_context(where, "f"), "is empty");
-    check_options(opt_, n_);
-  }
-  Integrator(const Integrator&) = delete;
-  Integrator& operator=(const Integrator&) = delete;
-  Integrator(Integrator&&) noexcept = default;
-  Integrator& operator=(Integrator&&) noexcept = default;
-  ~Integrator() = default;
+  BasicIntegrator(Eigen::Index n, RhsFunction f, IntegratorOptions options = {});
+  BasicIntegrator(const BasicIntegrator&) = delete;
+  BasicIntegrator& operator=(const BasicIntegrator&) = delete;
+  BasicIntegrator(BasicIntegrator&&) noexcept = default;
+  BasicIntegrator& operator=(BasicIntegrator&&) noexcept = default;
+  ~BasicIntegrator() = default;
 
   Eigen::Index size() const noexcept { return n_; }
   const IntegratorOptions& options() const noexcept { return opt_; }
@@ -204,115 +200,20 @@ class Integrator {
   void set_jacobian(JacobianFunction J) { jac_ = std::move(J); }
 
   /// m event functions; directions[i] ∈ {-1, 0, +1} (0: both; empty: all 0).
-  void set_events(int m, EventFunction g, std::vector<int> directions = {}) {
-    constexpr const char* where = "Integrator.set_events";
-    require(m > 0, arg_context(where, "m"), "must be positive, got ", m);
-    require(static_cast<bool>(g), arg_context(where, "g"), "is empty");
-    if (directions.empty()) directions.assign(static_cast<std::size_t>(m), 0);
-    require<DimensionError>(static_cast<int>(directions.size()) == m,
-                            arg_context(where, "directions"), "has ", directions.size(),
-                            " entries, expected ", m);
-    for (std::size_t i = 0; i < directions.size(); ++i)
-      require(directions[i] >= -1 && directions[i] <= 1, arg_context(where, "directions"),
-              "entry ", i, " must be -1, 0 or +1, got ", directions[i]);
-    m_ = m;
-    g_ = std::move(g);
-    directions_ = std::move(directions);
-  }
+  void set_events(int m, EventFunction g, std::vector<int> directions = {});
 
   /// Integrate from (t0, y0) to times[last] and return the states at `times` (non-decreasing,
   /// >= t0). `handler` is called at every event (none: Continue). `breakpoints`:
   /// discontinuities of f in (t0, times[last]); the integration stops and restarts there.
   Solution solve(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0,
                  const Eigen::Ref<const Eigen::VectorXd>& times, const EventHandler& handler = {},
-                 std::vector<double> breakpoints = {}) const {
-    constexpr const char* where = "Integrator.solve";
-    require(std::isfinite(t0), arg_context(where, "t0"), "is not finite (", t0, ")");
-    require<DimensionError>(y0.size() == n_, arg_context(where, "y0"), "has size ", y0.size(),
-                            ", expected ", n_);
-    require_finite(y0, where, "y0");
-    require<DimensionError>(times.size() >= 1, arg_context(where, "times"), "is empty");
-    require_finite(times, where, "times");
-    require(times[0] >= t0, arg_context(where, "times"), "times[0] = ", times[0],
-            " is before t0 = ", t0);
-    for (Eigen::Index j = 1; j < times.size(); ++j)
-      require(times[j] >= times[j - 1], arg_context(where, "times"),
-              "must be non-decreasing (times[", j, "] < times[", j - 1, "])");
-    const double t_end = times[times.size() - 1];
-    for (double b : breakpoints)
-      require(std::isfinite(b), arg_context(where, "breakpoints"), "contains a non-finite value");
-    std::sort(breakpoints.begin(), breakpoints.end());
-    breakpoints.erase(std::remove_if(breakpoints.begin(), breakpoints.end(),
-                                     [&](double b) { return !(b > t0 && b < t_end); }),
-                      breakpoints.end());
-    breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end()), breakpoints.end());
-
-    Run run(*this, t0, y0);
-    Solution out;
-    out.t = times;
-    out.y.resize(times.size(), n_);
-    const bool monitor = m_ > 0 && opt_.event_samples > 0;
-    if (monitor) {
-      out.event_min_abs = Eigen::VectorXd::Constant(m_, std::numeric_limits<double>::infinity());
-      out.event_min_time = Eigen::VectorXd::Constant(m_, t0);
-    }
-    Eigen::Index next = 0;  // the next output to fill
-    auto fill_to = [&](double upto) {
-      for (; next < times.size() && times[next] <= upto; ++next) run.interpolate(times[next], out.y.row(next));
-    };
-    while (next < times.size() && times[next] == t0) out.y.row(next++) = y0.transpose();
-
-    std::size_t bp = 0;
-    double t = t0;
-    bool done = !(t0 < t_end);
-    while (!done) {
-      run.set_stop_time(bp < breakpoints.size() ? breakpoints[bp] : t_end);
-      const double t_prev = t;
-      double t_reached = t;
-      const int flag = run.step(t_end, &t_reached);
-      const bool root = flag == CV_ROOT_RETURN;
-      // events CVODE's end-point sign test cannot see come first
-      std::optional<Event> ev;
-      if (monitor) ev = run.monitor(t_prev, t_reached, /*exclude_last=*/root, out);
-      if (!ev && root) {
-        ev = run.root_event(t_reached);
-        if (run.is_repeat(*ev)) {
-          t = t_reached;
-          continue;
-        }
-      }
-      if (ev) {
-        fill_to(ev->t);
-        t = ev->t;
-        done = handle(run, *ev, handler, out);
-        continue;
-      }
-      fill_to(t_reached);
-      t = t_reached;
-      if (flag == CV_TSTOP_RETURN && bp < breakpoints.size() && t_reached >= breakpoints[bp]) {
-        ++bp;
-        run.restart(t_reached, Eigen::VectorXd(run.state()), {});  // the discontinuity
-      } else if (flag == CV_TSTOP_RETURN || t_reached >= t_end) {
-        done = true;
-      }
-    }
-    if (out.stopped_by_event) {
-      out.t.conservativeResize(next);
-      out.y.conservativeResize(next, n_);
-    } else {
-      fill_to(std::numeric_limits<double>::infinity());  // t_end itself, if rounding left it
-    }
-    out.t_final = t;
-    out.y_final = run.state();
-    out.stats = run.statistics();
-    return out;
-  }
+                 std::vector<double> breakpoints = {}) const;
 
  private:
   /// One CVODE run: the SUNDIALS objects of one solve(); CVODE's user data.
   class Run {
    public:
-    Run(const Integrator& owner, double t0, const Eigen::Ref<const Eigen::VectorXd>& y0)
+    Run(const BasicIntegrator& owner, double t0, const Eigen::Ref<const Eigen::VectorXd>& y0)
         : o_(owner) {
       const auto n = static_cast<sunindextype>(o_.n_);
       y_.reset(N_VNew_Serial(n, ctx_));
@@ -593,7 +494,7 @@ class Integrator {
       seg_ = now;
     }
 
-    const Integrator& o_;
+    const BasicIntegrator& o_;
     std::exception_ptr error_;  // the first exception a callback threw
     Context ctx_;
     ErrorLog log_;
@@ -667,5 +568,121 @@ class Integrator {
   std::vector<int> directions_;
   IntegratorOptions opt_;
 };
+using Integrator = BasicIntegrator<>;
+
+template <class Lazy>
+BasicIntegrator<Lazy>::BasicIntegrator(Eigen::Index n, RhsFunction f, IntegratorOptions options)
+    : n_(n), f_(std::move(f)), opt_(std::move(options)) {
+  constexpr const char* where = "Integrator";
+  require<DimensionError>(n_ > 0, arg_context(where, "n"), "must be positive, got ", n_);
+  require(static_cast<bool>(f_), arg_context(where, "f"), "is empty");
+  check_options(opt_, n_);
+}
+
+template <class Lazy>
+void BasicIntegrator<Lazy>::set_events(int m, EventFunction g, std::vector<int> directions) {
+  constexpr const char* where = "Integrator.set_events";
+  require(m > 0, arg_context(where, "m"), "must be positive, got ", m);
+  require(static_cast<bool>(g), arg_context(where, "g"), "is empty");
+  if (directions.empty()) directions.assign(static_cast<std::size_t>(m), 0);
+  require<DimensionError>(static_cast<int>(directions.size()) == m,
+                          arg_context(where, "directions"), "has ", directions.size(),
+                          " entries, expected ", m);
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    require(directions[i] >= -1 && directions[i] <= 1, arg_context(where, "directions"),
+            "entry ", i, " must be -1, 0 or +1, got ", directions[i]);
+  m_ = m;
+  g_ = std::move(g);
+  directions_ = std::move(directions);
+}
+
+template <class Lazy>
+Solution BasicIntegrator<Lazy>::solve(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0,
+                                      const Eigen::Ref<const Eigen::VectorXd>& times,
+                                      const EventHandler& handler,
+                                      std::vector<double> breakpoints) const {
+  constexpr const char* where = "Integrator.solve";
+  require(std::isfinite(t0), arg_context(where, "t0"), "is not finite (", t0, ")");
+  require<DimensionError>(y0.size() == n_, arg_context(where, "y0"), "has size ", y0.size(),
+                          ", expected ", n_);
+  require_finite(y0, where, "y0");
+  require<DimensionError>(times.size() >= 1, arg_context(where, "times"), "is empty");
+  require_finite(times, where, "times");
+  require(times[0] >= t0, arg_context(where, "times"), "times[0] = ", times[0],
+          " is before t0 = ", t0);
+  for (Eigen::Index j = 1; j < times.size(); ++j)
+    require(times[j] >= times[j - 1], arg_context(where, "times"),
+            "must be non-decreasing (times[", j, "] < times[", j - 1, "])");
+  const double t_end = times[times.size() - 1];
+  for (double b : breakpoints)
+    require(std::isfinite(b), arg_context(where, "breakpoints"), "contains a non-finite value");
+  std::sort(breakpoints.begin(), breakpoints.end());
+  breakpoints.erase(std::remove_if(breakpoints.begin(), breakpoints.end(),
+                                   [&](double b) { return !(b > t0 && b < t_end); }),
+                    breakpoints.end());
+  breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end()), breakpoints.end());
+
+  Run run(*this, t0, y0);
+  Solution out;
+  out.t = times;
+  out.y.resize(times.size(), n_);
+  const bool monitor = m_ > 0 && opt_.event_samples > 0;
+  if (monitor) {
+    out.event_min_abs = Eigen::VectorXd::Constant(m_, std::numeric_limits<double>::infinity());
+    out.event_min_time = Eigen::VectorXd::Constant(m_, t0);
+  }
+  Eigen::Index next = 0;  // the next output to fill
+  auto fill_to = [&](double upto) {
+    for (; next < times.size() && times[next] <= upto; ++next) run.interpolate(times[next], out.y.row(next));
+  };
+  while (next < times.size() && times[next] == t0) out.y.row(next++) = y0.transpose();
+
+  std::size_t bp = 0;
+  double t = t0;
+  bool done = !(t0 < t_end);
+  while (!done) {
+    run.set_stop_time(bp < breakpoints.size() ? breakpoints[bp] : t_end);
+    const double t_prev = t;
+    double t_reached = t;
+    const int flag = run.step(t_end, &t_reached);
+    const bool root = flag == CV_ROOT_RETURN;
+    // events CVODE's end-point sign test cannot see come first
+    std::optional<Event> ev;
+    if (monitor) ev = run.monitor(t_prev, t_reached, /*exclude_last=*/root, out);
+    if (!ev && root) {
+      ev = run.root_event(t_reached);
+      if (run.is_repeat(*ev)) {
+        t = t_reached;
+        continue;
+      }
+    }
+    if (ev) {
+      fill_to(ev->t);
+      t = ev->t;
+      done = handle(run, *ev, handler, out);
+      continue;
+    }
+    fill_to(t_reached);
+    t = t_reached;
+    if (flag == CV_TSTOP_RETURN && bp < breakpoints.size() && t_reached >= breakpoints[bp]) {
+      ++bp;
+      run.restart(t_reached, Eigen::VectorXd(run.state()), {});  // the discontinuity
+    } else if (flag == CV_TSTOP_RETURN || t_reached >= t_end) {
+      done = true;
+    }
+  }
+  if (out.stopped_by_event) {
+    out.t.conservativeResize(next);
+    out.y.conservativeResize(next, n_);
+  } else {
+    fill_to(std::numeric_limits<double>::infinity());  // t_end itself, if rounding left it
+  }
+  out.t_final = t;
+  out.y_final = run.state();
+  out.stats = run.statistics();
+  return out;
+}
+
+WALKER_INSTANCE(ode_integrator, class BasicIntegrator<void>)
 
 }  // namespace walker::ode

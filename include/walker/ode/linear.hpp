@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "walker/error.hpp"
+#include "walker/instance.hpp"
 #include "walker/ode/integrator.hpp"
 
 namespace walker::ode {
@@ -32,10 +33,11 @@ struct Trajectory {
 
 /// Integrate y' = A y, y(times(0)) = y0, and return y at every entry of `times`
 /// (strictly increasing). Throws InvalidArgument on bad input, SolverError when CVODE fails.
-inline Trajectory solve_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                               const Eigen::Ref<const Eigen::VectorXd>& y0,
-                               const Eigen::Ref<const Eigen::VectorXd>& times,
-                               const LinearOdeOptions& options = {}) {
+template <class = void>
+Trajectory solve_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                        const Eigen::Ref<const Eigen::VectorXd>& y0,
+                        const Eigen::Ref<const Eigen::VectorXd>& times,
+                        const LinearOdeOptions& options = {}) {
   constexpr const char* where = "solve_linear";
   require<DimensionError>(A.rows() == A.cols() && A.rows() > 0, arg_context(where, "A"),
                           "must be a non-empty square matrix, got ", A.rows(), "x", A.cols());
@@ -79,5 +81,11 @@ inline Trajectory solve_linear(const Eigen::Ref<const Eigen::MatrixXd>& A,
   out.jac_evals = s.stats.jac_evals;
   return out;
 }
+
+WALKER_INSTANCE(ode_linear,
+                Trajectory solve_linear<>(const Eigen::Ref<const Eigen::MatrixXd>&,
+                                          const Eigen::Ref<const Eigen::VectorXd>&,
+                                          const Eigen::Ref<const Eigen::VectorXd>&,
+                                          const LinearOdeOptions&))
 
 }  // namespace walker::ode
