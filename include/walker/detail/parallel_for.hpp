@@ -123,4 +123,16 @@ void parallel_for(std::size_t n, const ParallelOptions& options, Body&& body) {
   if (reporter) options.progress(n, n);
 }
 
+/// f(worker, i) for every i in [0, n) on `threads` workers, one index per chunk (independent
+/// solves of uneven cost: root loci, crossing refinements, batches of families).
+template <class F>
+void parallel_for_each(std::size_t n, unsigned threads, F&& f) {
+  ParallelOptions o;
+  o.threads = threads;
+  o.chunk = 1;
+  parallel_for(n, o, [&f](unsigned w, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) f(w, i);
+  });
+}
+
 }  // namespace walker::detail

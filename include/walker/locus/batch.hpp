@@ -24,7 +24,7 @@ std::vector<R> for_each_family(const std::vector<AffineQep>& qeps, const LocusOp
   std::vector<R> out(qeps.size());
   LocusOptions inner = options;
   inner.threads = 1;
-  parallel_for(qeps.size(), resolve_threads(options.threads),
+  parallel_for_each(qeps.size(), resolve_threads(options.threads, qeps.size()),
                [&](unsigned, std::size_t i) { out[i] = f(qeps[i], inner); });
   return out;
 }

@@ -197,12 +197,12 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
   // the absolute floor of the p tolerance: 1e-3 span, at most 1 (a span of 1e20 made it 1e17
   // and a crossing at p = 0.5 was reported unrefined at 0.25: the hypothesis fuzz profile)
   const double pscale = std::min(1e-3 * span, 1.0);
-  const unsigned T = detail::resolve_threads(options.threads);
+  const unsigned T = detail::resolve_threads(options.threads, brs.size());
   std::vector<detail::PointSolver> solvers;
   for (unsigned w = 0; w < std::min<std::size_t>(T, brs.size()); ++w)
     solvers.emplace_back(qep, options.method);
   std::vector<Crossing> found(brs.size());
-  detail::parallel_for(brs.size(), T, [&](unsigned w, std::size_t i) {
+  detail::parallel_for_each(brs.size(), T, [&](unsigned w, std::size_t i) {
     found[i] = detail::refine_crossing(solvers[w], brs[i], pscale, options);
   });
   std::vector<Crossing> kept;
@@ -284,9 +284,9 @@ std::vector<StableInterval> stable_intervals(const Family& qep, double pmin, dou
   // point tests (np) and gap tests (np - 1), solved in parallel (independent)
   std::vector<char> st(2 * np - 1, 0);
   detail::PointSolver proto(qep, options.method);
-  const unsigned T = detail::resolve_threads(options.threads);
-  std::vector<detail::PointSolver> solvers(std::min<std::size_t>(T, 2 * np - 1), proto);
-  detail::parallel_for(2 * np - 1, T, [&](unsigned w, std::size_t k) {
+  const unsigned T = detail::resolve_threads(options.threads, 2 * np - 1);
+  std::vector<detail::PointSolver> solvers(T, proto);
+  detail::parallel_for_each(2 * np - 1, T, [&](unsigned w, std::size_t k) {
     const std::size_t i = k / 2;
     if (k % 2 == 0 && on_axis[i]) return;
     const double x = k % 2 == 0 ? pts[i] : pts[i] + (pts[i + 1] - pts[i]) / 2;

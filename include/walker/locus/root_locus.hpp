@@ -47,6 +47,7 @@
 //    thread count (tested).
 #pragma once
 
+#include <walker/detail/parallel_for.hpp>
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
 #include <walker/linalg/assignment.hpp>
@@ -516,45 +517,13 @@ void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost, 
   }
 }
 
-inline unsigned resolve_threads(unsigned threads) {
-  if (threads == 0) threads = std::thread::hardware_concurrency();
-  return threads == 0 ? 1u : threads;
+/// Workers for `work` independent solves (LocusOptions::threads, 0 = all cores), and the one
+/// pool of walker's sweeps (walker/detail/parallel_for.hpp): f(worker, i) for i in [0, n), the
+/// exception of the lowest failing index rethrown (deterministic).
+inline unsigned resolve_threads(unsigned threads, std::size_t work) {
+  return walker::detail::resolve_threads(threads, work, "LocusOptions");
 }
-
-/// f(worker, i) for i in [0, n) on `threads` workers (worker ids 0..threads-1; worker 0 is the
-/// calling thread). The exception of the lowest failing index is rethrown (deterministic).
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, F&& f) {
-  if (n == 0) return;
-  const unsigned T = static_cast<unsigned>(std::min<std::size_t>(threads, n));
-  if (T <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(0u, i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::vector<std::exception_ptr> errs(n);
-  auto work = [&](unsigned w) {
-    for (;;) {
-      if (stop.load()) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) return;
-      try {
-        f(w, i);
-      } catch (...) {
-        errs[i] = std::current_exception();
-        stop.store(true);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(T - 1);
-  for (unsigned w = 1; w < T; ++w) pool.emplace_back(work, w);
-  work(0u);
-  for (auto& t : pool) t.join();
-  for (auto& e : errs)
-    if (e) std::rethrow_exception(e);
-}
+using walker::detail::parallel_for_each;
 
 /// The grid must be finite, non-empty and strictly monotone.
 template <class = void>
@@ -614,7 +583,7 @@ RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOp
   detail::check_grid(ps, where);
   detail::check_options(options, where);
   const Eigen::Index np = ps.size(), N = 2 * n;
-  const unsigned T = detail::resolve_threads(options.threads);
+  const unsigned T = detail::resolve_threads(options.threads, static_cast<std::size_t>(np));
   std::vector<detail::PointSolver> solvers;
   solvers.reserve(T);
   for (unsigned w = 0; w < T; ++w) solvers.emplace_back(qep, options.method);
@@ -635,7 +604,7 @@ RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOp
   std::vector<detail::PointData> pts(static_cast<std::size_t>(std::min(chunk, np)));
   for (Eigen::Index c0 = 0; c0 < np; c0 += chunk) {
     const Eigen::Index m = std::min(chunk, np - c0);
-    detail::parallel_for(static_cast<std::size_t>(m), T, [&](unsigned w, std::size_t i) {
+    detail::parallel_for_each(static_cast<std::size_t>(m), T, [&](unsigned w, std::size_t i) {
       solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i], all_vectors);
     });
     for (Eigen::Index i = 0; i < m; ++i) {
