@@ -119,7 +119,7 @@ void bind_isotropic_quartic(py::module_& m) {
                ", gamma=" + repr_num(l.gamma) + ")";
       });
 
-  m.def("isotropic_quartic", &walker::hexapod::isotropic_quartic, py::arg("leg"), py::arg("Mn"),
+  m.def("isotropic_quartic", &walker::hexapod::isotropic_quartic<>, py::arg("leg"), py::arg("Mn"),
         py::arg("k"),
         "The quartic S_n(z; k) of (3.6) (corrected a2 = ... + beta*beta0, hexapod.md §5.2) as a\n"
         "walker.poly.Polynomial. leg: IsotropicLeg; Mn: the modal mass [kg] (normal_modes());\n"
@@ -133,16 +133,16 @@ void bind_isotropic_quartic(py::module_& m) {
       py::arg("leg"), py::arg("Mn"),
       "(p0, p1) with S_n(z; k) = p0(z) + k p1(z), p1 = c Mn z^2 (the quartic (3.6) split in k,\n"
       "for walker.poly.stable_gain_intervals). leg: IsotropicLeg; Mn: modal mass [kg].");
-  m.def("printed_quartic", &walker::hexapod::printed_quartic, py::arg("leg"), py::arg("Mn"),
+  m.def("printed_quartic", &walker::hexapod::printed_quartic<>, py::arg("leg"), py::arg("Mn"),
         py::arg("k"),
         "The quartic (3.6) with a2 AS PRINTED in the paper (without beta*beta0): a misprint\n"
         "(hexapod.md §11.12), provided only to show that its roots do not match the full model.\n"
         "leg: IsotropicLeg; Mn: modal mass [kg]; k: gain (dimensionless).");
-  m.def("redistribution_quadratic", &walker::hexapod::redistribution_quadratic, py::arg("leg"),
+  m.def("redistribution_quadratic", &walker::hexapod::redistribution_quadratic<>, py::arg("leg"),
         py::arg("k"),
         "The redistribution quadratic (m+m0) z^2 + (beta+beta0) z + (1+k) c + gamma (hexapod.md\n"
         "§5.1) of the IsotropicLeg leg at gain k (dimensionless).");
-  m.def("rigid_leg_quadratic", &walker::hexapod::rigid_leg_quadratic, py::arg("leg"),
+  m.def("rigid_leg_quadratic", &walker::hexapod::rigid_leg_quadratic<>, py::arg("leg"),
         py::arg("Mn"), py::arg("k"),
         "Rigid-leg limit (3.5): [(1+k)Mn + m0] z^2 + beta0 z + gamma, for the IsotropicLeg leg,\n"
         "modal mass Mn [kg] and gain k.");

@@ -9,6 +9,7 @@
 
 #include <walker/error.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 
 #include <Eigen/Core>
@@ -42,7 +43,8 @@ struct CharacteristicRoots {
 /// conjugation (as the roots of a real problem are): roots with Im < 0 are taken as the
 /// partners of those with Im > 0, and their counts must agree. Non-finite roots (infinite QEP
 /// eigenvalues) are skipped.
-inline std::vector<ModePair> mode_pairs(const Eigen::Ref<const Eigen::VectorXcd>& roots) {
+template <class = void>
+std::vector<ModePair> mode_pairs(const Eigen::Ref<const Eigen::VectorXcd>& roots) {
   constexpr double two_pi = 6.283185307179586476925286766559;
   std::vector<ModePair> out;
   out.reserve(static_cast<std::size_t>(roots.size()));
@@ -71,8 +73,9 @@ inline std::vector<ModePair> mode_pairs(const Eigen::Ref<const Eigen::VectorXcd>
 
 /// The `count` roots with the largest real parts, in the QEP order (real part descending,
 /// ties |imag| ascending, +imag first). 0 <= count <= roots.size().
-inline Eigen::VectorXcd dominant_roots(const Eigen::Ref<const Eigen::VectorXcd>& roots,
-                                       Eigen::Index count) {
+template <class = void>
+Eigen::VectorXcd dominant_roots(const Eigen::Ref<const Eigen::VectorXcd>& roots,
+                                Eigen::Index count) {
   require(count >= 0 && count <= roots.size(), arg_context("dominant_roots", "count"),
           "must lie in [0, ", roots.size(), "], got ", count);
   // NaN has no order (the sort's comparator needs one); ±inf (infinite eigenvalues) does
@@ -106,8 +109,9 @@ inline double stability_degree_of(const Eigen::VectorXcd& roots) {
 }  // namespace detail
 
 /// All 6N + 12 roots of det(M_s z^2 + D_s z + K_s(k)) (symmetric form) and their summary.
-inline CharacteristicRoots characteristic_roots(const SmallMotionModel& model, double k,
-                                                const linalg::QepOptions& options = {}) {
+template <class = void>
+CharacteristicRoots characteristic_roots(const SmallMotionModel& model, double k,
+                                         const linalg::QepOptions& options = {}) {
   require(std::isfinite(k), arg_context("characteristic_roots", "k"), "is not finite (", k, ")");
   const SecondOrderSystem s = model.matrices(k, Form::Symmetric);
   CharacteristicRoots r;
@@ -119,7 +123,8 @@ inline CharacteristicRoots characteristic_roots(const SmallMotionModel& model, d
 }
 
 /// Stability degree δ = -max Re z of the model at gain k.
-inline double stability_degree(const SmallMotionModel& model, double k) {
+template <class = void>
+double stability_degree(const SmallMotionModel& model, double k) {
   require(std::isfinite(k), arg_context("stability_degree", "k"), "is not finite (", k, ")");
   const SecondOrderSystem s = model.matrices(k, Form::Symmetric);
   return detail::stability_degree_of(linalg::quadratic_eigen(s.M, s.D, s.K).values);
@@ -132,8 +137,21 @@ inline double stability_degree(const SmallMotionModel& model, double k) {
 /// tests) and either answer may come: is_stable(k_c) == (stability_degree(k_c) > 0) is all that
 /// is promised there. Away from it (k_c ± 1e-6 |k_c|) the answer is that of the exact model.
 /// locus::stable_intervals excludes the crossings themselves (open interval ends).
-inline bool is_stable(const SmallMotionModel& model, double k) {
+template <class = void>
+bool is_stable(const SmallMotionModel& model, double k) {
   return stability_degree(model, k) > 0;
 }
+
+WALKER_INSTANCE(hexapod_characteristic_roots,
+                std::vector<ModePair> mode_pairs<>(const Eigen::Ref<const Eigen::VectorXcd>&))
+WALKER_INSTANCE(hexapod_characteristic_roots,
+                Eigen::VectorXcd dominant_roots<>(const Eigen::Ref<const Eigen::VectorXcd>&,
+                                                  Eigen::Index))
+WALKER_INSTANCE(hexapod_characteristic_roots,
+                CharacteristicRoots characteristic_roots<>(const SmallMotionModel&, double,
+                                                           const linalg::QepOptions&))
+WALKER_INSTANCE(hexapod_characteristic_roots,
+                double stability_degree<>(const SmallMotionModel&, double))
+WALKER_INSTANCE(hexapod_characteristic_roots, bool is_stable<>(const SmallMotionModel&, double))
 
 }  // namespace walker::hexapod

@@ -14,6 +14,7 @@
 #include <walker/error.hpp>
 #include <walker/hexapod/characteristic_roots.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/assignment.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/linalg/symmetric.hpp>
@@ -56,7 +57,8 @@ struct SlowReduced {
 ///   𝓝 = diag((1+k) C_j) - k [U_i' A_q^{-1} L_j' C_j].
 /// compute_roots = false skips the 6N roots (for callers that solve (2.4) themselves, e.g. the
 /// Metelitsyn test with eigenvectors); `roots` is then empty.
-inline FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_roots = true) {
+template <class = void>
+FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_roots = true) {
   require(std::isfinite(k), arg_context("fast_reduced", "k"), "is not finite (", k, ")");
   const Eigen::Index N = model.num_legs(), m = 3 * N;
   Eigen::MatrixXd U(6, m), V(6, m);  // U = [U_1 .. U_N], V = [L_1'C_1 .. L_N'C_N]
@@ -88,7 +90,8 @@ inline FastReduced fast_reduced(const SmallMotionModel& model, double k, bool co
 }
 
 /// Slow reduced problem (2.10) at gain k.
-inline SlowReduced slow_reduced(const SmallMotionModel& model, double k) {
+template <class = void>
+SlowReduced slow_reduced(const SmallMotionModel& model, double k) {
   require(std::isfinite(k), arg_context("slow_reduced", "k"), "is not finite (", k, ")");
   SlowReduced s;
   s.Aq = model.A_q();
@@ -127,8 +130,9 @@ struct RootSplit {
 /// Split `full_roots` (the 6N + 12 roots of the model at gain k) by modulus — the 6N largest
 /// are fast — and match each group to the fast (2.4) / slow (2.10) reduced roots by optimal
 /// assignment (minimal sum of squared distances).
-inline RootSplit split_roots(const SmallMotionModel& model, double k,
-                             const Eigen::Ref<const Eigen::VectorXcd>& full_roots) {
+template <class = void>
+RootSplit split_roots(const SmallMotionModel& model, double k,
+                      const Eigen::Ref<const Eigen::VectorXcd>& full_roots) {
   constexpr const char* where = "split_roots";
   const Eigen::Index N = model.num_legs(), nf = 6 * N, n = nf + 12;
   require<DimensionError>(full_roots.size() == n, arg_context(where, "full_roots"),
@@ -166,8 +170,17 @@ inline RootSplit split_roots(const SmallMotionModel& model, double k,
 }
 
 /// split_roots() on the model's own roots at gain k (characteristic_roots()).
-inline RootSplit split_roots(const SmallMotionModel& model, double k) {
+template <class = void>
+RootSplit split_roots(const SmallMotionModel& model, double k) {
   return split_roots(model, k, characteristic_roots(model, k).qep.values);
 }
+
+WALKER_INSTANCE(hexapod_fast_slow,
+                FastReduced fast_reduced<>(const SmallMotionModel&, double, bool))
+WALKER_INSTANCE(hexapod_fast_slow, SlowReduced slow_reduced<>(const SmallMotionModel&, double))
+WALKER_INSTANCE(hexapod_fast_slow,
+                RootSplit split_roots<>(const SmallMotionModel&, double,
+                                        const Eigen::Ref<const Eigen::VectorXcd>&))
+WALKER_INSTANCE(hexapod_fast_slow, RootSplit split_roots<>(const SmallMotionModel&, double))
 
 }  // namespace walker::hexapod

@@ -17,6 +17,7 @@
 #include <walker/error.hpp>
 #include <walker/hexapod/isotropic_model.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -50,9 +51,10 @@ inline void check_omegas(const Eigen::Ref<const Eigen::VectorXd>& omega, const c
 
 /// H(iω) = (−ω²M + iωD + K)⁻¹ · input for every ω of a generic second-order system
 /// (complex partial-pivoting LU per ω, workspace reused across ω).
-inline FrequencyResponse frequency_response(const SecondOrderSystem& sys,
-                                            const Eigen::Ref<const Eigen::MatrixXd>& input,
-                                            const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class = void>
+FrequencyResponse frequency_response(const SecondOrderSystem& sys,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& input,
+                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "frequency_response";
   const Eigen::Index n = sys.M.rows();
   require<DimensionError>(n > 0 && sys.M.cols() == n, arg_context(where, "sys.M"),
@@ -97,8 +99,9 @@ inline FrequencyResponse frequency_response(const SecondOrderSystem& sys,
 
 /// Response to the leg forces (paper form, forcing (0, f_1, ..., f_N)): H(iω) is the n × 3N
 /// block of columns 6.. of (−ω²𝐌 + iω𝐃 + 𝐊(k))⁻¹, all n = 6 + 3N rows (q first, then y_i).
-inline FrequencyResponse frequency_response(const SmallMotionModel& model, double k,
-                                            const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class = void>
+FrequencyResponse frequency_response(const SmallMotionModel& model, double k,
+                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
   require(std::isfinite(k), arg_context("frequency_response", "k"), "is not finite (", k, ")");
   detail::check_omegas(omega, "frequency_response");
   const SecondOrderSystem sys = model.matrices(k, Form::Paper);
@@ -110,8 +113,9 @@ inline FrequencyResponse frequency_response(const SmallMotionModel& model, doubl
 
 /// The exact per-mode response ξ_n/Φ_n of (3.8) (R'LR = E): the 2×2 system with the matrix of
 /// (3.4) at z = iω, right-hand side (0, Φ_n); ξ_n = −(mz² + βz + c)/S_n(z). Result nω × 6.
-inline Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
-                                      const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class = void>
+Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
+                               const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "mode_response";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   detail::check_omegas(omega, where);
@@ -138,8 +142,9 @@ inline Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
 
 /// The rigid-leg amplitude (3.10): W_n(ω) = {[γ − ω²(M_n(1+k) + m0)]² + β0²ω²}^{-1/2}.
 /// Result nω × 6.
-inline Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k,
-                                           const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class = void>
+Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k,
+                                    const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "rigid_leg_amplitude";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   detail::check_omegas(omega, where);
@@ -160,7 +165,8 @@ inline Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k
 /// The full model forced mode by mode (§5.6): for mode n the leg forces f_i = L_i R e_n (paper
 /// form), response ẑ; ξ = R⁻¹ q̂ = R'L q̂. Entry (m, n) of each 6 × 6 matrix is ξ_m for forcing
 /// of mode n: the diagonal reproduces (3.8), the off-diagonal entries measure cross-coupling.
-inline std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> modal_transfer_full(
+template <class = void>
+std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> modal_transfer_full(
     const IsotropicModel& model, double k, const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "modal_transfer_full";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
@@ -181,13 +187,34 @@ inline std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> modal_transfer_ful
 
 /// ξ_n of the full model under mode-n forcing (diagonal of modal_transfer_full), nω × 6:
 /// the check of (3.8) against the full model.
-inline Eigen::MatrixXcd mode_response_full(const IsotropicModel& model, double k,
-                                           const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class = void>
+Eigen::MatrixXcd mode_response_full(const IsotropicModel& model, double k,
+                                    const Eigen::Ref<const Eigen::VectorXd>& omega) {
   const auto T = modal_transfer_full(model, k, omega);
   Eigen::MatrixXcd X(omega.size(), 6);
   for (Eigen::Index j = 0; j < omega.size(); ++j)
     X.row(j) = T[static_cast<std::size_t>(j)].diagonal().transpose();
   return X;
 }
+
+WALKER_INSTANCE(hexapod_frequency_response,
+                FrequencyResponse frequency_response<>(const SecondOrderSystem&,
+                                                       const Eigen::Ref<const Eigen::MatrixXd>&,
+                                                       const Eigen::Ref<const Eigen::VectorXd>&))
+WALKER_INSTANCE(hexapod_frequency_response,
+                FrequencyResponse frequency_response<>(const SmallMotionModel&, double,
+                                                       const Eigen::Ref<const Eigen::VectorXd>&))
+WALKER_INSTANCE(hexapod_frequency_response,
+                Eigen::MatrixXcd mode_response<>(const IsotropicModel&, double,
+                                                 const Eigen::Ref<const Eigen::VectorXd>&))
+WALKER_INSTANCE(hexapod_frequency_response,
+                Eigen::MatrixXd rigid_leg_amplitude<>(const IsotropicModel&, double,
+                                                      const Eigen::Ref<const Eigen::VectorXd>&))
+WALKER_INSTANCE(hexapod_frequency_response,
+                std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> modal_transfer_full<>(
+                    const IsotropicModel&, double, const Eigen::Ref<const Eigen::VectorXd>&))
+WALKER_INSTANCE(hexapod_frequency_response,
+                Eigen::MatrixXcd mode_response_full<>(const IsotropicModel&, double,
+                                                      const Eigen::Ref<const Eigen::VectorXd>&))
 
 }  // namespace walker::hexapod

@@ -22,6 +22,7 @@
 #include <walker/error.hpp>
 #include <walker/hexapod/isotropic_quartic.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/poly/hurwitz.hpp>
 #include <walker/poly/polynomial.hpp>
 #include <walker/poly/roots.hpp>
@@ -225,7 +226,8 @@ inline void emit_sorted(RootLeader* l, int n, std::complex<double>* out) {
 
 /// Isotropic-leg hexapod model (3.1): A_i^* = 0, A_i = mE, A_i^0 = m0 E, C_i = cE, B_i = βE,
 /// B_i^0 = β0 E, G_i = γE for every stance leg. Validated once at construction.
-class IsotropicModel {
+template <class Lazy = void>
+class BasicIsotropicModel {
  public:
   /// Simultaneous diagonalisation of §5.2: R'LR = E, R'AR = diag(Mn), Mn ascending.
   struct NormalModes {
@@ -237,68 +239,8 @@ class IsotropicModel {
   /// A: 6×6 body inertia with fixed feet (symmetric to `symmetry_tol` relative, positive
   /// definite; stored symmetrised); feet: N ≥ 3 foot positions r_i (body frame), not all on
   /// one line (so that L = Σ L_i'L_i is positive definite); leg: validated by leg.validate().
-  IsotropicModel(const Eigen::Matrix<double, 6, 6>& A, std::vector<Eigen::Vector3d> feet,
-                 const IsotropicLeg& leg, double symmetry_tol = 1e-10)
-      : feet_(std::move(feet)), leg_(leg) {
-    constexpr const char* where = "IsotropicModel";
-    leg_.validate(where);
-    require_finite(A, where, "A");
-    require(std::isfinite(symmetry_tol) && symmetry_tol >= 0,
-            arg_context(where, "symmetry_tol"), "must be finite and >= 0, got ", symmetry_tol);
-    const double asym = (A - A.transpose()).norm(), an = A.norm();
-    require(asym <= symmetry_tol * an, arg_context(where, "A"),
-            "is not symmetric: ||A - A'|| = ", asym, " > ", symmetry_tol, " * ||A|| = ",
-            symmetry_tol * an);
-    A_ = (A + A.transpose()) / 2;
-    Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_a(A_);
-    require(llt_a.info() == Eigen::Success && an > 0, arg_context(where, "A"),
-            "is not positive definite (Cholesky failed)");
-
-    const auto N = static_cast<Eigen::Index>(feet_.size());
-    require<DimensionError>(N >= 3, arg_context(where, "feet"),
-                            "needs at least 3 feet, got ", N);
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (Eigen::Index i = 0; i < N; ++i) {
-      const auto& r = feet_[static_cast<std::size_t>(i)];
-      for (int j = 0; j < 3; ++j)
-        require(std::isfinite(r[j]), arg_context(where, "feet"), "foot ", i, " coordinate ", j,
-                " is not finite (", r[j], ")");
-      centroid += r;
-    }
-    centroid /= static_cast<double>(N);
-    // L = Σ L_i'L_i is singular iff the feet lie on one line (a rotation about that line moves
-    // no foot): rank of the centred foot cloud, scale-free (singular values are accurate to
-    // ~eps σ1 absolute, so σ2 <= 1e-8 σ1 is numerically collinear; L then has cond >~ 1e16).
-    Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, N);
-    for (Eigen::Index i = 0; i < N; ++i)
-      P.col(i) = feet_[static_cast<std::size_t>(i)] - centroid;
-    const Eigen::Vector3d sv =
-        Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>>(P).singularValues();
-    require(sv[0] > 0 && sv[1] > 1e-8 * sv[0], arg_context(where, "feet"), "the ", N,
-            " feet are collinear (or coincident): L = sum L_i'L_i is singular (singular values "
-            "of the centred foot positions ", sv[0], ", ", sv[1], ", ", sv[2], ")");
-
-    // §5.2: generalized symmetric eigenproblem A r = M_n L r (Cholesky of L, then L^-1 A L^-T).
-    Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
-    for (const auto& r : feet_) {
-      const auto Li = detail::isotropic_foot_L(r);
-      L.noalias() += Li.transpose() * Li;
-    }
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ges(
-        A_, L, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-    require<NumericalError>(ges.info() == Eigen::Success, where,
-                            ": the generalized eigenproblem A r = M_n L r failed");
-    modes_.L = L;
-    modes_.Mn = ges.eigenvalues();
-    modes_.R = ges.eigenvectors();
-    for (int n = 0; n < 6; ++n) {  // deterministic sign: largest |entry| of each column > 0
-      Eigen::Index imax = 0;
-      modes_.R.col(n).cwiseAbs().maxCoeff(&imax);
-      if (modes_.R(imax, n) < 0) modes_.R.col(n) *= -1;
-      require<NumericalError>(std::isfinite(modes_.Mn[n]) && modes_.Mn[n] > 0, where,
-                              ": modal mass ", n, " is not positive (", modes_.Mn[n], ")");
-    }
-  }
+  BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>& A, std::vector<Eigen::Vector3d> feet,
+                      const IsotropicLeg& leg, double symmetry_tol = 1e-10);
 
   const Eigen::Matrix<double, 6, 6>& A() const { return A_; }
   const std::vector<Eigen::Vector3d>& feet() const { return feet_; }
@@ -319,120 +261,34 @@ class IsotropicModel {
   const NormalModes& normal_modes() const { return modes_; }
 
   /// The same system as a generic SmallMotionModel, legs by (3.1).
-  SmallMotionModel to_small_motion_model() const {
-    std::vector<Leg> legs;
-    legs.reserve(feet_.size());
-    const Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
-    for (const auto& r : feet_) {
-      Leg g;
-      g.r = r;
-      g.has_L = false;
-      g.L = detail::isotropic_foot_L(r);  // unused (has_L = false); equal to what r gives
-      g.A = leg_.m * E;
-      g.A0 = leg_.m0 * E;
-      g.A_star.setZero();
-      g.B = leg_.beta * E;
-      g.B0 = leg_.beta0 * E;
-      g.C = leg_.c * E;
-      g.G = leg_.gamma * E;
-      legs.push_back(g);
-    }
-    return SmallMotionModel(A_, std::move(legs));
-  }
+  SmallMotionModel to_small_motion_model() const;
 
   /// The six quartics (3.6) (corrected a2), mode n = 0..5 in the order of normal_modes().Mn.
-  std::vector<poly::Polynomial<double>> quartics(double k) const {
-    std::vector<poly::Polynomial<double>> q;
-    q.reserve(6);
-    for (int n = 0; n < 6; ++n) q.push_back(isotropic_quartic(leg_, modes_.Mn[n], k));
-    return q;
-  }
+  std::vector<poly::Polynomial<double>> quartics(double k) const;
   /// The six quartics split as p0 + k p1 (for gain-interval analysis).
-  std::vector<AffineQuartic> quartics_affine() const {
-    std::vector<AffineQuartic> q;
-    q.reserve(6);
-    for (int n = 0; n < 6; ++n) q.push_back(isotropic_quartic_affine(leg_, modes_.Mn[n]));
-    return q;
-  }
+  std::vector<AffineQuartic> quartics_affine() const;
   /// The six quartics with the a2 printed in the paper (without ββ0: the misprint of §11.12).
-  std::vector<poly::Polynomial<double>> printed_quartics(double k) const {
-    std::vector<poly::Polynomial<double>> q;
-    q.reserve(6);
-    for (int n = 0; n < 6; ++n) q.push_back(printed_quartic(leg_, modes_.Mn[n], k));
-    return q;
-  }
+  std::vector<poly::Polynomial<double>> printed_quartics(double k) const;
   /// The redistribution pair (5.1) (it occurs 3N − 6 times).
   poly::Polynomial<double> redistribution_quadratic(double k) const {
     return hexapod::redistribution_quadratic(leg_, k);
   }
   /// The six rigid-leg quadratics (3.5).
-  std::vector<poly::Polynomial<double>> rigid_leg_quadratics(double k) const {
-    std::vector<poly::Polynomial<double>> q;
-    q.reserve(6);
-    for (int n = 0; n < 6; ++n) q.push_back(rigid_leg_quadratic(leg_, modes_.Mn[n], k));
-    return q;
-  }
+  std::vector<poly::Polynomial<double>> rigid_leg_quadratics(double k) const;
 
   /// All 6N + 12 characteristic roots: the roots of the six quartics (3.6) and 3N − 6 copies
   /// of the redistribution pair (5.1), in walker::poly's order.
-  Eigen::VectorXcd roots(double k) const {
-    Eigen::VectorXcd out(num_roots());
-    roots(k, out);
-    return out;
-  }
+  Eigen::VectorXcd roots(double k) const;
   /// As roots(k), into `out` (size 6N + 12). Each quartic goes through an allocation-free
   /// Bairstow fast path seeded by the rigid-leg quadratic (3.5), accepted only at backward
   /// error <= 16 eps per root (detail::isotropic_quartic_roots_fast), else through
   /// walker::poly::RootSolver; the pair (5.1) by the stable quadratic formula.
-  void roots(double k, Eigen::Ref<Eigen::VectorXcd> out) const {
-    constexpr const char* where = "IsotropicModel::roots";
-    if (!std::isfinite(k))
-      fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
-    if (out.size() != num_roots())
-      fail<DimensionError>(arg_context(where, "out"), "has size ", out.size(),
-                           ", expected 6N + 12 = ", num_roots());
-    detail::RootLeader lead[26];
-    int nl = 0;
-    std::complex<double> r4[4];
-    for (int n = 0; n < 6; ++n) {  // (3.6)
-      const double Mn = modes_.Mn[n];
-      const Eigen::Matrix<double, 5, 1> a = detail::quartic_coefficients(leg_, Mn, k);
-      const double mr = (1 + k) * Mn + leg_.m0;  // rigid-leg start (3.5)
-      if (!(mr > 0 && detail::isotropic_quartic_roots_fast(a, leg_.beta0 / mr, leg_.gamma / mr,
-                                                           r4))) {
-        poly::RootSolver<double> solver(4);
-        Eigen::Vector4d b4;
-        solver.solve_strided(a.data(), 1, 5, r4, b4.data(), where, "quartic");
-      }
-      for (int j = 0; j < 4; ++j)
-        if (r4[j].imag() >= 0) lead[nl++] = {r4[j], 1};
-    }
-    const Eigen::Vector3d a2 = detail::redistribution_coefficients(leg_, k);  // (5.1)
-    const Eigen::Index copies = 3 * num_legs() - 6;
-    if (a2[0] == 0) {  // k = −1 − γ/c exactly: a zero root
-      lead[nl++] = {0.0, copies};
-      lead[nl++] = {-a2[1] / a2[2] + 0.0, copies};
-    } else {
-      detail::stable_quadratic(a2[2], a2[1], a2[0], r4[0], r4[1]);
-      lead[nl++] = {r4[0], copies};
-      if (r4[1].imag() == 0) lead[nl++] = {r4[1], copies};
-    }
-    detail::emit_sorted(lead, nl, out.data());
-  }
+  void roots(double k, Eigen::Ref<Eigen::VectorXcd> out) const;
 
   /// Hurwitz test of each mode's quartic (3.6) (exact Routh–Sturm count, walker::poly).
-  std::array<bool, 6> mode_hurwitz(double k) const {
-    std::array<bool, 6> h{};
-    const auto q = quartics(k);
-    for (int n = 0; n < 6; ++n) h[static_cast<std::size_t>(n)] = poly::is_hurwitz(q[n]);
-    return h;
-  }
+  std::array<bool, 6> mode_hurwitz(double k) const;
   /// Asymptotic stability: every quartic and the redistribution pair Hurwitz.
-  bool is_stable(double k) const {
-    const auto h = mode_hurwitz(k);
-    return std::all_of(h.begin(), h.end(), [](bool b) { return b; }) &&
-           poly::is_hurwitz(redistribution_quadratic(k));
-  }
+  bool is_stable(double k) const;
   /// Exact stability degree δ = −max Re z over all 6N + 12 roots (> 0 iff stable; +0.0, never
   /// −0.0, when the dominant root is exactly on the axis, e.g. k = −1 − γ/c exactly).
   double stability_degree(double k) const { return 0.0 - roots(k)[0].real(); }
@@ -452,5 +308,191 @@ class IsotropicModel {
   IsotropicLeg leg_;
   NormalModes modes_;
 };
+
+/// The isotropic-leg model (the class template is instantiated only on use, see
+/// walker/instance.hpp).
+using IsotropicModel = BasicIsotropicModel<>;
+
+template <class Lazy>
+BasicIsotropicModel<Lazy>::BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>& A,
+                                               std::vector<Eigen::Vector3d> feet,
+                                               const IsotropicLeg& leg, double symmetry_tol)
+    : feet_(std::move(feet)), leg_(leg) {
+  constexpr const char* where = "IsotropicModel";
+  leg_.validate(where);
+  require_finite(A, where, "A");
+  require(std::isfinite(symmetry_tol) && symmetry_tol >= 0,
+          arg_context(where, "symmetry_tol"), "must be finite and >= 0, got ", symmetry_tol);
+  const double asym = (A - A.transpose()).norm(), an = A.norm();
+  require(asym <= symmetry_tol * an, arg_context(where, "A"),
+          "is not symmetric: ||A - A'|| = ", asym, " > ", symmetry_tol, " * ||A|| = ",
+          symmetry_tol * an);
+  A_ = (A + A.transpose()) / 2;
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_a(A_);
+  require(llt_a.info() == Eigen::Success && an > 0, arg_context(where, "A"),
+          "is not positive definite (Cholesky failed)");
+
+  const auto N = static_cast<Eigen::Index>(feet_.size());
+  require<DimensionError>(N >= 3, arg_context(where, "feet"),
+                          "needs at least 3 feet, got ", N);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const auto& r = feet_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < 3; ++j)
+      require(std::isfinite(r[j]), arg_context(where, "feet"), "foot ", i, " coordinate ", j,
+              " is not finite (", r[j], ")");
+    centroid += r;
+  }
+  centroid /= static_cast<double>(N);
+  // L = Σ L_i'L_i is singular iff the feet lie on one line (a rotation about that line moves
+  // no foot): rank of the centred foot cloud, scale-free (singular values are accurate to
+  // ~eps σ1 absolute, so σ2 <= 1e-8 σ1 is numerically collinear; L then has cond >~ 1e16).
+  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, N);
+  for (Eigen::Index i = 0; i < N; ++i)
+    P.col(i) = feet_[static_cast<std::size_t>(i)] - centroid;
+  const Eigen::Vector3d sv =
+      Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>>(P).singularValues();
+  require(sv[0] > 0 && sv[1] > 1e-8 * sv[0], arg_context(where, "feet"), "the ", N,
+          " feet are collinear (or coincident): L = sum L_i'L_i is singular (singular values "
+          "of the centred foot positions ", sv[0], ", ", sv[1], ", ", sv[2], ")");
+
+  // §5.2: generalized symmetric eigenproblem A r = M_n L r (Cholesky of L, then L^-1 A L^-T).
+  Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& r : feet_) {
+    const auto Li = detail::isotropic_foot_L(r);
+    L.noalias() += Li.transpose() * Li;
+  }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ges(
+      A_, L, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+  require<NumericalError>(ges.info() == Eigen::Success, where,
+                          ": the generalized eigenproblem A r = M_n L r failed");
+  modes_.L = L;
+  modes_.Mn = ges.eigenvalues();
+  modes_.R = ges.eigenvectors();
+  for (int n = 0; n < 6; ++n) {  // deterministic sign: largest |entry| of each column > 0
+    Eigen::Index imax = 0;
+    modes_.R.col(n).cwiseAbs().maxCoeff(&imax);
+    if (modes_.R(imax, n) < 0) modes_.R.col(n) *= -1;
+    require<NumericalError>(std::isfinite(modes_.Mn[n]) && modes_.Mn[n] > 0, where,
+                            ": modal mass ", n, " is not positive (", modes_.Mn[n], ")");
+  }
+}
+
+template <class Lazy>
+SmallMotionModel BasicIsotropicModel<Lazy>::to_small_motion_model() const {
+  std::vector<Leg> legs;
+  legs.reserve(feet_.size());
+  const Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
+  for (const auto& r : feet_) {
+    Leg g;
+    g.r = r;
+    g.has_L = false;
+    g.L = detail::isotropic_foot_L(r);  // unused (has_L = false); equal to what r gives
+    g.A = leg_.m * E;
+    g.A0 = leg_.m0 * E;
+    g.A_star.setZero();
+    g.B = leg_.beta * E;
+    g.B0 = leg_.beta0 * E;
+    g.C = leg_.c * E;
+    g.G = leg_.gamma * E;
+    legs.push_back(g);
+  }
+  return SmallMotionModel(A_, std::move(legs));
+}
+
+template <class Lazy>
+std::vector<poly::Polynomial<double>> BasicIsotropicModel<Lazy>::quartics(double k) const {
+  std::vector<poly::Polynomial<double>> q;
+  q.reserve(6);
+  for (int n = 0; n < 6; ++n) q.push_back(isotropic_quartic(leg_, modes_.Mn[n], k));
+  return q;
+}
+
+template <class Lazy>
+std::vector<AffineQuartic> BasicIsotropicModel<Lazy>::quartics_affine() const {
+  std::vector<AffineQuartic> q;
+  q.reserve(6);
+  for (int n = 0; n < 6; ++n) q.push_back(isotropic_quartic_affine(leg_, modes_.Mn[n]));
+  return q;
+}
+
+template <class Lazy>
+std::vector<poly::Polynomial<double>> BasicIsotropicModel<Lazy>::printed_quartics(
+    double k) const {
+  std::vector<poly::Polynomial<double>> q;
+  q.reserve(6);
+  for (int n = 0; n < 6; ++n) q.push_back(printed_quartic(leg_, modes_.Mn[n], k));
+  return q;
+}
+
+template <class Lazy>
+std::vector<poly::Polynomial<double>> BasicIsotropicModel<Lazy>::rigid_leg_quadratics(
+    double k) const {
+  std::vector<poly::Polynomial<double>> q;
+  q.reserve(6);
+  for (int n = 0; n < 6; ++n) q.push_back(rigid_leg_quadratic(leg_, modes_.Mn[n], k));
+  return q;
+}
+
+template <class Lazy>
+Eigen::VectorXcd BasicIsotropicModel<Lazy>::roots(double k) const {
+  Eigen::VectorXcd out(num_roots());
+  roots(k, out);
+  return out;
+}
+
+template <class Lazy>
+void BasicIsotropicModel<Lazy>::roots(double k, Eigen::Ref<Eigen::VectorXcd> out) const {
+  constexpr const char* where = "IsotropicModel::roots";
+  if (!std::isfinite(k))
+    fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
+  if (out.size() != num_roots())
+    fail<DimensionError>(arg_context(where, "out"), "has size ", out.size(),
+                         ", expected 6N + 12 = ", num_roots());
+  detail::RootLeader lead[26];
+  int nl = 0;
+  std::complex<double> r4[4];
+  for (int n = 0; n < 6; ++n) {  // (3.6)
+    const double Mn = modes_.Mn[n];
+    const Eigen::Matrix<double, 5, 1> a = detail::quartic_coefficients(leg_, Mn, k);
+    const double mr = (1 + k) * Mn + leg_.m0;  // rigid-leg start (3.5)
+    if (!(mr > 0 && detail::isotropic_quartic_roots_fast(a, leg_.beta0 / mr, leg_.gamma / mr,
+                                                         r4))) {
+      poly::RootSolver<double> solver(4);
+      Eigen::Vector4d b4;
+      solver.solve_strided(a.data(), 1, 5, r4, b4.data(), where, "quartic");
+    }
+    for (int j = 0; j < 4; ++j)
+      if (r4[j].imag() >= 0) lead[nl++] = {r4[j], 1};
+  }
+  const Eigen::Vector3d a2 = detail::redistribution_coefficients(leg_, k);  // (5.1)
+  const Eigen::Index copies = 3 * num_legs() - 6;
+  if (a2[0] == 0) {  // k = −1 − γ/c exactly: a zero root
+    lead[nl++] = {0.0, copies};
+    lead[nl++] = {-a2[1] / a2[2] + 0.0, copies};
+  } else {
+    detail::stable_quadratic(a2[2], a2[1], a2[0], r4[0], r4[1]);
+    lead[nl++] = {r4[0], copies};
+    if (r4[1].imag() == 0) lead[nl++] = {r4[1], copies};
+  }
+  detail::emit_sorted(lead, nl, out.data());
+}
+
+template <class Lazy>
+std::array<bool, 6> BasicIsotropicModel<Lazy>::mode_hurwitz(double k) const {
+  std::array<bool, 6> h{};
+  const auto q = quartics(k);
+  for (int n = 0; n < 6; ++n) h[static_cast<std::size_t>(n)] = poly::is_hurwitz(q[n]);
+  return h;
+}
+
+template <class Lazy>
+bool BasicIsotropicModel<Lazy>::is_stable(double k) const {
+  const auto h = mode_hurwitz(k);
+  return std::all_of(h.begin(), h.end(), [](bool b) { return b; }) &&
+         poly::is_hurwitz(redistribution_quadratic(k));
+}
+
+WALKER_INSTANCE(hexapod_isotropic_model, class BasicIsotropicModel<void>)
 
 }  // namespace walker::hexapod

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "walker/error.hpp"
+#include "walker/instance.hpp"
 #include "walker/poly/polynomial.hpp"
 
 namespace walker::hexapod {
@@ -58,7 +59,8 @@ struct AffineQuartic {
 };
 
 /// (3.6) split as p0 + k p1 (coefficients ascending inside Polynomial).
-inline AffineQuartic isotropic_quartic_affine(const IsotropicLeg& leg, double Mn) {
+template <class = void>
+AffineQuartic isotropic_quartic_affine(const IsotropicLeg& leg, double Mn) {
   constexpr const char* where = "isotropic_quartic_affine";
   leg.validate(where);
   detail::check_modal_mass(Mn, where);
@@ -75,7 +77,8 @@ inline AffineQuartic isotropic_quartic_affine(const IsotropicLeg& leg, double Mn
 }
 
 /// The quartic (3.6) at gain k.
-inline poly::Polynomial<double> isotropic_quartic(const IsotropicLeg& leg, double Mn, double k) {
+template <class = void>
+poly::Polynomial<double> isotropic_quartic(const IsotropicLeg& leg, double Mn, double k) {
   detail::check_gain(k, "isotropic_quartic");
   const auto parts = isotropic_quartic_affine(leg, Mn);
   return parts.p0 + parts.p1 * k;
@@ -84,7 +87,8 @@ inline poly::Polynomial<double> isotropic_quartic(const IsotropicLeg& leg, doubl
 /// The quartic (3.6) with a2 AS PRINTED in the paper, i.e. WITHOUT the +ββ0 term — a misprint
 /// (hexapod.md §11.12): its roots do not reproduce the full model's. Provided only so that
 /// tests can show the mismatch; use isotropic_quartic() for anything else.
-inline poly::Polynomial<double> printed_quartic(const IsotropicLeg& leg, double Mn, double k) {
+template <class = void>
+poly::Polynomial<double> printed_quartic(const IsotropicLeg& leg, double Mn, double k) {
   constexpr const char* where = "printed_quartic";
   detail::check_gain(k, where);
   auto c = isotropic_quartic(leg, Mn, k).coefficients();
@@ -110,7 +114,8 @@ inline Eigen::Vector3d redistribution_coefficients(const IsotropicLeg& leg, doub
 }  // namespace detail
 
 /// The redistribution pair of §5.1: (m+m0) z^2 + (β+β0) z + (1+k)c + γ (3N−6 copies).
-inline poly::Polynomial<double> redistribution_quadratic(const IsotropicLeg& leg, double k) {
+template <class = void>
+poly::Polynomial<double> redistribution_quadratic(const IsotropicLeg& leg, double k) {
   constexpr const char* where = "redistribution_quadratic";
   leg.validate(where);
   detail::check_gain(k, where);
@@ -120,7 +125,8 @@ inline poly::Polynomial<double> redistribution_quadratic(const IsotropicLeg& leg
 }
 
 /// The rigid-leg limit (3.5): [(1+k)M_n + m0] z^2 + β0 z + γ.
-inline poly::Polynomial<double> rigid_leg_quadratic(const IsotropicLeg& leg, double Mn, double k) {
+template <class = void>
+poly::Polynomial<double> rigid_leg_quadratic(const IsotropicLeg& leg, double Mn, double k) {
   constexpr const char* where = "rigid_leg_quadratic";
   leg.validate(where);
   detail::check_modal_mass(Mn, where);
@@ -164,5 +170,17 @@ inline Section4Estimates section4_estimates(const IsotropicLeg& leg, double M, d
   e.zeta_rigid = leg.beta0 / (2 * std::sqrt(leg.gamma * (leg.m0 + (1 + k) * M)));
   return e;
 }
+
+WALKER_INSTANCE(hexapod_isotropic_quartic,
+                AffineQuartic isotropic_quartic_affine<>(const IsotropicLeg&, double))
+WALKER_INSTANCE(hexapod_isotropic_quartic,
+                poly::Polynomial<double> isotropic_quartic<>(const IsotropicLeg&, double, double))
+WALKER_INSTANCE(hexapod_isotropic_quartic,
+                poly::Polynomial<double> printed_quartic<>(const IsotropicLeg&, double, double))
+WALKER_INSTANCE(hexapod_isotropic_quartic,
+                poly::Polynomial<double> redistribution_quadratic<>(const IsotropicLeg&, double))
+WALKER_INSTANCE(hexapod_isotropic_quartic,
+                poly::Polynomial<double> rigid_leg_quadratic<>(const IsotropicLeg&, double,
+                                                               double))
 
 }  // namespace walker::hexapod

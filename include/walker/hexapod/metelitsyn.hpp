@@ -18,6 +18,7 @@
 #include <walker/error.hpp>
 #include <walker/hexapod/fast_slow.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/linalg/symmetric.hpp>
 
@@ -50,10 +51,11 @@ struct MetelitsynMargins {
 
 /// Metelitsyn margins of det(𝒜 w² + ℬ w + 𝒫) = 0. 𝒜, ℬ must be symmetric (relative tolerance
 /// symmetry_tol) and positive definite, 𝒫 any real square matrix of the same size.
-inline MetelitsynMargins metelitsyn(const Eigen::Ref<const Eigen::MatrixXd>& Acal,
-                                    const Eigen::Ref<const Eigen::MatrixXd>& Bcal,
-                                    const Eigen::Ref<const Eigen::MatrixXd>& Pcal,
-                                    double symmetry_tol = 1e-10) {
+template <class = void>
+MetelitsynMargins metelitsyn(const Eigen::Ref<const Eigen::MatrixXd>& Acal,
+                             const Eigen::Ref<const Eigen::MatrixXd>& Bcal,
+                             const Eigen::Ref<const Eigen::MatrixXd>& Pcal,
+                             double symmetry_tol = 1e-10) {
   constexpr const char* where = "metelitsyn";
   const Eigen::Index n = Acal.rows();
   require<DimensionError>(n > 0 && Acal.cols() == n && Bcal.rows() == n && Bcal.cols() == n &&
@@ -124,7 +126,8 @@ inline MetelitsynMargins metelitsyn(const Eigen::Ref<const Eigen::MatrixXd>& Aca
 }
 
 /// Fast condition (2.7): metelitsyn(Λ, 𝓜, 𝓝) of the fast reduced problem (2.4) at gain k.
-inline MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k) {
+template <class = void>
+MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k) {
   const FastReduced f = fast_reduced(model, k, /*compute_roots=*/false);  // metelitsyn solves (2.4)
   return metelitsyn(f.Lambda, f.Mcal, f.Ncal);
 }
@@ -132,7 +135,8 @@ inline MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k
 /// Slow condition (2.12): metelitsyn(S G_q S, S B_q S, S (A_q + k A_F) S), S = diag(E3, E3/ℓ),
 /// for the slow problem in the w = 1/z form (2.11). ell: the length unit [m] (> 0); the spec's
 /// choice is l_d = l_0 + l_1 + a/2 of the section-5 model. The result records ell.
-inline MetelitsynMargins slow_metelitsyn(const SmallMotionModel& model, double k, double ell) {
+template <class = void>
+MetelitsynMargins slow_metelitsyn(const SmallMotionModel& model, double k, double ell) {
   constexpr const char* where = "slow_metelitsyn";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   require(std::isfinite(ell) && ell > 0, arg_context(where, "ell"),
@@ -148,5 +152,14 @@ inline MetelitsynMargins slow_metelitsyn(const SmallMotionModel& model, double k
   m.ell = ell;
   return m;
 }
+
+WALKER_INSTANCE(hexapod_metelitsyn,
+                MetelitsynMargins metelitsyn<>(const Eigen::Ref<const Eigen::MatrixXd>&,
+                                               const Eigen::Ref<const Eigen::MatrixXd>&,
+                                               const Eigen::Ref<const Eigen::MatrixXd>&, double))
+WALKER_INSTANCE(hexapod_metelitsyn,
+                MetelitsynMargins fast_metelitsyn<>(const SmallMotionModel&, double))
+WALKER_INSTANCE(hexapod_metelitsyn,
+                MetelitsynMargins slow_metelitsyn<>(const SmallMotionModel&, double, double))
 
 }  // namespace walker::hexapod

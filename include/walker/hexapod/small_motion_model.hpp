@@ -15,6 +15,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/symmetric.hpp>
 
 #include <Eigen/Cholesky>
@@ -84,91 +85,10 @@ class SmallMotionModel {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Matrix36d = Eigen::Matrix<double, 3, 6>;
 
-  SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs, ModelTolerances tol = {})
-      : A_(A), legs_(std::move(legs)), tol_(tol) {
-    constexpr const char* where = "SmallMotionModel";
-    require(std::isfinite(tol_.symmetry) && tol_.symmetry >= 0 && std::isfinite(tol_.rank) &&
-                tol_.rank >= 0,
-            arg_context(where, "tol"), "tolerances must be finite and >= 0, got symmetry = ",
-            tol_.symmetry, ", rank = ", tol_.rank);
-    require_finite(A_, where, "A");
-    linalg::require_symmetric(A_, tol_.symmetry, where, "A", "matrix 'A'");
-    linalg::require_positive_definite(A_, where, "A", "matrix 'A'");
-    A_ = linalg::sym(A_);
-    require(legs_.size() >= 3, arg_context(where, "legs"),
-            "at least 3 stance legs are needed (L = sum L_i'L_i must have rank 6), got ",
-            legs_.size());
-    L_.reserve(legs_.size());
-    for (std::size_t i = 0; i < legs_.size(); ++i) {
-      Leg& leg = legs_[i];
-      const std::string who = "leg " + std::to_string(i) + ": ";
-      auto finite = [&](const auto& X, const char* name) {
-        for (Eigen::Index c = 0; c < X.cols(); ++c)
-          for (Eigen::Index r = 0; r < X.rows(); ++r)
-            if (!std::isfinite(X(r, c)))
-              fail<InvalidArgument>(arg_context(where, "legs"), who, "matrix '", name,
-                                    "' entry (", r, ", ", c, ") is not finite (", X(r, c), ")");
-      };
-      auto spd = [&](Eigen::Matrix3d& X, const char* name) {
-        finite(X, name);
-        const std::string what = who + "matrix '" + name + "'";
-        linalg::require_symmetric(X, tol_.symmetry, where, "legs", what);
-        linalg::require_positive_definite(X, where, "legs", what);
-        X = linalg::sym(X);
-      };
-      if (leg.has_L) finite(leg.L, "L");
-      else finite(leg.r, "r");
-      finite(leg.A, "A");
-      {
-        const std::string what = who + "matrix 'A'";
-        linalg::require_symmetric(leg.A, tol_.symmetry, where, "legs", what);
-        linalg::require_positive_semidefinite(leg.A, tol_.symmetry, where, "legs", what);
-        leg.A = linalg::sym(leg.A);
-      }
-      spd(leg.A0, "A0");
-      finite(leg.A_star, "A_star");
-      spd(leg.B, "B");
-      spd(leg.B0, "B0");
-      spd(leg.C, "C");
-      spd(leg.G, "G");
-      L_.push_back(leg.has_L ? leg.L : foot_L(leg.r));
-    }
-    // Aggregates (hexapod.md §4.2).
-    Lsum_.setZero();
-    Aq_ = A_;
-    AF_ = A_;
-    Bq_.setZero();
-    Gq_.setZero();
-    for (std::size_t i = 0; i < legs_.size(); ++i) {
-      const Matrix36d& Li = L_[i];
-      const Leg& leg = legs_[i];
-      Lsum_ += Li.transpose() * Li;
-      Aq_ += Li.transpose() * leg.A0 * Li;
-      AF_ += Li.transpose() * leg.A_star;
-      Bq_ += Li.transpose() * leg.B0 * Li;
-      Gq_ += Li.transpose() * leg.G * Li;
-    }
-    Lsum_ = linalg::sym(Lsum_);
-    Aq_ = linalg::sym(Aq_);
-    Bq_ = linalg::sym(Bq_);
-    Gq_ = linalg::sym(Gq_);
-    {
-      Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum_, Eigen::EigenvaluesOnly);
-      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
-      require(lmin > tol_.rank * lmax, arg_context(where, "legs"),
-              "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
-              lmax, "): the feet are collinear (or the explicit L_i are degenerate); rank 6 "
-              "needs at least 3 non-collinear feet");
-    }
-    {
-      const Eigen::MatrixXd Ms = mass_matrix(Form::Symmetric);
-      if (!linalg::is_positive_definite(Ms))
-        fail<InvalidArgument>(arg_context(where, "legs"),
-                              "the kinetic-energy matrix M_s of (1.2) in (q', y') is not "
-                              "positive definite (smallest eigenvalue ",
-                              linalg::lambda_min(Ms), "): the cross terms A_i^* are too large");
-    }
-  }
+  /// Validates (see above) and builds the model; a template only so that an #include compiles
+  /// nothing (walker/instance.hpp).
+  template <class = void>
+  SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs, ModelTolerances tol = {});
 
   /// Body kinetic-energy matrix A (6x6, symmetrised).
   const Matrix6d& A() const { return A_; }
@@ -211,98 +131,29 @@ class SmallMotionModel {
 
   /// The block second-order system at gain k (any finite k; physically k >= 0), in the given
   /// form: the two tables of hexapod.md §3.
-  SecondOrderSystem matrices(double k, Form form = Form::Symmetric) const {
-    require(std::isfinite(k), arg_context("SmallMotionModel::matrices", "k"), "is not finite (",
-            k, ")");
-    SecondOrderSystem s;
-    s.M = mass_matrix(form);
-    s.D = damping_matrix(form);
-    const AffineStiffness ks = stiffness(form);
-    s.K = ks.K0 + k * ks.K1;
-    return s;
-  }
+  template <class = void>
+  SecondOrderSystem matrices(double k, Form form = Form::Symmetric) const;
 
   /// K(k) = K0 + k K1 in the given form (hexapod.md §3).
-  AffineStiffness stiffness(Form form = Form::Symmetric) const {
-    const Eigen::Index n = dimension();
-    AffineStiffness s;
-    s.K0 = Eigen::MatrixXd::Zero(n, n);
-    s.K1 = Eigen::MatrixXd::Zero(n, n);
-    const bool paper = form == Form::Paper;
-    if (!paper) s.K0.topLeftCorner<6, 6>() = Gq_;
-    for (Eigen::Index j = 0; j < num_legs(); ++j) {
-      const Leg& leg = legs_[static_cast<std::size_t>(j)];
-      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-      const Eigen::Index c = 6 + 3 * j;
-      if (paper) {
-        s.K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
-      } else {
-        s.K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
-        s.K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
-      }
-      s.K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
-      s.K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
-      s.K1.block<3, 3>(c, c) = leg.C;
-    }
-    return s;
-  }
+  template <class = void>
+  AffineStiffness stiffness(Form form = Form::Symmetric) const;
 
   /// The mass matrix M of the given form (hexapod.md §3).
-  Eigen::MatrixXd mass_matrix(Form form = Form::Symmetric) const {
-    const Eigen::Index n = dimension();
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-    const bool paper = form == Form::Paper;
-    M.topLeftCorner<6, 6>() = paper ? AF_ : Aq_;              // A_F | A_q
-    for (Eigen::Index j = 0; j < num_legs(); ++j) {
-      const Leg& leg = legs_[static_cast<std::size_t>(j)];
-      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-      const Eigen::Index c = 6 + 3 * j;
-      M.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.A + leg.A_star.transpose())
-                                  : Matrix<6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
-      M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
-      M.block<3, 3>(c, c) = leg.A + leg.A0;
-    }
-    return M;
-  }
+  template <class = void>
+  Eigen::MatrixXd mass_matrix(Form form = Form::Symmetric) const;
 
   /// The damping matrix D of the given form (hexapod.md §3).
-  Eigen::MatrixXd damping_matrix(Form form = Form::Symmetric) const {
-    const Eigen::Index n = dimension();
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
-    const bool paper = form == Form::Paper;
-    if (!paper) D.topLeftCorner<6, 6>() = Bq_;
-    for (Eigen::Index j = 0; j < num_legs(); ++j) {
-      const Leg& leg = legs_[static_cast<std::size_t>(j)];
-      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-      const Eigen::Index c = 6 + 3 * j;
-      D.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.B)
-                                  : Matrix<6, 3>(-Lj.transpose() * leg.B0);
-      D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
-      D.block<3, 3>(c, c) = leg.B + leg.B0;
-    }
-    return D;
-  }
+  template <class = void>
+  Eigen::MatrixXd damping_matrix(Form form = Form::Symmetric) const;
 
   /// 𝐓 = [[E6, L_1', ..., L_N'], [0, E_3N]]: (M, D, K)_paper = 𝐓 (M, D, K)_sym (hexapod.md §3).
-  Eigen::MatrixXd paper_from_symmetric_transform() const {
-    const Eigen::Index n = dimension();
-    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
-    for (Eigen::Index j = 0; j < num_legs(); ++j)
-      T.block<6, 3>(0, 6 + 3 * j) = L_[static_cast<std::size_t>(j)].transpose();
-    return T;
-  }
+  template <class = void>
+  Eigen::MatrixXd paper_from_symmetric_transform() const;
 
   /// Input matrix of the foot forces f = (f_1', ..., f_N')' (n x 3N): the right-hand side is
   /// input_matrix(form) * f — (0, f) in the paper form, (-Σ L_i'f_i, f) in the symmetric form.
-  Eigen::MatrixXd input_matrix(Form form = Form::Symmetric) const {
-    const Eigen::Index n = dimension(), m = 3 * num_legs();
-    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, m);
-    F.bottomRows(m).setIdentity();
-    if (form == Form::Symmetric)
-      for (Eigen::Index j = 0; j < num_legs(); ++j)
-        F.block<6, 3>(0, 3 * j) = -L_[static_cast<std::size_t>(j)].transpose();
-    return F;
-  }
+  template <class = void>
+  Eigen::MatrixXd input_matrix(Form form = Form::Symmetric) const;
 
  private:
   template <int R, int C>
@@ -314,5 +165,202 @@ class SmallMotionModel {
   std::vector<Matrix36d> L_;
   Matrix6d Lsum_, Aq_, AF_, Bq_, Gq_;
 };
+
+template <class>
+SmallMotionModel::SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs,
+                                   ModelTolerances tol)
+    : A_(A), legs_(std::move(legs)), tol_(tol) {
+  constexpr const char* where = "SmallMotionModel";
+  require(std::isfinite(tol_.symmetry) && tol_.symmetry >= 0 && std::isfinite(tol_.rank) &&
+              tol_.rank >= 0,
+          arg_context(where, "tol"), "tolerances must be finite and >= 0, got symmetry = ",
+          tol_.symmetry, ", rank = ", tol_.rank);
+  require_finite(A_, where, "A");
+  linalg::require_symmetric(A_, tol_.symmetry, where, "A", "matrix 'A'");
+  linalg::require_positive_definite(A_, where, "A", "matrix 'A'");
+  A_ = linalg::sym(A_);
+  require(legs_.size() >= 3, arg_context(where, "legs"),
+          "at least 3 stance legs are needed (L = sum L_i'L_i must have rank 6), got ",
+          legs_.size());
+  L_.reserve(legs_.size());
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    Leg& leg = legs_[i];
+    const std::string who = "leg " + std::to_string(i) + ": ";
+    auto finite = [&](const auto& X, const char* name) {
+      for (Eigen::Index c = 0; c < X.cols(); ++c)
+        for (Eigen::Index r = 0; r < X.rows(); ++r)
+          if (!std::isfinite(X(r, c)))
+            fail<InvalidArgument>(arg_context(where, "legs"), who, "matrix '", name,
+                                  "' entry (", r, ", ", c, ") is not finite (", X(r, c), ")");
+    };
+    auto spd = [&](Eigen::Matrix3d& X, const char* name) {
+      finite(X, name);
+      const std::string what = who + "matrix '" + name + "'";
+      linalg::require_symmetric(X, tol_.symmetry, where, "legs", what);
+      linalg::require_positive_definite(X, where, "legs", what);
+      X = linalg::sym(X);
+    };
+    if (leg.has_L) finite(leg.L, "L");
+    else finite(leg.r, "r");
+    finite(leg.A, "A");
+    {
+      const std::string what = who + "matrix 'A'";
+      linalg::require_symmetric(leg.A, tol_.symmetry, where, "legs", what);
+      linalg::require_positive_semidefinite(leg.A, tol_.symmetry, where, "legs", what);
+      leg.A = linalg::sym(leg.A);
+    }
+    spd(leg.A0, "A0");
+    finite(leg.A_star, "A_star");
+    spd(leg.B, "B");
+    spd(leg.B0, "B0");
+    spd(leg.C, "C");
+    spd(leg.G, "G");
+    L_.push_back(leg.has_L ? leg.L : foot_L(leg.r));
+  }
+  // Aggregates (hexapod.md §4.2).
+  Lsum_.setZero();
+  Aq_ = A_;
+  AF_ = A_;
+  Bq_.setZero();
+  Gq_.setZero();
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const Matrix36d& Li = L_[i];
+    const Leg& leg = legs_[i];
+    Lsum_ += Li.transpose() * Li;
+    Aq_ += Li.transpose() * leg.A0 * Li;
+    AF_ += Li.transpose() * leg.A_star;
+    Bq_ += Li.transpose() * leg.B0 * Li;
+    Gq_ += Li.transpose() * leg.G * Li;
+  }
+  Lsum_ = linalg::sym(Lsum_);
+  Aq_ = linalg::sym(Aq_);
+  Bq_ = linalg::sym(Bq_);
+  Gq_ = linalg::sym(Gq_);
+  {
+    Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum_, Eigen::EigenvaluesOnly);
+    const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
+    require(lmin > tol_.rank * lmax, arg_context(where, "legs"),
+            "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
+            lmax, "): the feet are collinear (or the explicit L_i are degenerate); rank 6 "
+            "needs at least 3 non-collinear feet");
+  }
+  {
+    const Eigen::MatrixXd Ms = mass_matrix(Form::Symmetric);
+    if (!linalg::is_positive_definite(Ms))
+      fail<InvalidArgument>(arg_context(where, "legs"),
+                            "the kinetic-energy matrix M_s of (1.2) in (q', y') is not "
+                            "positive definite (smallest eigenvalue ",
+                            linalg::lambda_min(Ms), "): the cross terms A_i^* are too large");
+  }
+}
+
+template <class>
+SecondOrderSystem SmallMotionModel::matrices(double k, Form form) const {
+  require(std::isfinite(k), arg_context("SmallMotionModel::matrices", "k"), "is not finite (",
+          k, ")");
+  SecondOrderSystem s;
+  s.M = mass_matrix(form);
+  s.D = damping_matrix(form);
+  const AffineStiffness ks = stiffness(form);
+  s.K = ks.K0 + k * ks.K1;
+  return s;
+}
+
+template <class>
+AffineStiffness SmallMotionModel::stiffness(Form form) const {
+  const Eigen::Index n = dimension();
+  AffineStiffness s;
+  s.K0 = Eigen::MatrixXd::Zero(n, n);
+  s.K1 = Eigen::MatrixXd::Zero(n, n);
+  const bool paper = form == Form::Paper;
+  if (!paper) s.K0.topLeftCorner<6, 6>() = Gq_;
+  for (Eigen::Index j = 0; j < num_legs(); ++j) {
+    const Leg& leg = legs_[static_cast<std::size_t>(j)];
+    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+    const Eigen::Index c = 6 + 3 * j;
+    if (paper) {
+      s.K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
+    } else {
+      s.K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
+      s.K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
+    }
+    s.K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
+    s.K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
+    s.K1.block<3, 3>(c, c) = leg.C;
+  }
+  return s;
+}
+
+template <class>
+Eigen::MatrixXd SmallMotionModel::mass_matrix(Form form) const {
+  const Eigen::Index n = dimension();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  const bool paper = form == Form::Paper;
+  M.topLeftCorner<6, 6>() = paper ? AF_ : Aq_;              // A_F | A_q
+  for (Eigen::Index j = 0; j < num_legs(); ++j) {
+    const Leg& leg = legs_[static_cast<std::size_t>(j)];
+    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+    const Eigen::Index c = 6 + 3 * j;
+    M.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.A + leg.A_star.transpose())
+                                : Matrix<6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
+    M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
+    M.block<3, 3>(c, c) = leg.A + leg.A0;
+  }
+  return M;
+}
+
+template <class>
+Eigen::MatrixXd SmallMotionModel::damping_matrix(Form form) const {
+  const Eigen::Index n = dimension();
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+  const bool paper = form == Form::Paper;
+  if (!paper) D.topLeftCorner<6, 6>() = Bq_;
+  for (Eigen::Index j = 0; j < num_legs(); ++j) {
+    const Leg& leg = legs_[static_cast<std::size_t>(j)];
+    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
+    const Eigen::Index c = 6 + 3 * j;
+    D.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.B)
+                                : Matrix<6, 3>(-Lj.transpose() * leg.B0);
+    D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
+    D.block<3, 3>(c, c) = leg.B + leg.B0;
+  }
+  return D;
+}
+
+template <class>
+Eigen::MatrixXd SmallMotionModel::paper_from_symmetric_transform() const {
+  const Eigen::Index n = dimension();
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
+  for (Eigen::Index j = 0; j < num_legs(); ++j)
+    T.block<6, 3>(0, 6 + 3 * j) = L_[static_cast<std::size_t>(j)].transpose();
+  return T;
+}
+
+template <class>
+Eigen::MatrixXd SmallMotionModel::input_matrix(Form form) const {
+  const Eigen::Index n = dimension(), m = 3 * num_legs();
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, m);
+  F.bottomRows(m).setIdentity();
+  if (form == Form::Symmetric)
+    for (Eigen::Index j = 0; j < num_legs(); ++j)
+      F.block<6, 3>(0, 3 * j) = -L_[static_cast<std::size_t>(j)].transpose();
+  return F;
+}
+
+WALKER_INSTANCE(hexapod_small_motion_model,
+                SmallMotionModel::SmallMotionModel(const Matrix6d&, std::vector<Leg>,
+                                                   ModelTolerances))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                SecondOrderSystem SmallMotionModel::matrices<>(double, Form) const)
+WALKER_INSTANCE(hexapod_small_motion_model,
+                AffineStiffness SmallMotionModel::stiffness<>(Form) const)
+WALKER_INSTANCE(hexapod_small_motion_model,
+                Eigen::MatrixXd SmallMotionModel::mass_matrix<>(Form) const)
+WALKER_INSTANCE(hexapod_small_motion_model,
+                Eigen::MatrixXd SmallMotionModel::damping_matrix<>(Form) const)
+WALKER_INSTANCE(hexapod_small_motion_model,
+                Eigen::MatrixXd SmallMotionModel::paper_from_symmetric_transform<>() const)
+WALKER_INSTANCE(hexapod_small_motion_model,
+                Eigen::MatrixXd SmallMotionModel::input_matrix<>(Form) const)
 
 }  // namespace walker::hexapod
