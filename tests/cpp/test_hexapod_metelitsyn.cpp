@@ -1,6 +1,7 @@
 // Tests of the Metelitsyn sufficient conditions (2.7), (2.12) (hexapod.md §4.3).
 #include "catch.hpp"
 #include "hexapod_model_util.hpp"
+#include "test_util.hpp"
 
 #include <walker/hexapod/fast_slow.hpp>
 #include <walker/hexapod/metelitsyn.hpp>
