@@ -11,6 +11,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -25,7 +26,8 @@ namespace walker::linalg {
 /// Optimal assignment for an n x m cost matrix, n <= m: returns col[i] (distinct columns)
 /// minimising sum_i cost(i, col[i]). Costs must be finite (+inf is not allowed; use a large
 /// finite penalty). An empty matrix gives an empty assignment.
-inline std::vector<Eigen::Index> optimal_assignment(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
+template <class = void>
+std::vector<Eigen::Index> optimal_assignment(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
   constexpr const char* where = "optimal_assignment";
   const Eigen::Index n = cost.rows(), m = cost.cols();
   require<DimensionError>(n <= m, arg_context(where, "cost"),
@@ -93,8 +95,9 @@ struct RootMatch {
 /// eigenvalues) are matched among themselves first: a pair with a non-finite member costs a
 /// large penalty (so finite roots prefer finite partners) and reports error +inf unless both
 /// are infinite, which counts as an exact match.
-inline RootMatch match_roots(const Eigen::Ref<const Eigen::VectorXcd>& computed,
-                             const Eigen::Ref<const Eigen::VectorXcd>& reference) {
+template <class = void>
+RootMatch match_roots(const Eigen::Ref<const Eigen::VectorXcd>& computed,
+                      const Eigen::Ref<const Eigen::VectorXcd>& reference) {
   constexpr const char* where = "match_roots";
   const Eigen::Index n = computed.size(), m = reference.size();
   require<DimensionError>(n <= m, arg_context(where, "reference"),
@@ -129,5 +132,12 @@ inline RootMatch match_roots(const Eigen::Ref<const Eigen::VectorXcd>& computed,
   }
   return r;
 }
+
+WALKER_INSTANCE(linalg_assignment,
+                std::vector<Eigen::Index> optimal_assignment<>(
+                    const Eigen::Ref<const Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_assignment,
+                RootMatch match_roots<>(const Eigen::Ref<const Eigen::VectorXcd>&,
+                                        const Eigen::Ref<const Eigen::VectorXcd>&))
 
 }  // namespace walker::linalg

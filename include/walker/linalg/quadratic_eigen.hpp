@@ -92,6 +92,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/detail/balance.hpp>
 #include <walker/linalg/detail/rcond.hpp>
 
@@ -148,6 +149,14 @@ struct QepResult {
   double mass_rcond = 0;                    ///< reciprocal 1-norm condition estimate of M
 };
 
+namespace detail {
+/// T itself, named through Lazy (a type that depends on a template parameter only formally).
+template <class T, class Lazy>
+struct LazyType {
+  using type = T;
+};
+}  // namespace detail
+
 /// Reusable QEP workspace for sweeps. Two ways to use it:
 ///   * compute(M, D, K, opts): one problem (factorises M each time);
 ///   * set_mass_damping(M, D) once, then compute_stiffness(K, opts) or
@@ -156,78 +165,40 @@ struct QepResult {
 ///     re-factorising only when M or D differ (entrywise) from the stored ones.
 /// The returned reference stays valid until the next compute call. Not thread-safe (one
 /// solver per thread).
-class QuadraticEigenSolver {
+template <class Lazy = void>
+class BasicQuadraticEigenSolver {
  public:
   using Index = Eigen::Index;
   using Complex = std::complex<double>;
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
 
   /// Workspace for size n (n = 0: allocate on first use).
-  explicit QuadraticEigenSolver(Index n = 0) {
+  explicit BasicQuadraticEigenSolver(Index n = 0) {
     if (n < 0)
       fail<InvalidArgument>(arg_context("QuadraticEigenSolver", "n"), "must be >= 0, got ", n);
     if (n > 0) reserve(n);
   }
 
   /// Allocate the workspace for size n (no-op when it already has that size).
-  void reserve(Index n) {
-    if (n == cap_) return;
-    const Index N = 2 * n;
-    M_.resize(n, n);
-    D_.resize(n, n);
-    K_.resize(n, n);
-    MinvD_.resize(n, n);
-    lu_.emplace(n);  // (emplace: assigning a sized Eigen decomposition trips -Wmaybe-uninitialized)
-    rcw_.reserve(n);
-    C_.resize(N, N);
-    bal_.resize(N);
-    es_.emplace(N);
-    ges_.reset();
-    luc_.reset();
-    raw_.resize(N);
-    inf_.assign(static_cast<std::size_t>(N), 0);
-    partner_.assign(static_cast<std::size_t>(N), -1);
-    items_.reserve(static_cast<std::size_t>(N));
-    order_.assign(static_cast<std::size_t>(N), 0);
-    conj_out_.assign(static_cast<std::size_t>(N), 0);
-    result_.values.resize(N);
-    cap_ = n;
-    has_md_ = false;
-  }
+  void reserve(Index n);
 
   /// Store and factorise M and D for the following compute_stiffness / compute_affine calls.
-  void set_mass_damping(const MatrixRef& M, const MatrixRef& D) {
-    set_mass_damping_impl(M, D, "QuadraticEigenSolver::set_mass_damping");
-  }
+  void set_mass_damping(const MatrixRef& M, const MatrixRef& D);
 
   /// Solve with the stored M, D (set_mass_damping) and stiffness K.
-  const QepResult& compute_stiffness(const MatrixRef& K, const QepOptions& opts = {}) {
-    const char* where = "QuadraticEigenSolver::compute_stiffness";
-    require_md(where);
-    check_stiffness(K, where, "K");
-    K_ = K;
-    return run(opts, where);
-  }
+  const QepResult& compute_stiffness(const MatrixRef& K, const QepOptions& opts = {});
 
   /// Solve with the stored M, D and K = K0 + k K1.
   const QepResult& compute_affine(const MatrixRef& K0, const MatrixRef& K1, double k,
-                                  const QepOptions& opts = {}) {
-    return compute_affine_impl(K0, K1, k, opts, "QuadraticEigenSolver::compute_affine");
-  }
+                                  const QepOptions& opts = {});
 
   /// Solve with K = K0 + k K1; M and D are re-factorised only if they differ from the stored.
   const QepResult& compute_affine(const MatrixRef& M, const MatrixRef& D, const MatrixRef& K0,
-                                  const MatrixRef& K1, double k, const QepOptions& opts = {}) {
-    const char* where = "QuadraticEigenSolver::compute_affine";
-    if (!same_mass_damping(M, D)) set_mass_damping_impl(M, D, where);
-    return compute_affine_impl(K0, K1, k, opts, where);
-  }
+                                  const MatrixRef& K1, double k, const QepOptions& opts = {});
 
   /// Solve one QEP (factorises M).
   const QepResult& compute(const MatrixRef& M, const MatrixRef& D, const MatrixRef& K,
-                           const QepOptions& opts = {}) {
-    return compute_impl(M, D, K, opts, "QuadraticEigenSolver::compute");
-  }
+                           const QepOptions& opts = {});
 
   /// The last result.
   const QepResult& result() const { return result_; }
@@ -237,6 +208,7 @@ class QuadraticEigenSolver {
   double mass_rcond() const { return rcond_; }
 
  private:
+  template <class>
   friend QepResult quadratic_eigen(const MatrixRef&, const MatrixRef&, const MatrixRef&,
                                    const QepOptions&);
 
@@ -574,15 +546,15 @@ class QuadraticEigenSolver {
   // x <- Q^{-1} x  (P Q = L U)
   void solve_right(Eigen::VectorXcd& x) {
     w_.noalias() = luc_->permutationP() * x;
-    LUc_.triangularView<Eigen::UnitLower>().solveInPlace(w_);
-    LUc_.triangularView<Eigen::Upper>().solveInPlace(w_);
+    LUc_.template triangularView<Eigen::UnitLower>().solveInPlace(w_);
+    LUc_.template triangularView<Eigen::Upper>().solveInPlace(w_);
     x = w_;
   }
   // y <- Q^{-H} y  (Q^H = U^H L^H P)
   void solve_left(Eigen::VectorXcd& y) {
     w_ = y;
-    LUc_.triangularView<Eigen::Upper>().adjoint().solveInPlace(w_);
-    LUc_.triangularView<Eigen::UnitLower>().adjoint().solveInPlace(w_);
+    LUc_.template triangularView<Eigen::Upper>().adjoint().solveInPlace(w_);
+    LUc_.template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(w_);
     y.noalias() = luc_->permutationP().transpose() * w_;
   }
   static bool normalize(Eigen::VectorXcd& x) {
@@ -625,7 +597,7 @@ class QuadraticEigenSolver {
         lin_.real() = P.col(r);
         lin_.imag().setZero();
       }
-      lin_ = lin_.cwiseProduct(bal_.cast<Complex>());
+      lin_ = lin_.cwiseProduct(bal_.template cast<Complex>());
     } else {
       lin_ = V_.col(r);
     }
@@ -744,41 +716,124 @@ class QuadraticEigenSolver {
   }
 
   // ------------------------------------------------------------------ state
+  // Eigen's MatrixXd, VectorXd, MatrixXcd, VectorXcd, spelled through Lazy: the member bodies
+  // that use the workspace are then analysed where the class is instantiated, not in every
+  // file that includes this header.
+  using Mat = typename detail::LazyType<Eigen::MatrixXd, Lazy>::type;
+  using Vec = typename detail::LazyType<Eigen::VectorXd, Lazy>::type;
+  using CMat = typename detail::LazyType<Eigen::MatrixXcd, Lazy>::type;
+  using CVec = typename detail::LazyType<Eigen::VectorXcd, Lazy>::type;
   Index cap_ = -1;
   bool has_md_ = false;
-  Eigen::MatrixXd M_, D_, K_, MinvD_;
+  Mat M_, D_, K_, MinvD_;
   double normM_ = 0, normD_ = 0, normK_ = 0, rcond_ = 0, gamma_ = 1, delta_ = 1;
-  std::optional<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;
+  std::optional<Eigen::PartialPivLU<Mat>> lu_;
   detail::RcondWork rcw_;
-  Eigen::MatrixXd C_;
-  Eigen::VectorXd bal_;
-  std::optional<Eigen::EigenSolver<Eigen::MatrixXd>> es_;
-  Eigen::MatrixXd A_, B_;
-  std::optional<Eigen::GeneralizedEigenSolver<Eigen::MatrixXd>> ges_;
-  Eigen::MatrixXcd V_;
-  Eigen::VectorXcd raw_;
+  Mat C_;
+  Vec bal_;
+  std::optional<Eigen::EigenSolver<Mat>> es_;
+  Mat A_, B_;
+  std::optional<Eigen::GeneralizedEigenSolver<Mat>> ges_;
+  CMat V_;
+  CVec raw_;
   std::vector<unsigned char> inf_, conj_out_;
   std::vector<int> partner_, items_, order_;
   QepResult result_;
   // eigenvector workspace (allocated on first use)
-  Eigen::VectorXd xr_, xi_, tr_, ti_;
-  Eigen::VectorXcd ax_, bx_, cx_, res_, x_, xb_, y_, w_, lin_;
-  Eigen::MatrixXcd Qc_, LUc_;
-  std::optional<Eigen::PartialPivLU<Eigen::MatrixXcd>> luc_;
+  Vec xr_, xi_, tr_, ti_;
+  CVec ax_, bx_, cx_, res_, x_, xb_, y_, w_, lin_;
+  CMat Qc_, LUc_;
+  std::optional<Eigen::PartialPivLU<CMat>> luc_;
 };
+
+template <class Lazy>
+void BasicQuadraticEigenSolver<Lazy>::reserve(Index n) {
+  if (n == cap_) return;
+  const Index N = 2 * n;
+  M_.resize(n, n);
+  D_.resize(n, n);
+  K_.resize(n, n);
+  MinvD_.resize(n, n);
+  lu_.emplace(n);  // (emplace: assigning a sized Eigen decomposition trips -Wmaybe-uninitialized)
+  rcw_.reserve(n);
+  C_.resize(N, N);
+  bal_.resize(N);
+  es_.emplace(N);
+  ges_.reset();
+  luc_.reset();
+  raw_.resize(N);
+  inf_.assign(static_cast<std::size_t>(N), 0);
+  partner_.assign(static_cast<std::size_t>(N), -1);
+  items_.reserve(static_cast<std::size_t>(N));
+  order_.assign(static_cast<std::size_t>(N), 0);
+  conj_out_.assign(static_cast<std::size_t>(N), 0);
+  result_.values.resize(N);
+  cap_ = n;
+  has_md_ = false;
+}
+
+template <class Lazy>
+void BasicQuadraticEigenSolver<Lazy>::set_mass_damping(const MatrixRef& M, const MatrixRef& D) {
+  set_mass_damping_impl(M, D, "QuadraticEigenSolver::set_mass_damping");
+}
+
+template <class Lazy>
+const QepResult& BasicQuadraticEigenSolver<Lazy>::compute_stiffness(const MatrixRef& K,
+                                                                   const QepOptions& opts) {
+  const char* where = "QuadraticEigenSolver::compute_stiffness";
+  require_md(where);
+  check_stiffness(K, where, "K");
+  K_ = K;
+  return run(opts, where);
+}
+
+template <class Lazy>
+const QepResult& BasicQuadraticEigenSolver<Lazy>::compute_affine(const MatrixRef& K0,
+                                                                const MatrixRef& K1, double k,
+                                                                const QepOptions& opts) {
+  return compute_affine_impl(K0, K1, k, opts, "QuadraticEigenSolver::compute_affine");
+}
+
+template <class Lazy>
+const QepResult& BasicQuadraticEigenSolver<Lazy>::compute_affine(const MatrixRef& M,
+                                                                const MatrixRef& D,
+                                                                const MatrixRef& K0,
+                                                                const MatrixRef& K1, double k,
+                                                                const QepOptions& opts) {
+  const char* where = "QuadraticEigenSolver::compute_affine";
+  if (!same_mass_damping(M, D)) set_mass_damping_impl(M, D, where);
+  return compute_affine_impl(K0, K1, k, opts, where);
+}
+
+template <class Lazy>
+const QepResult& BasicQuadraticEigenSolver<Lazy>::compute(const MatrixRef& M, const MatrixRef& D,
+                                                         const MatrixRef& K,
+                                                         const QepOptions& opts) {
+  return compute_impl(M, D, K, opts, "QuadraticEigenSolver::compute");
+}
+
+/// The QEP workspace (see BasicQuadraticEigenSolver).
+using QuadraticEigenSolver = BasicQuadraticEigenSolver<>;
 
 /// Eigenvalues (and, per opts, eigenvectors, backward errors, condition numbers) of
 /// Q(z) = z²M + zD + K for real n x n M, D, K (n >= 1). Throws DimensionError (non-square,
 /// empty or mismatched sizes) / InvalidArgument (NaN or Inf entries) naming 'M', 'D' or 'K';
 /// NumericalError if the QR/QZ iteration fails, if the polynomial is singular
 /// (det Q ≡ 0) or if QepMethod::Companion is forced with a singular M.
-inline QepResult quadratic_eigen(const Eigen::Ref<const Eigen::MatrixXd>& M,
-                                 const Eigen::Ref<const Eigen::MatrixXd>& D,
-                                 const Eigen::Ref<const Eigen::MatrixXd>& K,
-                                 const QepOptions& opts = {}) {
-  QuadraticEigenSolver s;
+template <class Lazy = void>
+QepResult quadratic_eigen(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                          const Eigen::Ref<const Eigen::MatrixXd>& D,
+                          const Eigen::Ref<const Eigen::MatrixXd>& K, const QepOptions& opts = {}) {
+  BasicQuadraticEigenSolver<Lazy> s;
   s.compute_impl(M, D, K, opts, "quadratic_eigen");
   return std::move(s.result_);
 }
+
+WALKER_INSTANCE(linalg_quadratic_eigen, class BasicQuadraticEigenSolver<void>)
+WALKER_INSTANCE(linalg_quadratic_eigen,
+                QepResult quadratic_eigen<>(const Eigen::Ref<const Eigen::MatrixXd>&,
+                                            const Eigen::Ref<const Eigen::MatrixXd>&,
+                                            const Eigen::Ref<const Eigen::MatrixXd>&,
+                                            const QepOptions&))
 
 }  // namespace walker::linalg

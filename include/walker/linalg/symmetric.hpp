@@ -13,6 +13,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -151,5 +152,57 @@ typename DX::RealScalar generalized_lambda_min(const Eigen::MatrixBase<DX>& X,
   C = llt.matrixL().solve(M(C.transpose()));  // L^{-1} X L^{-T} (X symmetric)
   return lambda_min(C);
 }
+
+// Instances for the matrix types walker's own models pass (dynamic, the 6 x 6 body and 3 x 3
+// leg blocks, Ref arguments); every other type is instantiated where it is used.
+WALKER_INSTANCE(linalg_symmetric, double lambda_min<>(const Eigen::MatrixBase<Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_symmetric, double lambda_max<>(const Eigen::MatrixBase<Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_symmetric, double sigma_max<>(const Eigen::MatrixBase<Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_symmetric,
+                bool is_positive_definite<>(const Eigen::MatrixBase<Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_definite<>(const Eigen::MatrixBase<Eigen::MatrixXd>&,
+                                                 const char*, const char*, const std::string&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_semidefinite<>(const Eigen::MatrixBase<Eigen::MatrixXd>&,
+                                                     double, const char*, const char*,
+                                                     const std::string&))
+WALKER_INSTANCE(linalg_symmetric,
+                double generalized_lambda_min<>(const Eigen::MatrixBase<Eigen::MatrixXd>&,
+                                                const Eigen::MatrixBase<Eigen::MatrixXd>&))
+WALKER_INSTANCE(linalg_symmetric,
+                double lambda_min<>(const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&))
+WALKER_INSTANCE(linalg_symmetric,
+                double lambda_max<>(const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&))
+WALKER_INSTANCE(linalg_symmetric,
+                bool is_positive_definite<>(const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_definite<>(
+                    const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&, const char*, const char*,
+                    const std::string&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_semidefinite<>(
+                    const Eigen::MatrixBase<Eigen::Matrix<double, 6, 6>>&, double, const char*,
+                    const char*, const std::string&))
+WALKER_INSTANCE(linalg_symmetric, double lambda_min<>(const Eigen::MatrixBase<Eigen::Matrix3d>&))
+WALKER_INSTANCE(linalg_symmetric, double lambda_max<>(const Eigen::MatrixBase<Eigen::Matrix3d>&))
+WALKER_INSTANCE(linalg_symmetric,
+                bool is_positive_definite<>(const Eigen::MatrixBase<Eigen::Matrix3d>&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_definite<>(const Eigen::MatrixBase<Eigen::Matrix3d>&,
+                                                 const char*, const char*, const std::string&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_semidefinite<>(const Eigen::MatrixBase<Eigen::Matrix3d>&,
+                                                     double, const char*, const char*,
+                                                     const std::string&))
+WALKER_INSTANCE(linalg_symmetric,
+                double lambda_min<>(const Eigen::MatrixBase<Eigen::Ref<const Eigen::MatrixXd>>&))
+WALKER_INSTANCE(linalg_symmetric,
+                bool is_positive_definite<>(
+                    const Eigen::MatrixBase<Eigen::Ref<const Eigen::MatrixXd>>&))
+WALKER_INSTANCE(linalg_symmetric,
+                void require_positive_definite<>(
+                    const Eigen::MatrixBase<Eigen::Ref<const Eigen::MatrixXd>>&, const char*,
+                    const char*, const std::string&))
 
 }  // namespace walker::linalg

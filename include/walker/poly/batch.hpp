@@ -14,6 +14,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/poly/polynomial.hpp>
 #include <walker/poly/roots.hpp>
 
@@ -94,8 +95,9 @@ template <class Prefix>
 /// all of degree cols-1, every leading coefficient nonzero). Result row i holds the roots of
 /// row i in the documented order. threads: 0 = hardware_concurrency(), 1 = serial in the
 /// calling thread. Throws InvalidArgument naming the first bad row.
-inline RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
-                                int threads = 0) {
+template <class = void>
+RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
+                         int threads = 0) {
   constexpr const char* where = "roots_batch";
   const Eigen::Index rows = descending_coeffs.rows(), cols = descending_coeffs.cols();
   if (cols < 2)
@@ -131,8 +133,9 @@ inline RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_
 /// Roots of p0 + k p1 for each k in ks (row j = roots at ks[j], documented order); degree =
 /// max(trimmed degrees of p0, p1). No branch tracking. Throws InvalidArgument naming the k at
 /// which the leading coefficient vanishes (degree drop) or if ks has a non-finite entry.
-inline RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<double>& p1,
-                                const Eigen::Ref<const Eigen::VectorXd>& ks, int threads = 0) {
+template <class = void>
+RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<double>& p1,
+                         const Eigen::Ref<const Eigen::VectorXd>& ks, int threads = 0) {
   constexpr const char* where = "roots_sweep";
   require_finite(ks, where, "ks");
   const Polynomial<double> q0 = p0.trimmed(), q1 = p1.trimmed();
@@ -167,5 +170,10 @@ inline RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<d
   });
   return out;
 }
+
+WALKER_INSTANCE(poly_batch, RowMatrixXcd roots_batch<>(const Eigen::Ref<const RowMatrixXd>&, int))
+WALKER_INSTANCE(poly_batch,
+                RowMatrixXcd roots_sweep<>(const Polynomial<double>&, const Polynomial<double>&,
+                                           const Eigen::Ref<const Eigen::VectorXd>&, int))
 
 }  // namespace walker::poly

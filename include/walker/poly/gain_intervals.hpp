@@ -21,6 +21,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/poly/hurwitz.hpp>
 #include <walker/poly/polynomial.hpp>
 #include <walker/poly/roots.hpp>
@@ -60,8 +61,8 @@ struct StableGainSet {
 namespace detail {
 
 /// U(w) = Re p(iw), V(w) = Im p(iw) as real polynomials in w (ASCENDING).
-inline void imaginary_axis_parts(const Polynomial<double>& p, Eigen::VectorXd& U,
-                                 Eigen::VectorXd& V) {
+template <class = void>
+void imaginary_axis_parts(const Polynomial<double>& p, Eigen::VectorXd& U, Eigen::VectorXd& V) {
   const Eigen::VectorXd& c = p.coefficients();
   U = Eigen::VectorXd::Zero(c.size());
   V = Eigen::VectorXd::Zero(c.size());
@@ -76,7 +77,8 @@ inline void imaginary_axis_parts(const Polynomial<double>& p, Eigen::VectorXd& U
 }
 
 /// Positive real roots of w (a real polynomial), polished by Newton in real arithmetic.
-inline std::vector<double> positive_real_roots(const Polynomial<double>& w) {
+template <class = void>
+std::vector<double> positive_real_roots(const Polynomial<double>& w) {
   std::vector<double> out;
   if (w.is_zero()) return out;
   const Polynomial<double> q = w.trimmed();
@@ -109,8 +111,9 @@ inline std::vector<double> positive_real_roots(const Polynomial<double>& w) {
 
 /// Newton on F(w, k) = p0(iw) + k p1(iw) = 0 (2x2 real). Returns false if it does not reach
 /// a rounding-level residual.
-inline bool refine_crossing(const Polynomial<double>& p0, const Polynomial<double>& p1,
-                            double& w, double& k) {
+template <class = void>
+bool refine_crossing(const Polynomial<double>& p0, const Polynomial<double>& p1, double& w,
+                     double& k) {
   using C = std::complex<double>;
   const Polynomial<double> d0 = p0.derivative(), d1 = p1.derivative();
   auto residual = [&](double ww, double kk, double& scale) {
@@ -152,8 +155,8 @@ inline bool refine_crossing(const Polynomial<double>& p0, const Polynomial<doubl
   return std::isfinite(k) && best <= 1e-9 * scale;
 }
 
-inline bool family_is_hurwitz(const Polynomial<double>& p0, const Polynomial<double>& p1,
-                              double k) {
+template <class = void>
+bool family_is_hurwitz(const Polynomial<double>& p0, const Polynomial<double>& p1, double k) {
   const Polynomial<double> q = p0 + k * p1;
   if (q.is_zero()) return false;  // every z is a root
   return is_hurwitz(q);
@@ -163,9 +166,9 @@ inline bool family_is_hurwitz(const Polynomial<double>& p0, const Polynomial<dou
 
 /// The exact set of k in [kmin, kmax] where p0 + k p1 is Hurwitz, with its boundaries.
 /// Throws InvalidArgument for non-finite or reversed bounds, or p1 the zero polynomial.
-inline StableGainSet stable_gain_intervals(const Polynomial<double>& p0,
-                                           const Polynomial<double>& p1, double kmin,
-                                           double kmax) {
+template <class = void>
+StableGainSet stable_gain_intervals(const Polynomial<double>& p0, const Polynomial<double>& p1,
+                                    double kmin, double kmax) {
   constexpr const char* where = "stable_gain_intervals";
   if (!std::isfinite(kmin)) fail<InvalidArgument>(arg_context(where, "kmin"), "is not finite");
   if (!std::isfinite(kmax)) fail<InvalidArgument>(arg_context(where, "kmax"), "is not finite");
@@ -282,5 +285,20 @@ inline StableGainSet stable_gain_intervals(const Polynomial<double>& p0,
   if (open) out.intervals.push_back(cur);
   return out;
 }
+
+WALKER_INSTANCE(poly_gain_intervals,
+                void detail::imaginary_axis_parts<>(const Polynomial<double>&, Eigen::VectorXd&,
+                                                    Eigen::VectorXd&))
+WALKER_INSTANCE(poly_gain_intervals,
+                std::vector<double> detail::positive_real_roots<>(const Polynomial<double>&))
+WALKER_INSTANCE(poly_gain_intervals,
+                bool detail::refine_crossing<>(const Polynomial<double>&, const Polynomial<double>&,
+                                               double&, double&))
+WALKER_INSTANCE(poly_gain_intervals,
+                bool detail::family_is_hurwitz<>(const Polynomial<double>&,
+                                                 const Polynomial<double>&, double))
+WALKER_INSTANCE(poly_gain_intervals,
+                StableGainSet stable_gain_intervals<>(const Polynomial<double>&,
+                                                      const Polynomial<double>&, double, double))
 
 }  // namespace walker::poly

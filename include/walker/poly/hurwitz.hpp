@@ -38,6 +38,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/poly/detail/double_double.hpp>
 #include <walker/poly/polynomial.hpp>
 #include <walker/poly/roots.hpp>
@@ -423,5 +424,23 @@ Scalar stability_degree(const Polynomial<Scalar>& p) {
   const Roots<Scalar> r = roots(q);
   return Scalar(0) - r.values[0].real();  // documented order: dominant root first; 0 - x: no -0
 }
+
+// the Routh–Sturm chain in double and its double-double recomputation
+WALKER_INSTANCE(poly_hurwitz,
+                RouthCount detail::routh_count_in<double, double>(
+                    const Eigen::Matrix<double, Eigen::Dynamic, 1>&, bool&, bool&))
+WALKER_INSTANCE(poly_hurwitz,
+                RouthCount detail::routh_count_in<detail::DoubleDouble, double>(
+                    const Eigen::Matrix<double, Eigen::Dynamic, 1>&, bool&, bool&))
+WALKER_INSTANCE(poly_hurwitz, RouthCount routh_count<double>(const Polynomial<double>&))
+WALKER_INSTANCE(poly_hurwitz, bool is_hurwitz<double>(const Polynomial<double>&))
+WALKER_INSTANCE(poly_hurwitz, int count_right_half_plane<double>(const Polynomial<double>&))
+WALKER_INSTANCE(poly_hurwitz,
+                Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic> routh_array<double>(
+                    const Polynomial<double>&))
+WALKER_INSTANCE(poly_hurwitz,
+                Eigen::Matrix<double, Eigen::Dynamic, 1> hurwitz_minors<double>(
+                    const Polynomial<double>&))
+WALKER_INSTANCE(poly_hurwitz, double stability_degree<double>(const Polynomial<double>&))
 
 }  // namespace walker::poly

@@ -43,6 +43,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/poly/polynomial.hpp>
 
 #include <Eigen/Core>
@@ -221,113 +222,14 @@ class RootSolver {
   /// ascending.size()-1. Returns the number of roots written (< size-1 only when
   /// strip_leading_zeros dropped leading zeros; the unused tail is set to NaN).
   Eigen::Index solve(const Eigen::Ref<const Coefficients>& ascending,
-                     Eigen::Ref<ComplexVector> out, Eigen::Ref<RealVector> bound) {
-    if (ascending.size() < 1)
-      fail<DimensionError>(arg_context("RootSolver::solve", "ascending"), "is empty");
-    if (out.size() != ascending.size() - 1)
-      fail<DimensionError>(arg_context("RootSolver::solve", "out"), "has size ", out.size(),
-                           ", expected ", ascending.size() - 1);
-    if (bound.size() != ascending.size() - 1)
-      fail<DimensionError>(arg_context("RootSolver::solve", "bound"), "has size ",
-                           bound.size(), ", expected ", ascending.size() - 1);
-    return solve_strided(ascending.data(), 1, ascending.size(), out.data(), bound.data());
-  }
+                     Eigen::Ref<ComplexVector> out, Eigen::Ref<RealVector> bound);
 
   /// Low-level form: coefficient i (ASCENDING) is coeffs[i*stride] (stride -1 with a pointer
   /// to the last element of a DESCENDING row reads it in place). out/bound: size-1 entries.
   /// where/name are used in error messages.
   Eigen::Index solve_strided(const Scalar* coeffs, Eigen::Index stride, Eigen::Index size,
                              Complex* out, Scalar* bound, const char* where = "RootSolver::solve",
-                             const char* name = "ascending") {
-    // (checks as `if (!ok) fail(...)`: no message is built — no allocation — on success)
-    if (size < 1) fail<DimensionError>(arg_context(where, name), "is empty");
-    if (size - 1 > kMaxDegree)
-      fail<InvalidArgument>(arg_context(where, name), "degree ", size - 1,
-                            " exceeds kMaxDegree = ", kMaxDegree);
-    const Eigen::Index n = size - 1;
-    auto c = [&](Eigen::Index i) { return coeffs[i * stride]; };
-    for (Eigen::Index i = 0; i <= n; ++i)
-      if (!std::isfinite(c(i)))
-        fail<InvalidArgument>(arg_context(where, name), "coefficient ", i,
-                              " (ascending order) is not finite (NaN or Inf)");
-    Eigen::Index hi = n;
-    while (hi >= 0 && c(hi) == Scalar(0)) --hi;
-    if (hi < 0)
-      fail<InvalidArgument>(arg_context(where, name), "is the zero polynomial: it has no roots");
-    if (hi != n && !opts_.strip_leading_zeros)
-      fail<InvalidArgument>(arg_context(where, name),
-                            "leading coefficient is zero (pass strip_leading_zeros to drop it)");
-    if (hi < 1)
-      fail<InvalidArgument>(arg_context(where, name), "is a nonzero constant (degree 0",
-                            hi < n ? " after stripping leading zeros" : "",
-                            "): it has no roots");
-    reserve(n);
-    Eigen::Index lo = 0;
-    while (c(lo) == Scalar(0)) ++lo;  // c(hi) != 0 stops it
-    const int m = static_cast<int>(hi - lo);
-    const int t = static_cast<int>(lo);
-
-    // Scale by a power of two (exact) when the coefficients are far from 1, centring their
-    // exponent range on 0 (no overflow in Horner for |z| <= 1, least underflow). Moderate
-    // coefficients are used as they are.
-    Scalar amax = 0, amin = std::numeric_limits<Scalar>::infinity();
-    for (int i = 0; i <= m; ++i) {
-      const Scalar v = std::abs(c(lo + i));
-      amax = std::max(amax, v);
-      if (v != Scalar(0)) amin = std::min(amin, v);
-    }
-    const Scalar big = Scalar(1) / std::sqrt(std::sqrt(std::numeric_limits<Scalar>::epsilon() *
-                                                       std::numeric_limits<Scalar>::min()));
-    if (amax <= big && amin >= Scalar(1) / big) {
-      for (int i = 0; i <= m; ++i) a_[i] = c(lo + i);
-    } else {  // centre the exponent range on 0
-      const int shift = -(std::ilogb(amax) + std::ilogb(amin)) / 2;
-      for (int i = 0; i <= m; ++i) a_[i] = std::ldexp(c(lo + i), shift);
-    }
-
-    iterations_ = 0;
-    if (m == 1) {
-      zr_[0] = -a_[0] / a_[1];
-      zi_[0] = 0;
-    } else if (m == 2) {
-      quadratic(a_[2], a_[1], a_[0], zr_[0], zi_[0], zr_[1], zi_[1]);
-    } else if (m >= 3) {  // m == 0 (only zero roots, already stored): nothing to solve
-      bool ok = false;
-      if (m <= 4 && closed_form_start_) {
-        ok = closed_form_start(m) && aberth(m, std::min(opts_.max_iterations, 25));
-      }
-      if (!ok) {
-        newton_polygon_start(m);
-        const int used = iterations_;
-        ok = aberth(m, opts_.max_iterations);
-        iterations_ += used;
-        if (!ok)
-          fail<NumericalError>(where, ": Aberth iteration did not converge in ",
-                               opts_.max_iterations, " iterations (degree ", m, ")");
-      }
-    }
-    finish(m);
-    pair_conjugates(m);
-    for (int i = 0; i < m; ++i)  // a root beyond the double range (e.g. 1e-170 z - 1e139)
-      if (!std::isfinite(zr_[i]) || !std::isfinite(zi_[i]))
-        fail<NumericalError>(where, ": a root of '", name,
-                             "' overflows the floating-point range (|z| > ",
-                             std::numeric_limits<Scalar>::max(), "); rescale the variable");
-    // exact zero roots from trailing zeros
-    for (int i = 0; i < t; ++i) {
-      zr_[m + i] = 0;
-      zi_[m + i] = 0;
-      rad_[m + i] = 0;
-    }
-    const int count = m + t;
-    sort_output(count, out, bound);
-    for (Eigen::Index i = count; i < n; ++i) {
-      out[i] = Complex(std::numeric_limits<Scalar>::quiet_NaN(),
-                       std::numeric_limits<Scalar>::quiet_NaN());
-      bound[i] = std::numeric_limits<Scalar>::quiet_NaN();
-    }
-    return count;
-  }
+                             const char* name = "ascending");
 
   /// Aberth sweeps used by the last solve (0 for degree <= 2).
   int iterations() const { return iterations_; }
@@ -714,6 +616,115 @@ class RootSolver {
   std::vector<unsigned char> state_;
 };
 
+template <class Scalar>
+Eigen::Index RootSolver<Scalar>::solve(const Eigen::Ref<const Coefficients>& ascending,
+                                      Eigen::Ref<ComplexVector> out,
+                                      Eigen::Ref<RealVector> bound) {
+  if (ascending.size() < 1)
+    fail<DimensionError>(arg_context("RootSolver::solve", "ascending"), "is empty");
+  if (out.size() != ascending.size() - 1)
+    fail<DimensionError>(arg_context("RootSolver::solve", "out"), "has size ", out.size(),
+                         ", expected ", ascending.size() - 1);
+  if (bound.size() != ascending.size() - 1)
+    fail<DimensionError>(arg_context("RootSolver::solve", "bound"), "has size ",
+                         bound.size(), ", expected ", ascending.size() - 1);
+  return solve_strided(ascending.data(), 1, ascending.size(), out.data(), bound.data());
+}
+
+template <class Scalar>
+Eigen::Index RootSolver<Scalar>::solve_strided(const Scalar* coeffs, Eigen::Index stride,
+                                              Eigen::Index size, Complex* out, Scalar* bound,
+                                              const char* where, const char* name) {
+  // (checks as `if (!ok) fail(...)`: no message is built — no allocation — on success)
+  if (size < 1) fail<DimensionError>(arg_context(where, name), "is empty");
+  if (size - 1 > kMaxDegree)
+    fail<InvalidArgument>(arg_context(where, name), "degree ", size - 1,
+                          " exceeds kMaxDegree = ", kMaxDegree);
+  const Eigen::Index n = size - 1;
+  auto c = [&](Eigen::Index i) { return coeffs[i * stride]; };
+  for (Eigen::Index i = 0; i <= n; ++i)
+    if (!std::isfinite(c(i)))
+      fail<InvalidArgument>(arg_context(where, name), "coefficient ", i,
+                            " (ascending order) is not finite (NaN or Inf)");
+  Eigen::Index hi = n;
+  while (hi >= 0 && c(hi) == Scalar(0)) --hi;
+  if (hi < 0)
+    fail<InvalidArgument>(arg_context(where, name), "is the zero polynomial: it has no roots");
+  if (hi != n && !opts_.strip_leading_zeros)
+    fail<InvalidArgument>(arg_context(where, name),
+                          "leading coefficient is zero (pass strip_leading_zeros to drop it)");
+  if (hi < 1)
+    fail<InvalidArgument>(arg_context(where, name), "is a nonzero constant (degree 0",
+                          hi < n ? " after stripping leading zeros" : "",
+                          "): it has no roots");
+  reserve(n);
+  Eigen::Index lo = 0;
+  while (c(lo) == Scalar(0)) ++lo;  // c(hi) != 0 stops it
+  const int m = static_cast<int>(hi - lo);
+  const int t = static_cast<int>(lo);
+
+  // Scale by a power of two (exact) when the coefficients are far from 1, centring their
+  // exponent range on 0 (no overflow in Horner for |z| <= 1, least underflow). Moderate
+  // coefficients are used as they are.
+  Scalar amax = 0, amin = std::numeric_limits<Scalar>::infinity();
+  for (int i = 0; i <= m; ++i) {
+    const Scalar v = std::abs(c(lo + i));
+    amax = std::max(amax, v);
+    if (v != Scalar(0)) amin = std::min(amin, v);
+  }
+  const Scalar big = Scalar(1) / std::sqrt(std::sqrt(std::numeric_limits<Scalar>::epsilon() *
+                                                     std::numeric_limits<Scalar>::min()));
+  if (amax <= big && amin >= Scalar(1) / big) {
+    for (int i = 0; i <= m; ++i) a_[i] = c(lo + i);
+  } else {  // centre the exponent range on 0
+    const int shift = -(std::ilogb(amax) + std::ilogb(amin)) / 2;
+    for (int i = 0; i <= m; ++i) a_[i] = std::ldexp(c(lo + i), shift);
+  }
+
+  iterations_ = 0;
+  if (m == 1) {
+    zr_[0] = -a_[0] / a_[1];
+    zi_[0] = 0;
+  } else if (m == 2) {
+    quadratic(a_[2], a_[1], a_[0], zr_[0], zi_[0], zr_[1], zi_[1]);
+  } else if (m >= 3) {  // m == 0 (only zero roots, already stored): nothing to solve
+    bool ok = false;
+    if (m <= 4 && closed_form_start_) {
+      ok = closed_form_start(m) && aberth(m, std::min(opts_.max_iterations, 25));
+    }
+    if (!ok) {
+      newton_polygon_start(m);
+      const int used = iterations_;
+      ok = aberth(m, opts_.max_iterations);
+      iterations_ += used;
+      if (!ok)
+        fail<NumericalError>(where, ": Aberth iteration did not converge in ",
+                             opts_.max_iterations, " iterations (degree ", m, ")");
+    }
+  }
+  finish(m);
+  pair_conjugates(m);
+  for (int i = 0; i < m; ++i)  // a root beyond the double range (e.g. 1e-170 z - 1e139)
+    if (!std::isfinite(zr_[i]) || !std::isfinite(zi_[i]))
+      fail<NumericalError>(where, ": a root of '", name,
+                           "' overflows the floating-point range (|z| > ",
+                           std::numeric_limits<Scalar>::max(), "); rescale the variable");
+  // exact zero roots from trailing zeros
+  for (int i = 0; i < t; ++i) {
+    zr_[m + i] = 0;
+    zi_[m + i] = 0;
+    rad_[m + i] = 0;
+  }
+  const int count = m + t;
+  sort_output(count, out, bound);
+  for (Eigen::Index i = count; i < n; ++i) {
+    out[i] = Complex(std::numeric_limits<Scalar>::quiet_NaN(),
+                     std::numeric_limits<Scalar>::quiet_NaN());
+    bound[i] = std::numeric_limits<Scalar>::quiet_NaN();
+  }
+  return count;
+}
+
 /// All roots of p (ASCENDING coefficients) in the documented order, with inclusion radii.
 /// Throws InvalidArgument for the zero/constant polynomial or a zero leading coefficient
 /// (unless options.strip_leading_zeros), NumericalError if Aberth does not converge or a root
@@ -733,5 +744,8 @@ Roots<Scalar> roots(const Polynomial<Scalar>& p, const RootOptions& options = {}
   r.iterations = solver.iterations();
   return r;
 }
+
+WALKER_INSTANCE(poly_roots, class RootSolver<double>)
+WALKER_INSTANCE(poly_roots, Roots<double> roots<double>(const Polynomial<double>&, const RootOptions&))
 
 }  // namespace walker::poly

@@ -8,6 +8,8 @@
 // an eigenvector v_b of the balanced matrix gives v = D v_b for A.
 #pragma once
 
+#include <walker/instance.hpp>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -18,8 +20,8 @@ namespace walker::linalg::detail {
 
 /// Balance A in place (A <- D^{-1} A D) and MULTIPLY d by the scaling (pass d = ones).
 /// Returns the number of sweeps used (<= max_sweeps). No allocation.
-inline int balance(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> d,
-                   int max_sweeps = 100) {
+template <class = void>
+int balance(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> d, int max_sweeps = 100) {
   constexpr double radix = 2.0;
   constexpr double factor = 0.95;
   const double sfmin1 = std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon();
@@ -66,5 +68,8 @@ inline int balance(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> d,
   }
   return sweep;
 }
+
+WALKER_INSTANCE(linalg_detail_balance,
+                int balance<>(Eigen::Ref<Eigen::MatrixXd>, Eigen::Ref<Eigen::VectorXd>, int))
 
 }  // namespace walker::linalg::detail

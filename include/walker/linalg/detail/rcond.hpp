@@ -7,6 +7,8 @@
 // Alg. 4.1 with the alternative vector x_i = (-1)^i (1 + i/(n-1))) on caller-owned workspace.
 #pragma once
 
+#include <walker/instance.hpp>
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -31,8 +33,8 @@ struct RcondWork {
 
 /// Estimate of 1 / (||A||_1 ||A^{-1}||_1) from lu = PartialPivLU(A); a_norm1 = ||A||_1.
 /// Returns 0 for an exactly singular factor (zero or non-finite pivot) or a zero matrix.
-inline double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_norm1,
-                     RcondWork& w) {
+template <class = void>
+double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_norm1, RcondWork& w) {
   const Eigen::Index n = lu.matrixLU().rows();
   if (n == 0 || !(a_norm1 > 0)) return 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -70,5 +72,8 @@ inline double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_no
   if (!std::isfinite(est) || est <= 0) return 0.0;
   return 1.0 / (a_norm1 * est);
 }
+
+WALKER_INSTANCE(linalg_detail_rcond,
+                double rcond1<>(const Eigen::PartialPivLU<Eigen::MatrixXd>&, double, RcondWork&))
 
 }  // namespace walker::linalg::detail
