@@ -2,12 +2,14 @@
 # ThreadSanitizer over walker's std::thread pools: the Catch2 tests that run them,
 # built in build/tsan-clang with -fsanitize=thread, then run with halt_on_error (any report fails).
 #
-# The pools: walker::locus::detail::parallel_for (root_locus, root_locus_adaptive,
-# imaginary_axis_crossings' refinements, stable_intervals, the *_batch functions), the
-# stability_map pool (plain, with a progress callback, cancelled by a throwing callback),
-# walker::poly::detail::parallel_chunks (roots_batch, roots_sweep), and CVODE solves on
-# separate threads (one SUNContext each). Only the test files that exercise them are compiled
-# (WALKER_TEST_GLOB), and their test cases tagged [threads] are run:
+# The pool: walker::detail::parallel_for (walker/detail/parallel_for.hpp), the one pool behind
+# root_locus, root_locus_adaptive, imaginary_axis_crossings' refinements, stable_intervals, the
+# locus *_batch functions, stability_map (plain, with a progress callback, cancelled by a
+# throwing callback) and roots_batch / roots_sweep; and CVODE solves on separate threads (one
+# SUNContext each). Only the test files that exercise them are compiled (WALKER_TEST_GLOB), and
+# their test cases tagged [threads] are run:
+#   test_parallel_for.cpp           the pool itself: random sizes, chunks and thread counts,
+#                                   the lowest failing chunk, a cancelling progress callback
 #   test_locus_threads_stress.cpp   every locus pool and the stability_map pool, 3-4 caller
 #                                   threads at once, each on its own inner pool, a failing
 #                                   point, a throwing progress callback (MSU tripod, 15 x 15)

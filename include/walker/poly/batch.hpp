@@ -6,13 +6,14 @@
 // ROOT ORDER per row: as roots() — real part descending, ties |imag| ascending, conjugate
 // pairs adjacent with positive imaginary part first (see roots.hpp).
 //
-// Parallelism: std::thread over static contiguous row chunks, one RootSolver per thread (no
-// allocation inside the loop). Every row is computed by the same deterministic code, so the
-// result is bit-identical for any thread count. A worker's exception is captured
-// (std::exception_ptr) and rethrown in the caller — the one with the smallest row index.
-// No global state, no pool: threads live for one call.
+// Parallelism: walker's one pool (walker/detail/parallel_for.hpp) over chunks of 256 rows, one
+// RootSolver per worker (no allocation inside the loop). Every row is computed by the same
+// deterministic code, so the result is bit-identical for any thread count. A chunk stops at
+// its first bad row and the lowest failing chunk's exception is rethrown in the caller: the
+// one with the smallest row index. No global state: threads live for one call.
 #pragma once
 
+#include <walker/detail/parallel_for.hpp>
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
 #include <walker/poly/polynomial.hpp>
@@ -24,7 +25,6 @@
 #include <complex>
 #include <exception>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace walker::poly {
@@ -35,50 +35,9 @@ using RowMatrixXcd =
 
 namespace detail {
 
-/// Number of worker threads for `rows` rows: threads = 0 -> hardware_concurrency().
-inline int resolve_threads(int threads, Eigen::Index rows, const char* where) {
-  if (threads < 0)
-    fail<InvalidArgument>(arg_context(where, "threads"), "must be >= 0 (0 = all cores), got ",
-                          threads);
-  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(threads, rows)));
-}
-
-/// Run body(begin, end) over `threads` static contiguous chunks of [0, rows); chunk 0 runs in
-/// the calling thread. body must catch its own exceptions per row and report them through
-/// the returned (row, exception) it stores; here we just rethrow the first by chunk order.
-template <class Body>
-void parallel_chunks(Eigen::Index rows, int threads, Body body) {
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-  const Eigen::Index chunk = (rows + threads - 1) / threads;
-  auto run = [&](int t) {
-    const Eigen::Index b = std::min<Eigen::Index>(rows, t * chunk);
-    const Eigen::Index e = std::min<Eigen::Index>(rows, b + chunk);
-    try {
-      body(b, e);
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  if (threads == 1) {
-    run(0);
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    try {
-      for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
-    } catch (...) {
-      for (auto& th : pool) th.join();
-      throw;
-    }
-    run(0);
-    for (auto& th : pool) th.join();
-  }
-  // chunks are contiguous and each stops at its first bad row: the first error by chunk is
-  // the first error by row index.
-  for (auto& err : errors)
-    if (err) std::rethrow_exception(err);
-}
+/// Rows per chunk of the shared pool (walker/detail/parallel_for.hpp): fixed, so the split
+/// does not depend on the thread count.
+inline constexpr std::size_t kBatchChunk = 256;
 
 /// Re-raise e (a walker::Error or other std::exception) with a row/entry prefix, same type.
 template <class Prefix>
@@ -106,12 +65,19 @@ RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
   if (cols - 1 > kMaxDegree)
     fail<InvalidArgument>(arg_context(where, "descending_coeffs"), "degree ", cols - 1,
                           " exceeds kMaxDegree = ", kMaxDegree);
-  const int nt = detail::resolve_threads(threads, rows, where);
+  walker::detail::ParallelOptions po;
+  po.threads = walker::detail::resolve_threads(threads, static_cast<std::size_t>(rows), where);
+  po.chunk = detail::kBatchChunk;
   RowMatrixXcd out(rows, cols - 1);
   if (rows == 0) return out;
-  detail::parallel_chunks(rows, nt, [&](Eigen::Index b, Eigen::Index e) {
-    RootSolver<double> solver(cols - 1);
-    std::vector<double> bound(static_cast<std::size_t>(cols - 1));
+  std::vector<RootSolver<double>> solvers(po.threads, RootSolver<double>(cols - 1));
+  std::vector<std::vector<double>> bounds(po.threads,
+                                          std::vector<double>(static_cast<std::size_t>(cols - 1)));
+  walker::detail::parallel_for(static_cast<std::size_t>(rows), po, [&](unsigned w, std::size_t b0,
+                                                                        std::size_t e0) {
+    RootSolver<double>& solver = solvers[w];
+    std::vector<double>& bound = bounds[w];
+    const auto b = static_cast<Eigen::Index>(b0), e = static_cast<Eigen::Index>(e0);
     for (Eigen::Index i = b; i < e; ++i) {
       const double* row = descending_coeffs.data() + i * descending_coeffs.outerStride();
       if (row[0] == 0.0)
@@ -147,12 +113,20 @@ RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<double>&
   c0.head(q0.degree() + 1) = q0.coefficients();
   c1.head(q1.degree() + 1) = q1.coefficients();
   const Eigen::Index rows = ks.size();
-  const int nt = detail::resolve_threads(threads, rows, where);
+  walker::detail::ParallelOptions po;
+  po.threads = walker::detail::resolve_threads(threads, static_cast<std::size_t>(rows), where);
+  po.chunk = detail::kBatchChunk;
   RowMatrixXcd out(rows, n);
   if (rows == 0) return out;
-  detail::parallel_chunks(rows, nt, [&](Eigen::Index b, Eigen::Index e) {
-    RootSolver<double> solver(n);
-    std::vector<double> bound(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n + 1));
+  std::vector<RootSolver<double>> solvers(po.threads, RootSolver<double>(n));
+  std::vector<std::vector<double>> bounds(po.threads, std::vector<double>(static_cast<std::size_t>(n)));
+  std::vector<std::vector<double>> cs(po.threads, std::vector<double>(static_cast<std::size_t>(n + 1)));
+  walker::detail::parallel_for(static_cast<std::size_t>(rows), po, [&](unsigned w, std::size_t b0,
+                                                                        std::size_t e0) {
+    RootSolver<double>& solver = solvers[w];
+    std::vector<double>& bound = bounds[w];
+    std::vector<double>& c = cs[w];
+    const auto b = static_cast<Eigen::Index>(b0), e = static_cast<Eigen::Index>(e0);
     for (Eigen::Index j = b; j < e; ++j) {
       const double k = ks[j];
       for (Eigen::Index i = 0; i <= n; ++i) c[i] = c0[i] + k * c1[i];
