@@ -7,6 +7,7 @@
 // ties |imag| ascending, conjugate pairs adjacent (+imag first).
 #pragma once
 
+#include <walker/detail/root_order.hpp>
 #include <walker/error.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
 #include <walker/instance.hpp>
@@ -85,10 +86,7 @@ Eigen::VectorXcd dominant_roots(const Eigen::Ref<const Eigen::VectorXcd>& roots,
   std::vector<Eigen::Index> idx(static_cast<std::size_t>(roots.size()));
   std::iota(idx.begin(), idx.end(), Eigen::Index(0));
   auto key_less = [&roots](Eigen::Index a, Eigen::Index b) {
-    const std::complex<double> x = roots[a], y = roots[b];
-    if (x.real() != y.real()) return x.real() > y.real();
-    if (std::abs(x.imag()) != std::abs(y.imag())) return std::abs(x.imag()) < std::abs(y.imag());
-    return x.imag() > y.imag();
+    return walker::detail::root_order_less(roots[a], roots[b]);
   };
   std::partial_sort(idx.begin(), idx.begin() + count, idx.end(), key_less);
   Eigen::VectorXcd out(count);

@@ -19,6 +19,7 @@
 // complex redistribution pair appear as (z, z̄, z, z̄, ...), as in linalg::quadratic_eigen.
 #pragma once
 
+#include <walker/detail/root_order.hpp>
 #include <walker/error.hpp>
 #include <walker/hexapod/isotropic_quartic.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
@@ -54,12 +55,7 @@ inline Eigen::Matrix<double, 3, 6> isotropic_foot_L(const Eigen::Vector3d& r) {
 }
 
 /// Root order of walker::poly: Re descending, ties |Im| ascending, +Im first.
-inline bool root_order_less(const std::complex<double>& a, const std::complex<double>& b) {
-  if (a.real() != b.real()) return a.real() > b.real();
-  const double ia = std::abs(a.imag()), ib = std::abs(b.imag());
-  if (ia != ib) return ia < ib;
-  return a.imag() > b.imag();
-}
+using walker::detail::root_order_less;
 
 /// Roots of the monic y² + b y + c without cancellation (|b|, |c| moderate: no scaling);
 /// complex roots as an exact conjugate pair (+imag first).

@@ -16,6 +16,7 @@
 
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
+#include <walker/linalg/skew.hpp>
 #include <walker/linalg/symmetric.hpp>
 
 #include <Eigen/Cholesky>
@@ -112,9 +113,7 @@ class SmallMotionModel {
   static Matrix36d foot_L(const Eigen::Vector3d& p) {
     Matrix36d Lp;
     Lp.leftCols<3>().setIdentity();
-    Lp.rightCols<3>() << 0, p.z(), -p.y(),  //
-        -p.z(), 0, p.x(),                   //
-        p.y(), -p.x(), 0;                   // -[p]x
+    Lp.rightCols<3>() = -linalg::skew(p);  // -[p]x
     return Lp;
   }
 

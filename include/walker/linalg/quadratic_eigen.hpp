@@ -91,6 +91,7 @@
 // allocate (Eigen's GeneralizedEigenSolver / eigenvector extraction).
 #pragma once
 
+#include <walker/detail/root_order.hpp>
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
 #include <walker/linalg/detail/balance.hpp>
@@ -433,8 +434,8 @@ class BasicQuadraticEigenSolver {
       const bool ib = inf_[static_cast<std::size_t>(b)] != 0;
       if (ia != ib) return ib;
       if (ia) return a < b;
-      if (raw_[a].real() != raw_[b].real()) return raw_[a].real() > raw_[b].real();
-      if (raw_[a].imag() != raw_[b].imag()) return raw_[a].imag() < raw_[b].imag();
+      // the items are the +imag members and the real roots: walker's root order
+      if (raw_[a] != raw_[b]) return walker::detail::root_order_less(raw_[a], raw_[b]);
       return a < b;
     });
     std::size_t k = 0;

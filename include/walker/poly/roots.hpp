@@ -42,6 +42,7 @@
 // Trailing zero coefficients give exact zero roots (deflated before iterating).
 #pragma once
 
+#include <walker/detail/root_order.hpp>
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
 #include <walker/poly/polynomial.hpp>
@@ -594,10 +595,7 @@ class RootSolver {
   void sort_output(int count, OutPtr out, Scalar* bound) {
     for (int i = 0; i < count; ++i) perm_[i] = i;
     std::sort(perm_.begin(), perm_.begin() + count, [this](int x, int y) {
-      if (zr_[x] != zr_[y]) return zr_[x] > zr_[y];
-      const Scalar ax = std::abs(zi_[x]), ay = std::abs(zi_[y]);
-      if (ax != ay) return ax < ay;
-      return zi_[x] > zi_[y];
+      return walker::detail::root_order_less(zr_[x], zi_[x], zr_[y], zi_[y]);
     });
     for (int k = 0; k < count; ++k) {
       const int i = perm_[k];
