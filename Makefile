@@ -6,7 +6,7 @@ SHELL := /bin/bash
 JOBS ?= 2
 VENV := .venv
 PY := $(VENV)/bin/python
-# Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README).
+# Small dense problems: one BLAS thread is faster and immune to load (see benchmarks/README.md).
 export OPENBLAS_NUM_THREADS ?= 1
 
 # test-<stage> goes through the pattern rule below (make skips implicit rules for .PHONY targets)

@@ -5,6 +5,7 @@
 # twice would be instantiated twice.
 function(walker_check_instances)
   file(GLOB_RECURSE _headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/walker/*.hpp")
+  list(REMOVE_ITEM _headers "${PROJECT_SOURCE_DIR}/include/walker/instance.hpp")  # the macro itself
   set(_keys)
   foreach(h IN LISTS _headers)
     file(STRINGS "${h}" _lines REGEX "WALKER_INSTANCE\\([a-z0-9_]+,")

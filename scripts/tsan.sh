@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ThreadSanitizer over walker's std::thread pools: the Catch2 tests that run them,
-# built in build/tsan-clang with -fsanitize=thread, then run with halt_on_error (any report fails).
+# built in build/tsan-clang with -fsanitize=thread, header-only (WALKER_BUILD_INSTANCES=OFF: only
+# what these tests call is compiled), then run with halt_on_error (any report fails).
 #
 # The pool: walker::detail::parallel_for (walker/detail/parallel_for.hpp), the one pool behind
 # root_locus, root_locus_adaptive, imaginary_axis_crossings' refinements, stable_intervals, the
@@ -33,7 +34,7 @@ B=build/tsan-$SAN_KIND
 cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER="$SAN_CXX" \
       -DCMAKE_CXX_FLAGS="-O1 -fsanitize=thread -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
-      -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
+      -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF -DWALKER_BUILD_INSTANCES=OFF \
       -DWALKER_TEST_GLOB="test_parallel_for.cpp;test_locus_threads_stress.cpp;test_poly_batch.cpp;test_ode_integrator.cpp" \
       >/dev/null
 cmake --build "$B" -j "$JOBS" --target walker_tests

@@ -2,8 +2,8 @@
 # valgrind memcheck over one representative C++ test binary: no leaks (definite or
 # indirect), no invalid reads or writes, no uses of uninitialised values. Built in
 # build/valgrind-clang at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
-# compile time) from the test files of four domains, linked against the compiled instances
-# (walker::compiled, built in the same tree with the same flags):
+# compile time) from the test files of four domains, header-only (WALKER_BUILD_INSTANCES=OFF:
+# each test TU compiles the analyses it calls, the consumer style without the library):
 #   test_poly_roots.cpp, test_poly_batch.cpp   Aberth roots, closed forms, the batch pools
 #   test_linalg_qep.cpp                        the QEP: companion / QZ paths, eigenvectors
 #   test_ode_smoke.cpp, test_ode_integrator.cpp CVODE (SUNContext, N_Vector, SUNMatrix,
@@ -37,7 +37,7 @@ t0=$SECONDS
 source scripts/sanitizer_env.sh
 B=build/valgrind-$SAN_KIND
 cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1 -gdwarf-4" -DCMAKE_CXX_COMPILER="$SAN_CXX" \
-      -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF \
+      -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF -DWALKER_BUILD_INSTANCES=OFF \
       -DWALKER_TEST_GLOB="test_poly_roots.cpp;test_poly_batch.cpp;test_linalg_qep.cpp;test_ode_smoke.cpp;test_ode_integrator.cpp;test_hexapod_model.cpp;test_hexapod_physical.cpp;test_hexapod_workspace.cpp" \
       >/dev/null
 cmake --build "$B" -j "$JOBS" --target walker_tests
