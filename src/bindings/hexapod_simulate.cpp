@@ -107,7 +107,7 @@ void bind_hexapod_simulate(py::module_& m) {
       .def_property_readonly("kind", [](const wh::Forcing& f) { return kind_name(f.kind); },
                              "'step', 'pulse', 'harmonic' or 'sampled'.")
       .def_readonly("leg", &wh::Forcing::leg, "The stance leg (0-based) the force acts on.")
-      .def("__call__", &wh::Forcing::at, py::arg("t"), "f(t), a 3-vector [N].")
+      .def("__call__", &wh::Forcing::at<>, py::arg("t"), "f(t), a 3-vector [N].")
       .def("breakpoints", &wh::Forcing::breakpoints,
            "Times [s] where f(t) is discontinuous (the integrator restarts there).")
       .def("__repr__", [](const wh::Forcing& f) {

@@ -15,6 +15,7 @@
 
 #include <walker/error.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -127,7 +128,8 @@ inline void validate(const PhysicalLeg& leg, const char* where = "validate", int
 /// finite, symmetric (relative 1e-12) and positive definite; every leg (validate(PhysicalLeg));
 /// at least 3 legs; sensor constants of the chosen model > 0, τ > 0; length_unit > 0;
 /// tripod indices in range and distinct.
-inline void validate(const PhysicalHexapod& h) {
+template <class = void>
+void validate(const PhysicalHexapod& h) {
   constexpr const char* where = "PhysicalHexapod";
   const std::string body = arg_context(where, "body");
   detail::require_positive_scalar(h.body.mass, body, "mass");
@@ -221,8 +223,9 @@ inline std::string stance_who(const char* where, int index, double reach, double
 ///                     accepted — stated behaviour, issue 9: a stance 1e-9 m from a singular
 ///                     set is rejected with the default options);
 ///   NumericalError  — J_f numerically singular (|det J_f| / (l0 + l1 + l2)³ below opt.min_jacobian_det).
-inline LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                            const StanceOptions& opt = {}, int index = -1) {
+template <class = void>
+LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
+                     const StanceOptions& opt = {}, int index = -1) {
   constexpr const char* where = "leg_stance";
   require(std::isfinite(opt.min_distance) && opt.min_distance >= 0 &&
               std::isfinite(opt.min_jacobian_det) && opt.min_jacobian_det >= 0,
@@ -304,8 +307,9 @@ inline Eigen::Matrix3d neg_cross(const Eigen::Vector3d& p) {
 
 /// Adds one rigid body of mass m, CoM pc, central inertia I driven by joints 1..nj to M_leg:
 /// v = Ṙ − [pc]× φ̇ + Σ θ̇_j a_j × (pc − o_j), ω = φ̇ + Σ θ̇_j a_j (§6.3).
-inline void add_body(Matrix9d& M, double m, const Eigen::Vector3d& pc, const Eigen::Matrix3d& I,
-                     int nj, const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
+template <class = void>
+void add_body(Matrix9d& M, double m, const Eigen::Vector3d& pc, const Eigen::Matrix3d& I, int nj,
+              const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
   Eigen::Matrix<double, 3, 9> Jv = Eigen::Matrix<double, 3, 9>::Zero();
   Eigen::Matrix<double, 3, 9> Jw = Eigen::Matrix<double, 3, 9>::Zero();
   Jv.leftCols<3>().setIdentity();
@@ -320,8 +324,9 @@ inline void add_body(Matrix9d& M, double m, const Eigen::Vector3d& pc, const Eig
 }
 
 /// Uniform rod of mass m from a to b: CoM at the midpoint, central inertia (m l²/12)(E − e e').
-inline void add_rod(Matrix9d& M, double m, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                    int nj, const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
+template <class = void>
+void add_rod(Matrix9d& M, double m, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int nj,
+             const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
   if (m == 0) return;
   const Eigen::Vector3d d = b - a;
   const double l2 = d.squaredNorm();
@@ -334,7 +339,8 @@ inline void add_rod(Matrix9d& M, double m, const Eigen::Vector3d& a, const Eigen
 /// Leg mass matrix M_leg (9×9) in ν = (Ṙ, φ̇, θ̇1, θ̇2, θ̇3) at the stance (§6.3): rod m1
 /// (joint 1), point M2 at p2 (joint 1), rod m2 and point M3 at p3 (joints 1, 2), rod m3 (joints
 /// 1, 2, 3). The point mass M1 at s_i moves with the body and is NOT included (it is in A).
-inline Matrix9d leg_mass_matrix(const PhysicalLeg& leg, const LegStance& st) {
+template <class = void>
+Matrix9d leg_mass_matrix(const PhysicalLeg& leg, const LegStance& st) {
   const Eigen::Vector3d ez(0, 0, 1), n(leg.side, 0, 0);
   const Eigen::Vector3d axes[3] = {ez, n, n};
   const Eigen::Vector3d origins[3] = {st.p1, st.p2, st.p3};
@@ -362,8 +368,9 @@ struct LegMatrices {
 
 /// §6.3–§6.4 for one stance leg: coordinate change θ̇ = J_f^{-1}(ẏ − L_i q̇),
 /// 𝐓_i = [[E6, 0], [−J_f^{-1}L_i, J_f^{-1}]], M_(q,y) = 𝐓_i' M_leg 𝐓_i.
-inline LegMatrices stance_leg_matrices(const PhysicalLeg& leg, const LegStance& st,
-                                       const SensorSpec& sensor) {
+template <class = void>
+LegMatrices stance_leg_matrices(const PhysicalLeg& leg, const LegStance& st,
+                                const SensorSpec& sensor) {
   const Matrix9d Mleg = leg_mass_matrix(leg, st);
   const Eigen::Matrix<double, 3, 6> L = SmallMotionModel::foot_L(st.foot);
   Matrix9d T = Matrix9d::Zero();
@@ -411,7 +418,8 @@ struct BuiltModel {
 };
 
 /// A_body = M_c L_c'L_c + [0 E]' I [0 E] (§6.3).
-inline Eigen::Matrix<double, 6, 6> body_inertia(const PhysicalBody& b) {
+template <class = void>
+Eigen::Matrix<double, 6, 6> body_inertia(const PhysicalBody& b) {
   const Eigen::Matrix<double, 3, 6> Lc = SmallMotionModel::foot_L(b.com);
   Eigen::Matrix<double, 6, 6> A;
   A.noalias() = b.mass * Lc.transpose() * Lc;
@@ -424,9 +432,9 @@ inline Eigen::Matrix<double, 6, 6> body_inertia(const PhysicalBody& b) {
 /// distinct, >= 3); the other legs swing, frozen at the same joint angles and rigid with the body.
 /// Validates `h` (validate()); stance errors as leg_stance() (every leg, stance and swing, must
 /// be at an admissible stance); SmallMotionModel's own validation on the result.
-inline BuiltModel build_model(const PhysicalHexapod& h, double reach, double depth,
-                              const std::vector<int>& stance_legs,
-                              const StanceOptions& opt = {}) {
+template <class = void>
+BuiltModel build_model(const PhysicalHexapod& h, double reach, double depth,
+                       const std::vector<int>& stance_legs, const StanceOptions& opt = {}) {
   constexpr const char* where = "build_model";
   validate(h);
   const int nl = static_cast<int>(h.legs.size());
@@ -493,7 +501,8 @@ struct MsuOptions {
 
 /// The section-5 machine with the parameter table of §7: legs numbered as §6.1 (0-based leg i:
 /// x0 = a/2, 0, −a/2 for i/2 = 0, 1, 2; y0 = +b/2 for even i (σ = +1), −b/2 for odd i).
-inline PhysicalHexapod msu_hexapod(const MsuOptions& o = {}) {
+template <class = void>
+PhysicalHexapod msu_hexapod(const MsuOptions& o = {}) {
   constexpr double l0 = 0.075, l1 = 0.1, l2 = 0.174, a = 0.7, b = 0.21, d = 0.05;
   PhysicalHexapod h;
   h.body.mass = 4.0;
@@ -533,5 +542,31 @@ inline PhysicalHexapod msu_hexapod(const MsuOptions& o = {}) {
   validate(h);
   return h;
 }
+
+// ---- compiled instances (walker/instance.hpp) -----------------------------------------------
+
+WALKER_INSTANCE(hexapod_physical_model, void validate<>(const PhysicalHexapod&))
+WALKER_INSTANCE(hexapod_physical_model,
+                LegStance leg_stance<>(const PhysicalLeg&, double, double, KneeBranch,
+                                       const StanceOptions&, int))
+WALKER_INSTANCE(hexapod_physical_model,
+                void detail::add_body<>(Matrix9d&, double, const Eigen::Vector3d&,
+                                        const Eigen::Matrix3d&, int, const Eigen::Vector3d*,
+                                        const Eigen::Vector3d*))
+WALKER_INSTANCE(hexapod_physical_model,
+                void detail::add_rod<>(Matrix9d&, double, const Eigen::Vector3d&,
+                                       const Eigen::Vector3d&, int, const Eigen::Vector3d*,
+                                       const Eigen::Vector3d*))
+WALKER_INSTANCE(hexapod_physical_model,
+                Matrix9d leg_mass_matrix<>(const PhysicalLeg&, const LegStance&))
+WALKER_INSTANCE(hexapod_physical_model,
+                LegMatrices stance_leg_matrices<>(const PhysicalLeg&, const LegStance&,
+                                                  const SensorSpec&))
+WALKER_INSTANCE(hexapod_physical_model,
+                Eigen::Matrix<double, 6, 6> body_inertia<>(const PhysicalBody&))
+WALKER_INSTANCE(hexapod_physical_model,
+                BuiltModel build_model<>(const PhysicalHexapod&, double, double,
+                                         const std::vector<int>&, const StanceOptions&))
+WALKER_INSTANCE(hexapod_physical_model, PhysicalHexapod msu_hexapod<>(const MsuOptions&))
 
 }  // namespace walker::hexapod

@@ -46,6 +46,7 @@
 
 #include <walker/error.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/ode/integrator.hpp>
 
 #include <Eigen/Core>
@@ -78,6 +79,7 @@ struct Forcing {
   Eigen::MatrixX3d values;  ///< sampled: f at the sample times, one row each [N]
 
   /// f = F for t >= t0, 0 before (breakpoint t0).
+  template <class = void>
   static Forcing step(int leg, const Eigen::Vector3d& F, double t0 = 0) {
     Forcing f;
     f.kind = Kind::Step;
@@ -90,6 +92,7 @@ struct Forcing {
 
   /// Rectangular approximation of an impulse: f = impulse/duration on [t0, t0 + duration),
   /// 0 elsewhere (breakpoints t0 and t0 + duration); ∫ f dt = impulse.
+  template <class = void>
   static Forcing pulse(int leg, const Eigen::Vector3d& impulse, double t0, double duration) {
     Forcing f;
     f.kind = Kind::Pulse;
@@ -102,6 +105,7 @@ struct Forcing {
   }
 
   /// f = a cos ωt + b sin ωt for all t (no breakpoints): Re[(a − i b) e^{iωt}] (§5.6).
+  template <class = void>
   static Forcing harmonic(int leg, const Eigen::Vector3d& cos_amplitude,
                           const Eigen::Vector3d& sin_amplitude, double omega) {
     Forcing f;
@@ -118,6 +122,7 @@ struct Forcing {
   /// Every sample time is a breakpoint (the interpolant has a kink there): CVODE restarts at
   /// order 1 with a small step at each, so the cost grows like (number of samples) × (a few
   /// steps) however smooth the signal — prefer a closed-form profile where one exists.
+  template <class = void>
   static Forcing sampled(int leg, Eigen::VectorXd times, Eigen::MatrixX3d values) {
     Forcing f;
     f.kind = Kind::Sampled;
@@ -129,6 +134,7 @@ struct Forcing {
   }
 
   /// f(t) (right-continuous at the breakpoints). No allocation.
+  template <class = void>
   Eigen::Vector3d at(double t) const {
     switch (kind) {
       case Kind::Step:
@@ -285,9 +291,10 @@ namespace detail {
 
 /// X = M⁻¹ [K D P] by partial-pivoting LU, with a conditioning check; returns the
 /// FirstOrderSystem of M z̈ + D ż + K z = P f.
-inline FirstOrderSystem companion(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
-                                  const Eigen::MatrixXd& K, const Eigen::MatrixXd& P,
-                                  const char* where, const char* what, double k) {
+template <class = void>
+FirstOrderSystem companion(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+                           const Eigen::MatrixXd& K, const Eigen::MatrixXd& P, const char* where,
+                           const char* what, double k) {
   const Eigen::Index n = M.rows(), m = P.cols();
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
   const double rc = lu.rcond();
@@ -312,6 +319,7 @@ struct LinearForcedRhs {
   const FirstOrderSystem* sys = nullptr;
   const std::vector<Forcing>* forces = nullptr;
 
+  template <class = void>
   void operator()(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                   Eigen::Ref<Eigen::VectorXd> xdot) const {
     const Eigen::Index n = x.size() / 2;
@@ -326,9 +334,9 @@ struct LinearForcedRhs {
 };
 
 /// Validate the options and return the IntegratorOptions with the per-component atol.
-inline walker::ode::IntegratorOptions integrator_options(const SimulationOptions& o,
-                                                         Eigen::Index n, double omega_c,
-                                                         const char* where) {
+template <class = void>
+walker::ode::IntegratorOptions integrator_options(const SimulationOptions& o, Eigen::Index n,
+                                                  double omega_c, const char* where) {
   require(o.method == walker::ode::Method::BDF || o.method == walker::ode::Method::Adams,
           arg_context(where, "options.method"), "is not a valid Method (",
           static_cast<int>(o.method), ")");
@@ -359,13 +367,15 @@ inline walker::ode::IntegratorOptions integrator_options(const SimulationOptions
 }
 
 /// sqrt(λmin(K, M)) for symmetric K, M (M > 0): the slowest undamped frequency [rad/s].
-inline double slowest_frequency(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
+template <class = void>
+double slowest_frequency(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
   const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly);
   if (es.info() != Eigen::Success) return 1.0;
   return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
 }
 
-inline void check_times(const Eigen::Ref<const Eigen::VectorXd>& times, const char* where) {
+template <class = void>
+void check_times(const Eigen::Ref<const Eigen::VectorXd>& times, const char* where) {
   require<DimensionError>(times.size() >= 1, arg_context(where, "times"), "is empty");
   for (Eigen::Index j = 0; j < times.size(); ++j) {
     require(std::isfinite(times[j]), arg_context(where, "times"), "entry ", j,
@@ -378,13 +388,14 @@ inline void check_times(const Eigen::Ref<const Eigen::VectorXd>& times, const ch
 }
 
 /// Validate every forcing (fields and leg index < N); return all breakpoints.
-inline std::vector<double> check_forces(const std::vector<Forcing>& forces, Eigen::Index N,
-                                        const char* where) {
+template <class = void>
+std::vector<double> check_forces(const std::vector<Forcing>& forces, Eigen::Index N,
+                                 const char* where) {
   std::vector<double> bp;
   for (std::size_t j = 0; j < forces.size(); ++j) {
     const Forcing& f = forces[j];
-    const std::string entry =
-        arg_context(where, "forces") + "entry " + std::to_string(j) + " (" + f.kind_name() + ")";
+    const std::string entry = arg_context(where, "forces").str() + "entry " + std::to_string(j) +
+                              " (" + f.kind_name() + ")";
     f.check([&entry](const char* field) { return entry + ", field '" + field + "': "; });
     require(f.leg < N, entry, ": leg index ", f.leg, " out of range [0, ", N,
             ") (the model has ", N, " stance legs)");
@@ -401,7 +412,8 @@ inline void check_k(double k, const char* where) {
 }  // namespace detail
 
 /// (1.6) in the symmetric form as the first-order system of dimension 2n (file header).
-inline FirstOrderSystem first_order_system(const SmallMotionModel& model, double k) {
+template <class = void>
+FirstOrderSystem first_order_system(const SmallMotionModel& model, double k) {
   detail::check_k(k, "first_order_system");
   const SecondOrderSystem s = model.matrices(k, Form::Symmetric);
   return detail::companion(s.M, s.D, s.K, model.input_matrix(Form::Symmetric),
@@ -411,7 +423,8 @@ inline FirstOrderSystem first_order_system(const SmallMotionModel& model, double
 /// The forced slow model (§4.2) as a first-order system of dimension 12:
 /// x = (q, q̇), A = [[0, E], [−P⁻¹G_q, −P⁻¹B_q]], B = [0; −P⁻¹[L_1', ..., L_N']], P = A_q + k A_F.
 /// NumericalError if P is singular (a slow root at infinity, §4.2 caveat).
-inline FirstOrderSystem slow_first_order_system(const SmallMotionModel& model, double k) {
+template <class = void>
+FirstOrderSystem slow_first_order_system(const SmallMotionModel& model, double k) {
   detail::check_k(k, "slow_first_order_system");
   const Eigen::Index N = model.num_legs();
   Eigen::MatrixXd P = model.A_q() + k * model.A_F();
@@ -425,10 +438,11 @@ inline FirstOrderSystem slow_first_order_system(const SmallMotionModel& model, d
 /// (finite, non-decreasing). Throws InvalidArgument / DimensionError on bad input (messages
 /// name the argument), SolverError when CVODE fails (e.g. options.max_steps exceeded),
 /// NumericalError on a non-finite state.
-inline Transient simulate(const SmallMotionModel& model, double k,
-                          const Eigen::Ref<const Eigen::VectorXd>& times,
-                          const InitialState& x0 = {}, const std::vector<Forcing>& forces = {},
-                          const SimulationOptions& options = {}) {
+template <class = void>
+Transient simulate(const SmallMotionModel& model, double k,
+                   const Eigen::Ref<const Eigen::VectorXd>& times, const InitialState& x0 = {},
+                   const std::vector<Forcing>& forces = {},
+                   const SimulationOptions& options = {}) {
   constexpr const char* where = "simulate";
   detail::check_k(k, where);
   detail::check_times(times, where);
@@ -482,7 +496,8 @@ inline Transient simulate(const SmallMotionModel& model, double k,
 
 /// Transient of the forced slow model (§4.2) at gain k from (q0, q̇0) at times[0].
 /// Errors as simulate(); NumericalError if A_q + k A_F is singular.
-inline SlowTransient simulate_slow(
+template <class = void>
+SlowTransient simulate_slow(
     const SmallMotionModel& model, double k, const Eigen::Ref<const Eigen::VectorXd>& times,
     const Eigen::Matrix<double, 6, 1>& q0 = Eigen::Matrix<double, 6, 1>::Zero(),
     const Eigen::Matrix<double, 6, 1>& qdot0 = Eigen::Matrix<double, 6, 1>::Zero(),
@@ -512,5 +527,50 @@ inline SlowTransient simulate_slow(
   out.stats = sol.stats;
   return out;
 }
+
+// ---- compiled instances (walker/instance.hpp) -----------------------------------------------
+
+WALKER_INSTANCE(hexapod_simulate, Forcing Forcing::step<>(int, const Eigen::Vector3d&, double))
+WALKER_INSTANCE(hexapod_simulate,
+                Forcing Forcing::pulse<>(int, const Eigen::Vector3d&, double, double))
+WALKER_INSTANCE(hexapod_simulate,
+                Forcing Forcing::harmonic<>(int, const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                            double))
+WALKER_INSTANCE(hexapod_simulate,
+                Forcing Forcing::sampled<>(int, Eigen::VectorXd, Eigen::MatrixX3d))
+WALKER_INSTANCE(hexapod_simulate, Eigen::Vector3d Forcing::at<>(double) const)
+WALKER_INSTANCE(hexapod_simulate,
+                FirstOrderSystem detail::companion<>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                                     const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                                     const char*, const char*, double))
+WALKER_INSTANCE(hexapod_simulate,
+                void detail::LinearForcedRhs::operator()<>(
+                    double, const Eigen::Ref<const Eigen::VectorXd>&,
+                    Eigen::Ref<Eigen::VectorXd>) const)
+WALKER_INSTANCE(hexapod_simulate,
+                walker::ode::IntegratorOptions detail::integrator_options<>(
+                    const SimulationOptions&, Eigen::Index, double, const char*))
+WALKER_INSTANCE(hexapod_simulate,
+                double detail::slowest_frequency<>(const Eigen::MatrixXd&, const Eigen::MatrixXd&))
+WALKER_INSTANCE(hexapod_simulate,
+                void detail::check_times<>(const Eigen::Ref<const Eigen::VectorXd>&, const char*))
+WALKER_INSTANCE(hexapod_simulate,
+                std::vector<double> detail::check_forces<>(const std::vector<Forcing>&,
+                                                           Eigen::Index, const char*))
+WALKER_INSTANCE(hexapod_simulate,
+                FirstOrderSystem first_order_system<>(const SmallMotionModel&, double))
+WALKER_INSTANCE(hexapod_simulate,
+                FirstOrderSystem slow_first_order_system<>(const SmallMotionModel&, double))
+WALKER_INSTANCE(hexapod_simulate,
+                Transient simulate<>(const SmallMotionModel&, double,
+                                     const Eigen::Ref<const Eigen::VectorXd>&, const InitialState&,
+                                     const std::vector<Forcing>&, const SimulationOptions&))
+WALKER_INSTANCE(hexapod_simulate,
+                SlowTransient simulate_slow<>(const SmallMotionModel&, double,
+                                              const Eigen::Ref<const Eigen::VectorXd>&,
+                                              const Eigen::Matrix<double, 6, 1>&,
+                                              const Eigen::Matrix<double, 6, 1>&,
+                                              const std::vector<Forcing>&,
+                                              const SimulationOptions&))
 
 }  // namespace walker::hexapod

@@ -14,6 +14,7 @@
 #include <walker/hexapod/fast_slow.hpp>
 #include <walker/hexapod/metelitsyn.hpp>
 #include <walker/hexapod/physical_model.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -60,7 +61,8 @@ struct StabilityMap {
 
 namespace detail {
 
-inline double max_real_finite(const Eigen::VectorXcd& z) {
+template <class = void>
+double max_real_finite(const Eigen::VectorXcd& z) {
   double m = -std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < z.size(); ++i)
     if (std::isfinite(z[i].real()) && std::isfinite(z[i].imag())) m = std::max(m, z[i].real());
@@ -70,9 +72,10 @@ inline double max_real_finite(const Eigen::VectorXcd& z) {
 }  // namespace detail
 
 /// The stability map of `machine` over reach × depth (see the file header).
-inline StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<const Eigen::VectorXd>& reach,
-                                  const Eigen::Ref<const Eigen::VectorXd>& depth,
-                                  const StabilityMapOptions& o = {}) {
+template <class = void>
+StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<const Eigen::VectorXd>& reach,
+                           const Eigen::Ref<const Eigen::VectorXd>& depth,
+                           const StabilityMapOptions& o = {}) {
   constexpr const char* where = "stability_map";
   require<DimensionError>(reach.size() >= 1, arg_context(where, "reach"), "is empty");
   require<DimensionError>(depth.size() >= 1, arg_context(where, "depth"), "is empty");
@@ -205,5 +208,14 @@ inline StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::R
   m.failed_points = failed.load();
   return m;
 }
+
+// ---- compiled instances (walker/instance.hpp) -----------------------------------------------
+
+WALKER_INSTANCE(hexapod_stability_map, double detail::max_real_finite<>(const Eigen::VectorXcd&))
+WALKER_INSTANCE(hexapod_stability_map,
+                StabilityMap stability_map<>(const PhysicalHexapod&,
+                                             const Eigen::Ref<const Eigen::VectorXd>&,
+                                             const Eigen::Ref<const Eigen::VectorXd>&,
+                                             const StabilityMapOptions&))
 
 }  // namespace walker::hexapod

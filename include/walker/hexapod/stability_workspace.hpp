@@ -40,6 +40,7 @@
 #include <walker/error.hpp>
 #include <walker/hexapod/physical_model.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
 
 #include <Eigen/Cholesky>
@@ -58,59 +59,25 @@ namespace walker::hexapod {
 
 // ---- the model's matrices in preallocated storage -------------------------------------------
 
-class StanceWorkspace;
+template <class Lazy>
+class BasicStanceWorkspace;
 
 /// The matrices of the small-motion model (1.6) for N stance legs, preallocated: the symmetric
 /// form of hexapod.md §3 (M_s, D_s, K_s(k) = K0 + k K1; n = 6 + 3N) and the aggregates of
 /// (2.10) (A_q, A_F, B_q, G_q), with the legs (symmetric matrices symmetrised) and their L_i.
 /// Blocks that are structurally zero are zeroed once and never written.
-class SmallMotionMatrices {
+template <class Lazy = void>
+class BasicSmallMotionMatrices {
  public:
   using Index = Eigen::Index;
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Matrix36d = Eigen::Matrix<double, 3, 6>;
 
   /// Storage for num_legs >= 3 stance legs (allocates).
-  explicit SmallMotionMatrices(Index num_legs) {
-    if (num_legs < 3)
-      fail<InvalidArgument>(arg_context("SmallMotionMatrices", "num_legs"),
-                            "at least 3 stance legs are needed, got ", num_legs);
-    N_ = num_legs;
-    const Index n = dimension();
-    legs_.assign(static_cast<std::size_t>(N_), Leg{});
-    L_.assign(static_cast<std::size_t>(N_), Matrix36d::Zero());
-    M_ = Eigen::MatrixXd::Zero(n, n);
-    D_ = Eigen::MatrixXd::Zero(n, n);
-    K0_ = Eigen::MatrixXd::Zero(n, n);
-    K1_ = Eigen::MatrixXd::Zero(n, n);
-    A_.setZero();
-    Lsum_.setZero();
-    Aq_.setZero();
-    AF_.setZero();
-    Bq_.setZero();
-    Gq_.setZero();
-  }
+  explicit BasicSmallMotionMatrices(Index num_legs);
 
   /// Copy a validated model of the same number of legs (DimensionError otherwise). No allocation.
-  void assign(const SmallMotionModel& model) {
-    if (model.num_legs() != N_)
-      fail<DimensionError>(arg_context("SmallMotionMatrices::assign", "model"), "has ",
-                           model.num_legs(), " stance legs, this workspace is for ", N_);
-    A_ = model.A();
-    for (Index j = 0; j < N_; ++j) {
-      const auto u = static_cast<std::size_t>(j);
-      const Leg& leg = model.legs()[u];
-      legs_[u] = leg;
-      // (not model.L(j): its range check builds its message eagerly, i.e. allocates)
-      L_[u] = leg.has_L ? leg.L : SmallMotionModel::foot_L(leg.r);
-    }
-    Lsum_ = model.foot_inertia();
-    Aq_ = model.A_q();
-    AF_ = model.A_F();
-    Bq_ = model.B_q();
-    Gq_ = model.G_q();
-    assemble_blocks();
-  }
+  void assign(const SmallMotionModel& model);
 
   Index num_legs() const { return N_; }
   /// n = 6 + 3N.
@@ -135,7 +102,8 @@ class SmallMotionMatrices {
   const Eigen::MatrixXd& K1() const { return K1_; }
 
  private:
-  friend class StanceWorkspace;
+  template <class>
+  friend class BasicStanceWorkspace;
 
   // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's constructor).
   void aggregate() {
@@ -193,6 +161,50 @@ class SmallMotionMatrices {
   Eigen::MatrixXd M_, D_, K0_, K1_;
 };
 
+using SmallMotionMatrices = BasicSmallMotionMatrices<>;
+
+template <class Lazy>
+BasicSmallMotionMatrices<Lazy>::BasicSmallMotionMatrices(Index num_legs) {
+  if (num_legs < 3)
+    fail<InvalidArgument>(arg_context("SmallMotionMatrices", "num_legs"),
+                          "at least 3 stance legs are needed, got ", num_legs);
+  N_ = num_legs;
+  const Index n = dimension();
+  legs_.assign(static_cast<std::size_t>(N_), Leg{});
+  L_.assign(static_cast<std::size_t>(N_), Matrix36d::Zero());
+  M_ = Eigen::MatrixXd::Zero(n, n);
+  D_ = Eigen::MatrixXd::Zero(n, n);
+  K0_ = Eigen::MatrixXd::Zero(n, n);
+  K1_ = Eigen::MatrixXd::Zero(n, n);
+  A_.setZero();
+  Lsum_.setZero();
+  Aq_.setZero();
+  AF_.setZero();
+  Bq_.setZero();
+  Gq_.setZero();
+}
+
+template <class Lazy>
+void BasicSmallMotionMatrices<Lazy>::assign(const SmallMotionModel& model) {
+  if (model.num_legs() != N_)
+    fail<DimensionError>(arg_context("SmallMotionMatrices::assign", "model"), "has ",
+                         model.num_legs(), " stance legs, this workspace is for ", N_);
+  A_ = model.A();
+  for (Index j = 0; j < N_; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    const Leg& leg = model.legs()[u];
+    legs_[u] = leg;
+    // (not model.L(j): its range check builds its message eagerly, i.e. allocates)
+    L_[u] = leg.has_L ? leg.L : SmallMotionModel::foot_L(leg.r);
+  }
+  Lsum_ = model.foot_inertia();
+  Aq_ = model.A_q();
+  AF_ = model.A_F();
+  Bq_ = model.B_q();
+  Gq_ = model.G_q();
+  assemble_blocks();
+}
+
 // ---- the physical hexapod at a new stance ---------------------------------------------------
 
 namespace detail {
@@ -200,8 +212,9 @@ namespace detail {
 /// (leg_stance() builds its error-message prefixes eagerly, i.e. allocates on every call);
 /// false where leg_stance() would throw (the caller then re-runs build_model() for the
 /// exception and its message).
-inline bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                            const StanceOptions& opt, LegStance& st) {
+template <class = void>
+bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
+                     const StanceOptions& opt, LegStance& st) {
   if (!(std::isfinite(reach) && std::isfinite(depth))) return false;
   const double sg = leg.side;
   const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
@@ -244,39 +257,15 @@ inline bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, 
 /// machine and stance set, into preallocated storage: construct once (validates and
 /// allocates), then update(reach, depth) per stance — every foot at f = s_i + ρ e_o − h e_z,
 /// the other legs swinging rigid with the body, exactly as build_model() — without allocating.
-class StanceWorkspace {
+template <class Lazy = void>
+class BasicStanceWorkspace {
  public:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
   /// machine: validated here (validate()); stance_legs: 0-based, distinct, >= 3 (the order is
   /// the order of the model's legs). InvalidArgument naming the argument otherwise.
-  StanceWorkspace(const PhysicalHexapod& machine, std::vector<int> stance_legs,
-                  const StanceOptions& opt = {})
-      : machine_(machine),
-        stance_(std::move(stance_legs)),
-        opt_(opt),
-        matrices_(static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))),
-        ms_llt_(6 + 3 * static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))) {
-    constexpr const char* where = "StanceWorkspace";
-    validate(machine_);
-    const int nl = static_cast<int>(machine_.legs.size());
-    require(stance_.size() >= 3, arg_context(where, "stance_legs"),
-            "at least 3 stance legs are needed, got ", stance_.size());
-    in_stance_.assign(machine_.legs.size(), 0);
-    for (int i : stance_) {
-      require(i >= 0 && i < nl, arg_context(where, "stance_legs"), "leg index ", i,
-              " out of range [0, ", nl, ")");
-      require(!in_stance_[static_cast<std::size_t>(i)], arg_context(where, "stance_legs"),
-              "leg ", i, " listed twice");
-      in_stance_[static_cast<std::size_t>(i)] = 1;
-    }
-    require(std::isfinite(opt_.min_distance) && opt_.min_distance >= 0 &&
-                std::isfinite(opt_.min_jacobian_det) && opt_.min_jacobian_det >= 0,
-            arg_context(where, "opt"), "tolerances must be finite and >= 0, got min_distance = ",
-            opt_.min_distance, ", min_jacobian_det = ", opt_.min_jacobian_det);
-    stances_.assign(machine_.legs.size(), LegStance{});
-    body_A_ = body_inertia(machine_.body);
-  }
+  BasicStanceWorkspace(const PhysicalHexapod& machine, std::vector<int> stance_legs,
+                       const StanceOptions& opt = {});
 
   /// The model at the stance (reach, depth) [m] (§6.2): the numbers of
   /// build_model(machine, reach, depth, stance_legs, opt).model. No allocation. Errors are
@@ -284,17 +273,10 @@ class StanceWorkspace {
   /// workspace or a near-singular stance, NumericalError for a singular foot Jacobian, and the
   /// model's validation (collinear feet, M_s not positive definite). After an error the
   /// matrices are unspecified until the next successful update.
-  const SmallMotionMatrices& update(double reach, double depth) {
-    if (!try_update(reach, depth)) {
-      (void)build_model(machine_, reach, depth, stance_, opt_);  // throws the library's error
-      fail<NumericalError>("StanceWorkspace::update: stance (reach = ", reach, ", depth = ",
-                           depth, ") failed a check that build_model() passes");
-    }
-    return matrices_;
-  }
+  const BasicSmallMotionMatrices<Lazy>& update(double reach, double depth);
 
   /// The matrices of the last successful update().
-  const SmallMotionMatrices& matrices() const { return matrices_; }
+  const BasicSmallMotionMatrices<Lazy>& matrices() const { return matrices_; }
   /// The geometry of every machine leg at the last stance (index = machine leg).
   const std::vector<LegStance>& stances() const { return stances_; }
   /// Minima over the stance legs of the distances to the singular sets (§6.2) [m].
@@ -359,13 +341,56 @@ class StanceWorkspace {
   PhysicalHexapod machine_;
   std::vector<int> stance_;
   StanceOptions opt_;
-  SmallMotionMatrices matrices_;
+  BasicSmallMotionMatrices<Lazy> matrices_;
   Eigen::LLT<Eigen::MatrixXd> ms_llt_;
   std::vector<char> in_stance_;
   std::vector<LegStance> stances_;
   Matrix6d body_A_;
   double d_axis_ = 0, d_out_ = 0, d_in_ = 0;
 };
+
+using StanceWorkspace = BasicStanceWorkspace<>;
+
+template <class Lazy>
+BasicStanceWorkspace<Lazy>::BasicStanceWorkspace(const PhysicalHexapod& machine,
+                                                 std::vector<int> stance_legs,
+                                                 const StanceOptions& opt)
+    : machine_(machine),
+      stance_(std::move(stance_legs)),
+      opt_(opt),
+      matrices_(static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))),
+      ms_llt_(6 + 3 * static_cast<Eigen::Index>(std::max<std::size_t>(stance_.size(), 3))) {
+  constexpr const char* where = "StanceWorkspace";
+  validate(machine_);
+  const int nl = static_cast<int>(machine_.legs.size());
+  require(stance_.size() >= 3, arg_context(where, "stance_legs"),
+          "at least 3 stance legs are needed, got ", stance_.size());
+  in_stance_.assign(machine_.legs.size(), 0);
+  for (int i : stance_) {
+    require(i >= 0 && i < nl, arg_context(where, "stance_legs"), "leg index ", i,
+            " out of range [0, ", nl, ")");
+    require(!in_stance_[static_cast<std::size_t>(i)], arg_context(where, "stance_legs"),
+            "leg ", i, " listed twice");
+    in_stance_[static_cast<std::size_t>(i)] = 1;
+  }
+  require(std::isfinite(opt_.min_distance) && opt_.min_distance >= 0 &&
+              std::isfinite(opt_.min_jacobian_det) && opt_.min_jacobian_det >= 0,
+          arg_context(where, "opt"), "tolerances must be finite and >= 0, got min_distance = ",
+          opt_.min_distance, ", min_jacobian_det = ", opt_.min_jacobian_det);
+  stances_.assign(machine_.legs.size(), LegStance{});
+  body_A_ = body_inertia(machine_.body);
+}
+
+template <class Lazy>
+const BasicSmallMotionMatrices<Lazy>& BasicStanceWorkspace<Lazy>::update(double reach,
+                                                                         double depth) {
+  if (!try_update(reach, depth)) {
+    (void)build_model(machine_, reach, depth, stance_, opt_);  // throws the library's error
+    fail<NumericalError>("StanceWorkspace::update: stance (reach = ", reach, ", depth = ",
+                         depth, ") failed a check that build_model() passes");
+  }
+  return matrices_;
+}
 
 // ---- the Metelitsyn bounds in preallocated storage ------------------------------------------
 
@@ -393,75 +418,21 @@ struct MetelitsynBounds {
 /// verdict for n x n problems, in preallocated storage. 𝒜, ℬ must be symmetric positive
 /// definite (they are, for the fast and slow problems of a validated model; not re-checked for
 /// symmetry here — a failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
-class MetelitsynWorkspace {
+template <class Lazy = void>
+class BasicMetelitsynWorkspace {
  public:
   using Index = Eigen::Index;
   using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
 
   /// Workspace for n x n problems (allocates). exact_test: also run the per-eigenvector test
   /// (the QEP with eigenvectors: the dearer part).
-  explicit MetelitsynWorkspace(Index n, bool exact_test = true)
-      : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
-    for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
-    for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
-    u_.setZero(n);
-    if (exact_) {  // first use of the eigenvector path allocates its workspace: do it now
-      Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
-      const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
-      (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
-    }
-  }
+  explicit BasicMetelitsynWorkspace(Index n, bool exact_test = true);
 
   Index size() const { return n_; }
   bool exact_test() const { return exact_; }
 
   /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
-  MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal) {
-    constexpr const char* where = "MetelitsynWorkspace::evaluate";
-    for (const MatrixRef* X : {&Acal, &Bcal, &Pcal})
-      if (X->rows() != n_ || X->cols() != n_)
-        fail<DimensionError>(arg_context(where, "Acal, Bcal, Pcal"), "must be ", n_, " x ", n_,
-                             " (the workspace size), got ", X->rows(), " x ", X->cols());
-    // the operations of metelitsyn() and linalg::{sym, asym, lambda_min, lambda_max,
-    // sigma_max, generalized_lambda_min}, in their order
-    As_ = (Acal + Acal.transpose()) / 2.0;
-    Bs_ = (Bcal + Bcal.transpose()) / 2.0;
-    Ps_ = (Pcal + Pcal.transpose()) / 2.0;
-    Pa_ = (Pcal - Pcal.transpose()) / 2.0;
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    MetelitsynBounds m;
-    m.b0 = lambda(Bs_, false);
-    if (!(m.b0 > 0))
-      fail<NumericalError>(where, ": 'Bcal' is not positive definite (smallest eigenvalue ", m.b0, ")");
-    svd_.compute(Pa_);
-    const double e0 = svd_.singularValues()(0);
-    m.e0_sq = e0 * e0;
-    const double b0sq = m.b0 * m.b0;
-    W_ = b0sq * Ps_ - m.e0_sq * As_;
-    m.mu = lambda(W_, false);  // (2.7) / (2.12), matrix form
-    // λmin(𝒫_s, 𝒜) = λmin(L^{-1} 𝒫_s L^{-T}), 𝒜 = L L'
-    llt_.compute(As_);
-    if (llt_.info() != Eigen::Success || !(llt_.matrixLLT().diagonal().array() > 0).all())
-      fail<NumericalError>(where, ": 'Acal' is not positive definite (Cholesky failed)");
-    C_ = Ps_;
-    llt_.matrixL().solveInPlace(C_);
-    T_ = C_.transpose();
-    llt_.matrixL().solveInPlace(T_);
-    const double gmin = lambda(T_, false);
-    const double ps_min = lambda(Ps_, false), a_max = lambda(As_, true);
-    m.mu_scalar = b0sq * ps_min - m.e0_sq * a_max;  // scalar form
-    if (m.e0_sq > 0) {
-      m.rho = b0sq * gmin / m.e0_sq;
-      m.rho_scalar = b0sq * ps_min / (m.e0_sq * a_max);
-    } else {
-      m.rho = gmin > 0 ? inf : -inf;
-      m.rho_scalar = ps_min > 0 ? inf : -inf;
-    }
-    m.matrix_condition = m.mu > 0;
-    m.scalar_condition = m.mu_scalar > 0;
-    if (exact_) exact(Pcal, m);
-    return m;
-  }
+  MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal);
 
  private:
   static linalg::QepOptions vector_options() {
@@ -526,6 +497,71 @@ class MetelitsynWorkspace {
   Eigen::VectorXd u1_, u2_, t_;
 };
 
+using MetelitsynWorkspace = BasicMetelitsynWorkspace<>;
+
+template <class Lazy>
+BasicMetelitsynWorkspace<Lazy>::BasicMetelitsynWorkspace(Index n, bool exact_test)
+    : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
+  for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
+  for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
+  u_.setZero(n);
+  if (exact_) {  // first use of the eigenvector path allocates its workspace: do it now
+    Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
+    const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
+    (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
+  }
+}
+
+template <class Lazy>
+MetelitsynBounds BasicMetelitsynWorkspace<Lazy>::evaluate(const MatrixRef& Acal,
+                                                         const MatrixRef& Bcal,
+                                                         const MatrixRef& Pcal) {
+  constexpr const char* where = "MetelitsynWorkspace::evaluate";
+  for (const MatrixRef* X : {&Acal, &Bcal, &Pcal})
+    if (X->rows() != n_ || X->cols() != n_)
+      fail<DimensionError>(arg_context(where, "Acal, Bcal, Pcal"), "must be ", n_, " x ", n_,
+                           " (the workspace size), got ", X->rows(), " x ", X->cols());
+  // the operations of metelitsyn() and linalg::{sym, asym, lambda_min, lambda_max,
+  // sigma_max, generalized_lambda_min}, in their order
+  As_ = (Acal + Acal.transpose()) / 2.0;
+  Bs_ = (Bcal + Bcal.transpose()) / 2.0;
+  Ps_ = (Pcal + Pcal.transpose()) / 2.0;
+  Pa_ = (Pcal - Pcal.transpose()) / 2.0;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  MetelitsynBounds m;
+  m.b0 = lambda(Bs_, false);
+  if (!(m.b0 > 0))
+    fail<NumericalError>(where, ": 'Bcal' is not positive definite (smallest eigenvalue ", m.b0, ")");
+  svd_.compute(Pa_);
+  const double e0 = svd_.singularValues()(0);
+  m.e0_sq = e0 * e0;
+  const double b0sq = m.b0 * m.b0;
+  W_ = b0sq * Ps_ - m.e0_sq * As_;
+  m.mu = lambda(W_, false);  // (2.7) / (2.12), matrix form
+  // λmin(𝒫_s, 𝒜) = λmin(L^{-1} 𝒫_s L^{-T}), 𝒜 = L L'
+  llt_.compute(As_);
+  if (llt_.info() != Eigen::Success || !(llt_.matrixLLT().diagonal().array() > 0).all())
+    fail<NumericalError>(where, ": 'Acal' is not positive definite (Cholesky failed)");
+  C_ = Ps_;
+  llt_.matrixL().solveInPlace(C_);
+  T_ = C_.transpose();
+  llt_.matrixL().solveInPlace(T_);
+  const double gmin = lambda(T_, false);
+  const double ps_min = lambda(Ps_, false), a_max = lambda(As_, true);
+  m.mu_scalar = b0sq * ps_min - m.e0_sq * a_max;  // scalar form
+  if (m.e0_sq > 0) {
+    m.rho = b0sq * gmin / m.e0_sq;
+    m.rho_scalar = b0sq * ps_min / (m.e0_sq * a_max);
+  } else {
+    m.rho = gmin > 0 ? inf : -inf;
+    m.rho_scalar = ps_min > 0 ? inf : -inf;
+  }
+  m.matrix_condition = m.mu > 0;
+  m.scalar_condition = m.mu_scalar > 0;
+  if (exact_) exact(Pcal, m);
+  return m;
+}
+
 // ---- the whole evaluation ---------------------------------------------------------------------
 
 /// One evaluation of StabilityWorkspace: the model at gain k.
@@ -543,7 +579,8 @@ struct StabilityReport {
 ///   stability_degree(model, k), fast_metelitsyn(model, k), slow_metelitsyn(model, k, ell)
 /// (the b0, e0², μ, ρ, μ_scalar, ρ_scalar fields, the conditions, and with exact_test the
 /// exact_condition and the smallest exact_margin) of the allocating functions.
-class StabilityWorkspace {
+template <class Lazy = void>
+class BasicStabilityWorkspace {
  public:
   using Index = Eigen::Index;
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
@@ -551,24 +588,7 @@ class StabilityWorkspace {
   /// Workspace for num_legs >= 3 stance legs (allocates everything). exact_test: run the
   /// per-eigenvector Metelitsyn test as well (the QEPs (2.4) and (2.11) with eigenvectors);
   /// false keeps the bounds only.
-  explicit StabilityWorkspace(Index num_legs, bool exact_test = true)
-      : N_(checked_legs(num_legs)),
-        own_(num_legs),
-        qep_(6 + 3 * num_legs),
-        fast_(3 * num_legs, exact_test),
-        slow_(6, exact_test) {
-    const Index m = 3 * N_;
-    U_.setZero(6, m);
-    V_.setZero(6, m);
-    X_.setZero(6, m);
-    Lambda_.setZero(m, m);
-    Mcal_.setZero(m, m);
-    Ncal_.setZero(m, m);
-    prod_.setZero(m, m);
-    G6_.setZero(6, 6);
-    B6_.setZero(6, 6);
-    P6_.setZero(6, 6);
-  }
+  explicit BasicStabilityWorkspace(Index num_legs, bool exact_test = true);
 
   Index num_legs() const { return N_; }
 
@@ -576,38 +596,10 @@ class StabilityWorkspace {
   /// PhysicalHexapod::length_unit). No allocation. InvalidArgument for a non-finite k or a bad
   /// ell, DimensionError for matrices of another number of legs, NumericalError from the
   /// solvers.
-  StabilityReport evaluate(const SmallMotionMatrices& s, double k, double ell) {
-    constexpr const char* where = "StabilityWorkspace::evaluate";
-    if (s.num_legs() != N_)
-      fail<DimensionError>(arg_context(where, "matrices"), "have ", s.num_legs(),
-                           " stance legs, this workspace is for ", N_);
-    if (!std::isfinite(k)) fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
-    if (!(std::isfinite(ell) && ell > 0))
-      fail<InvalidArgument>(arg_context(where, "ell"), "length unit must be positive and finite, got ", ell);
-    StabilityReport r;
-    r.k = k;
-    r.ell = ell;
-    // §3: the 6N + 12 roots (M, D are re-factorised only when they changed)
-    const linalg::QepResult& q = qep_.compute_affine(s.M(), s.D(), s.K0(), s.K1(), k);
-    double mx = -std::numeric_limits<double>::infinity();
-    for (Index i = 0; i < q.values.size(); ++i) {
-      const std::complex<double> z = q.values[i];
-      if (std::isfinite(z.real()) && std::isfinite(z.imag())) mx = std::max(mx, z.real());
-    }
-    r.stability_degree = -mx;
-    r.stable = r.stability_degree > 0;
-    fast_problem(s, k);
-    r.fast = fast_.evaluate(Lambda_, Mcal_, Ncal_);  // (2.7)
-    slow_problem(s, k, ell);
-    r.slow = slow_.evaluate(G6_, B6_, P6_);  // (2.12)
-    return r;
-  }
+  StabilityReport evaluate(const BasicSmallMotionMatrices<Lazy>& s, double k, double ell);
 
   /// evaluate() on a validated model of N legs (copied into the workspace's own storage).
-  StabilityReport evaluate(const SmallMotionModel& model, double k, double ell) {
-    own_.assign(model);
-    return evaluate(own_, k, ell);
-  }
+  StabilityReport evaluate(const SmallMotionModel& model, double k, double ell);
 
   /// The fast problem (2.4)–(2.5) of the last evaluate(): Λ, 𝓜, 𝓝 (3N x 3N).
   const Eigen::MatrixXd& Lambda() const { return Lambda_; }
@@ -625,7 +617,7 @@ class StabilityWorkspace {
   }
 
   // fast_reduced(model, k, false) (2.5) into Lambda_, Mcal_, Ncal_.
-  void fast_problem(const SmallMotionMatrices& s, double k) {
+  void fast_problem(const BasicSmallMotionMatrices<Lazy>& s, double k) {
     Lambda_.setZero();
     Mcal_.setZero();
     Ncal_.setZero();
@@ -651,7 +643,7 @@ class StabilityWorkspace {
   }
 
   // slow_metelitsyn(model, k, ell)'s (𝒜, ℬ, 𝒫) = S (G_q, B_q, A_q + k A_F) S (2.11).
-  void slow_problem(const SmallMotionMatrices& s, double k, double ell) {
+  void slow_problem(const BasicSmallMotionMatrices<Lazy>& s, double k, double ell) {
     Eigen::Matrix<double, 6, 1> sd;
     sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
     const auto S = sd.asDiagonal();
@@ -664,11 +656,79 @@ class StabilityWorkspace {
   }
 
   Index N_;
-  SmallMotionMatrices own_;
+  BasicSmallMotionMatrices<Lazy> own_;
   linalg::QuadraticEigenSolver qep_;
-  MetelitsynWorkspace fast_, slow_;
+  BasicMetelitsynWorkspace<Lazy> fast_, slow_;
   Eigen::LLT<Matrix6d> aq_llt_;
   Eigen::MatrixXd U_, V_, X_, Lambda_, Mcal_, Ncal_, prod_, G6_, B6_, P6_;
 };
+
+using StabilityWorkspace = BasicStabilityWorkspace<>;
+
+template <class Lazy>
+BasicStabilityWorkspace<Lazy>::BasicStabilityWorkspace(Index num_legs, bool exact_test)
+    : N_(checked_legs(num_legs)),
+      own_(num_legs),
+      qep_(6 + 3 * num_legs),
+      fast_(3 * num_legs, exact_test),
+      slow_(6, exact_test) {
+  const Index m = 3 * N_;
+  U_.setZero(6, m);
+  V_.setZero(6, m);
+  X_.setZero(6, m);
+  Lambda_.setZero(m, m);
+  Mcal_.setZero(m, m);
+  Ncal_.setZero(m, m);
+  prod_.setZero(m, m);
+  G6_.setZero(6, 6);
+  B6_.setZero(6, 6);
+  P6_.setZero(6, 6);
+}
+
+template <class Lazy>
+StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const BasicSmallMotionMatrices<Lazy>& s,
+                                                        double k, double ell) {
+  constexpr const char* where = "StabilityWorkspace::evaluate";
+  if (s.num_legs() != N_)
+    fail<DimensionError>(arg_context(where, "matrices"), "have ", s.num_legs(),
+                         " stance legs, this workspace is for ", N_);
+  if (!std::isfinite(k)) fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
+  if (!(std::isfinite(ell) && ell > 0))
+    fail<InvalidArgument>(arg_context(where, "ell"), "length unit must be positive and finite, got ", ell);
+  StabilityReport r;
+  r.k = k;
+  r.ell = ell;
+  // §3: the 6N + 12 roots (M, D are re-factorised only when they changed)
+  const linalg::QepResult& q = qep_.compute_affine(s.M(), s.D(), s.K0(), s.K1(), k);
+  double mx = -std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < q.values.size(); ++i) {
+    const std::complex<double> z = q.values[i];
+    if (std::isfinite(z.real()) && std::isfinite(z.imag())) mx = std::max(mx, z.real());
+  }
+  r.stability_degree = -mx;
+  r.stable = r.stability_degree > 0;
+  fast_problem(s, k);
+  r.fast = fast_.evaluate(Lambda_, Mcal_, Ncal_);  // (2.7)
+  slow_problem(s, k, ell);
+  r.slow = slow_.evaluate(G6_, B6_, P6_);  // (2.12)
+  return r;
+}
+
+template <class Lazy>
+StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const SmallMotionModel& model, double k,
+                                                        double ell) {
+  own_.assign(model);
+  return evaluate(own_, k, ell);
+}
+
+// ---- compiled instances (walker/instance.hpp) -----------------------------------------------
+
+WALKER_INSTANCE(hexapod_stability_workspace, class BasicSmallMotionMatrices<void>)
+WALKER_INSTANCE(hexapod_stability_workspace,
+                bool detail::leg_stance_into<>(const PhysicalLeg&, double, double, KneeBranch,
+                                               const StanceOptions&, LegStance&))
+WALKER_INSTANCE(hexapod_stability_workspace, class BasicStanceWorkspace<void>)
+WALKER_INSTANCE(hexapod_stability_workspace, class BasicMetelitsynWorkspace<void>)
+WALKER_INSTANCE(hexapod_stability_workspace, class BasicStabilityWorkspace<void>)
 
 }  // namespace walker::hexapod
