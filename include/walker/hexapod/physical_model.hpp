@@ -15,6 +15,7 @@
 
 #include <walker/error.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
+#include <walker/linalg/skew.hpp>
 #include <walker/instance.hpp>
 
 #include <Eigen/Cholesky>
@@ -299,11 +300,7 @@ using Matrix9d = Eigen::Matrix<double, 9, 9>;
 
 namespace detail {
 /// -[p]x (so that v = Ṙ - [p]x φ̇).
-inline Eigen::Matrix3d neg_cross(const Eigen::Vector3d& p) {
-  Eigen::Matrix3d X;
-  X << 0, p.z(), -p.y(), -p.z(), 0, p.x(), p.y(), -p.x(), 0;
-  return X;
-}
+inline Eigen::Matrix3d neg_cross(const Eigen::Vector3d& p) { return -linalg::skew(p); }
 
 /// Adds one rigid body of mass m, CoM pc, central inertia I driven by joints 1..nj to M_leg:
 /// v = Ṙ − [pc]× φ̇ + Σ θ̇_j a_j × (pc − o_j), ω = φ̇ + Σ θ̇_j a_j (§6.3).
