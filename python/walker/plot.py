@@ -545,19 +545,6 @@ def _map_field(fn: str, m: Any, gain_index: int, color: str) -> np.ndarray:
     return np.where(m.workspace == 1, np.asarray(getattr(m, color))[gain_index], np.nan)
 
 
-def _nan_range(values: np.ndarray) -> Tuple[float, float]:
-    finite = values[np.isfinite(values)]
-    return (float(finite.min()), float(finite.max())) if finite.size else (math.nan, math.nan)
-
-
-def _stability_map_ranges(maps: Mapping[str, Any], gain_index: int = 0,
-                         color: str = "fast_degree") -> Dict[str, Tuple[float, float]]:
-    """{label: (min, max)} of the quantity `color` that :func:`stability_maps` fills, over
-    the workspace points of each map at gains[gain_index] (NaN, NaN when none is finite)."""
-    return {label: _nan_range(_map_field("stability_maps", m, gain_index, color))
-            for label, m in maps.items()}
-
-
 @_styled
 def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "fast_degree",
                    l2: Optional[float] = None, title: Optional[str] = None) -> Any:
@@ -572,7 +559,7 @@ def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "f
     stable (δ = 0). Axes: reach ρ and depth h of the foot in units of `l2` (default each
     map's shank length l2). The colour range runs from the 3rd percentile (a root of (2.10)
     through infinity, §4.2, gives huge negative δ). Returns the Figure (the filled values:
-    each axes' first QuadMesh; ``walker.plots.stability_maps_figure`` returns their ranges)."""
+    each axes' first QuadMesh)."""
     from matplotlib.lines import Line2D
 
     fn = "stability_maps"
@@ -673,14 +660,6 @@ def root_locus(locus: Any, crossings: Optional[Sequence[Mapping[str, Any]]] = No
     return fig
 
 
-def _stance_boundary_ranges(sb: Any) -> Dict[str, Tuple[float, float]]:
-    """{"lower": (min, max), "upper": (min, max)} of the boundaries :func:`stance_boundary`
-    draws (inside the workspace; NaN, NaN when none is finite)."""
-    ws = np.asarray(sb.workspace, dtype=bool)
-    return {name: _nan_range(np.where(ws, np.asarray(data, dtype=float), np.nan))
-            for name, data in (("lower", sb.lower_boundary), ("upper", sb.upper_boundary))}
-
-
 @_styled
 def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = None) -> Any:
     """The stability boundary in the gain k over a stance grid
@@ -689,7 +668,7 @@ def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = 
     right the nearest above, each masked outside the workspace; dotted hatching where no
     crossing lies in [kmin, kmax], slanted where the model is unstable at k_ref. Axes: reach
     and depth of the feet [m], or in units of `l2` when given. Returns the Figure (the drawn
-    boundaries: each axes' QuadMesh; ``walker.plots.stance_boundary_figure`` returns their ranges)."""
+    boundaries: each axes' QuadMesh)."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Rectangle
 

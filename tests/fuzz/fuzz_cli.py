@@ -33,7 +33,6 @@ with atheris.instrument_imports(include=["walker", "argparse"]):
     import walker.cli.reproduce  # noqa: F401
     import walker.models  # noqa: F401
     import walker.plot  # noqa: F401
-    import walker.plots  # noqa: F401
     import walker.section5  # noqa: F401
 
 import cli_harness  # noqa: E402  (the harness itself is not instrumented)

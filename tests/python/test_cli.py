@@ -61,7 +61,7 @@ def test_section4_full_48_root_model_has_the_isotropic_multiplicities_6_12_6(leg
 def test_plot_transient_writes_the_figure_and_the_tikhonov_slope_is_about_minus_one(capsys, tmp_path):
     """`walker plot transient`: the PNG exists and the plotted 1/lambda convergence of the
     stiff family (2.1) to the forced slow model has a fitted slope near -1 (Tikhonov)."""
-    from walker.plots import transient_figure
+    from walker import plot
 
     out = tmp_path / "tr.png"
     assert cli.main(["plot", "transient", "--out", str(out), "--t-end", "2"]) == 0
@@ -70,8 +70,8 @@ def test_plot_transient_writes_the_figure_and_the_tikhonov_slope_is_about_minus_
     iso = hexapod.IsotropicModel(np.diag([10.0, 10.0, 10.0, 1.0, 1.5, 2.0]),
                                  cli.section4_feet(), hexapod.IsotropicLeg(
                                      m=16 / 6, m0=1e3, c=5e4, beta=50.0, beta0=3e4, gamma=1.5e5))
-    res = transient_figure(iso, 160.0, (0.0, 0.0, -500.0), tmp_path / "b.png", t_end=2.0,
-                           lambdas=(3, 10, 30, 100))
+    fig, res = plot.transient(iso, 160.0, (0.0, 0.0, -500.0), t_end=2.0, lambdas=(3, 10, 30, 100))
+    assert plot.save(fig, tmp_path / "b.png").stat().st_size > 10_000
     assert -1.3 < res["slope"] < -0.7
     # the heave of the full model settles on the slow model's
     assert abs(res["q_full"][-1, 2] - res["q_slow"][-1, 2]) < 1e-3 * abs(res["q_slow"][-1, 2])

@@ -1,6 +1,6 @@
 """walker.plot: the figures return pyplot-free matplotlib Figures whose plotted data equal
 independent computations (closed forms of the specs, numpy solves, the walker API at the same
-points); the walker.plots wrappers still write decodable images."""
+points); saved with walker.plot.save they are decodable images."""
 from __future__ import annotations
 
 import ast
@@ -21,7 +21,6 @@ from matplotlib.figure import Figure  # noqa: E402
 
 import walker  # noqa: E402
 import walker.plot  # noqa: E402
-import walker.plots  # noqa: E402
 from walker import biped, hexapod, locus, section5  # noqa: E402
 
 P = walker.plot
@@ -463,25 +462,20 @@ def test_save_rejects_an_unknown_suffix_and_a_non_figure(tmp_path):
         P.save("figure", tmp_path / "fig.png")
 
 
-def test_plots_wrappers_write_decodable_pngs_and_return_their_numbers(tmp_path, maps, six_leg_locus,
-                                                                     stances, iso, msu):
-    r = walker.plots.stability_maps_figure(maps, tmp_path / "maps.png", color="fast_degree")
-    decodes(tmp_path / "maps.png")
-    for label, m in maps.items():
-        vals = np.where(m.workspace == 1, m.fast_degree[0], np.nan)
-        assert r[label] == (np.nanmin(vals), np.nanmax(vals))
+def test_hexapod_figures_saved_to_a_path_are_decodable_pngs(tmp_path, maps, six_leg_locus, stances, iso, msu):
+    """Each hexapod figure written by save() to a path (what the CLI and the report do) decodes."""
     _, L, cr = six_leg_locus
-    n = walker.plots.root_locus_figure(L, tmp_path / "locus.png", crossings=cr, xlim=(-60, 5))
-    assert n == L.roots.shape[1]
-    decodes(tmp_path / "locus.png")
-    rr = walker.plots.stance_boundary_figure(stances, tmp_path / "sb.png", l2=msu.legs[0].l2)
-    decodes(tmp_path / "sb.png")
-    low = np.where(stances.workspace, stances.lower_boundary, np.nan)
-    assert rr["lower"] == (np.nanmin(low), np.nanmax(low))
-    info = walker.plots.transient_figure(iso, 160.0, (0.0, 0.0, -500.0), tmp_path / "tr.png",
-                                         t_end=1.0, lambdas=(3, 10))
-    decodes(tmp_path / "tr.png")
+    figures = {
+        "maps.png": P.stability_maps(maps, color="fast_degree"),
+        "locus.png": P.root_locus(L, crossings=cr, xlim=(-60, 5)),
+        "sb.png": P.stance_boundary(stances, l2=msu.legs[0].l2),
+    }
+    fig, info = P.transient(iso, 160.0, (0.0, 0.0, -500.0), t_end=1.0, lambdas=(3, 10))
+    figures["tr.png"] = fig
     assert len(info["errors"]) == 2 and info["steps"] > 0
+    for name, fig in figures.items():
+        assert P.save(fig, tmp_path / name, dpi=110) == tmp_path / name
+        decodes(tmp_path / name)
 
 
 def test_figures_use_one_style_and_leave_global_rc_untouched():
