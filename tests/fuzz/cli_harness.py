@@ -169,8 +169,8 @@ class _Guards:
         from matplotlib.figure import Figure
 
         from walker import biped, hexapod, locus
+        from walker.cli import plot_cmd as cli_plot
         from walker.cli import report as cli_report
-        from walker.cli import reproduce as cli_reproduce
 
         L = LIMITS
         g = self
@@ -179,7 +179,7 @@ class _Guards:
             return 0
 
         self.patch(cli_report, "cmd_reproduce", parse_only)
-        self.patch(cli_reproduce, "cmd_plot_transient", parse_only)
+        self.patch(cli_plot, "cmd_plot_transient", parse_only)
 
         # build the parser once (10 ms per call, most of a cheap input's time); parsing with
         # one ArgumentParser many times is what argparse supports

@@ -32,7 +32,7 @@ __all__ = ["main", "build_parser", "CliError"]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from . import biped_cmd, hexapod_cmd, reproduce
+    from . import biped_cmd, hexapod_cmd, plot_cmd, reproduce
 
     parser = argparse.ArgumentParser(
         prog="walker", description="Dynamics and stability analysis of walking machines.",
@@ -42,6 +42,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"walker {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     reproduce.register(sub)
+    plot_cmd.register(sub)
     hexapod_cmd.register(sub)
     biped_cmd.register(sub)
     return parser
