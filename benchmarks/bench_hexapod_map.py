@@ -71,7 +71,7 @@ ELL = P["l0"] + P["l1"] + P["a"] / 2  # l_d, the length unit of (2.12)
 GAINS = (40.0, 160.0, 320.0, 1000.0)
 SIX = (0, 1, 2, 3, 4, 5)           # 0-based legs, all in stance
 MIN_DISTANCE = 1e-6                # walker's StanceOptions.min_distance, units of l1 + l2
-GRID_MARGIN = 0.01                 # grid from margin*l2 (as walker.section5.workspace_grid)
+GRID_MARGIN = 0.01                 # grid from margin*l2 (as walker.hexapod.workspace_grid)
 PEER_LABEL = {"companion": "scipy.linalg.eig(companion matrix) (dgeev)",
               "pencil": "scipy.linalg.eig(companion pencil) (QZ)"}
 FIELDS = ("stability_degree", "fast_degree", "slow_degree", "fast_rho", "fast_rho_scalar",

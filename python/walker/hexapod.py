@@ -42,7 +42,8 @@ The physical machine (§6–§7)
     :func:`stability_map` — over a reach × depth grid and a list of k, in C++ threads: the
     stability degree of the full system, the reduced fast/slow degrees, the Metelitsyn margins
     (2.7), (2.12), the definiteness indicator, the workspace mask
-    (:class:`StabilityMap`). URDF robots through Pinocchio: :mod:`walker.urdf`.
+    (:class:`StabilityMap`); :func:`workspace_grid` — reach and depth axes covering a leg's
+    workspace, for the map. URDF robots through Pinocchio: :mod:`walker.urdf`.
 
 At a gain exactly at an imaginary-axis crossing, :func:`is_stable` is the sign of the computed
 stability degree (which is 0 there to rounding, so either answer may come);
@@ -54,6 +55,12 @@ conjugate pairs adjacent, ``+imag`` first). Bad input raises
 failure :class:`walker.NumericalError`. Analyses release the GIL; models are immutable, so
 several Python threads may analyse the same model at once.
 """
+import math
+import operator
+
+import numpy as np
+
+from ._core import InvalidArgumentError as _InvalidArgumentError
 from ._core.hexapod import (  # noqa: F401
     CharacteristicRoots,
     FastReduced,
@@ -150,4 +157,50 @@ __all__ = [
     "build_model",
     "StabilityMap",
     "stability_map",
+    "workspace_grid",
 ]
+
+_MAX_GRID = 1_000_000  # points per axis of workspace_grid
+
+
+def workspace_grid(machine: "PhysicalHexapod", n_reach: int = 24, n_depth: int = 24,
+                   margin: float = 0.01) -> "tuple[np.ndarray, np.ndarray]":
+    """Reach ρ and depth h axes [m] covering the workspace of the first leg of `machine`
+    (hexapod.md §6.2), for :func:`stability_map`: `n_reach` values of ρ from `margin`·l2 to
+    l0 + l1 + l2 and `n_depth` values of h from `margin`·l2 to l1 + l2 (foot below the
+    suspension point), both equally spaced (numpy.linspace). Returns ``(reach, depth)``, two
+    1-D float arrays; the grid's corners may lie outside the workspace (the map masks them).
+
+    Bad arguments raise :class:`walker.InvalidArgumentError`: `machine` not a
+    :class:`PhysicalHexapod`, a count that is not an integer in 1 .. 10⁶, `margin` not a real
+    number in [0, 1)."""
+    def bad(argument: str, reason: str) -> _InvalidArgumentError:
+        return _InvalidArgumentError(f"workspace_grid: argument '{argument}': {reason}")
+
+    if not isinstance(machine, PhysicalHexapod):
+        raise bad("machine", f"must be a walker.hexapod.PhysicalHexapod, got {type(machine).__name__}")
+    counts = []
+    for name, n in (("n_reach", n_reach), ("n_depth", n_depth)):
+        try:
+            if isinstance(n, bool):
+                raise TypeError
+            n = operator.index(n)
+        except TypeError:
+            raise bad(name, f"must be an integer, got {n!r}") from None
+        if not 1 <= n <= _MAX_GRID:
+            raise bad(name, f"must be in 1 .. {_MAX_GRID}, got {n}")
+        counts.append(n)
+    try:
+        a = np.asarray(margin)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.ndim != 0 or a.dtype.kind not in "iuf":
+        raise bad("margin", f"must be a real number, got {margin!r}")
+    m = float(a)
+    if not (math.isfinite(m) and 0.0 <= m < 1.0):
+        raise bad("margin", f"must be in [0, 1) (a fraction of l2), got {m!r}")
+    leg = machine.legs[0]
+    l0, l1, l2 = leg.l0, leg.l1, leg.l2
+    reach = np.linspace(m * l2, l0 + l1 + l2, counts[0])
+    depth = np.linspace(m * l2, l1 + l2, counts[1])
+    return reach, depth

@@ -21,6 +21,7 @@ __all__ = [
     "build_model",
     "StabilityMap",
     "stability_map",
+    "workspace_grid",
     "IsotropicLeg",
     "Section4Estimates",
     "isotropic_quartic",
@@ -533,3 +534,5 @@ def stability_map(machine: PhysicalHexapod, reach: npt.ArrayLike, depth: npt.Arr
                   gains: Sequence[float] = ..., stance_legs: Optional[Sequence[int]] = ...,
                   threads: int = ..., length_unit: Optional[float] = ...,
                   progress: Optional[Callable[[int, int], None]] = ...) -> StabilityMap: ...
+def workspace_grid(machine: PhysicalHexapod, n_reach: int = ..., n_depth: int = ...,
+                   margin: float = ...) -> tuple[_FloatArray, _FloatArray]: ...

@@ -32,9 +32,9 @@ with atheris.instrument_imports(include=["walker", "argparse"]):
     import walker.cli.plot_cmd  # noqa: F401
     import walker.cli.report  # noqa: F401
     import walker.cli.reproduce  # noqa: F401
+    import walker.cli.section5  # noqa: F401
     import walker.models  # noqa: F401
     import walker.plot  # noqa: F401
-    import walker.section5  # noqa: F401
 
 import cli_harness  # noqa: E402  (the harness itself is not instrumented)
 

@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 
 import walker
-from walker import hexapod, section5
+from walker import hexapod
+from walker.cli import section5
 
 
 def small_grid(n=7):
-    return section5.workspace_grid(hexapod.msu_hexapod(), n, n)
+    return hexapod.workspace_grid(hexapod.msu_hexapod(), n, n)
 
 
 def test_build_model_msu_paper_statements_section_12():

@@ -21,7 +21,7 @@ from matplotlib.figure import Figure  # noqa: E402
 
 import walker  # noqa: E402
 import walker.plot  # noqa: E402
-from walker import biped, hexapod, locus, section5  # noqa: E402
+from walker import biped, hexapod, locus  # noqa: E402
 
 P = walker.plot
 
@@ -108,7 +108,7 @@ def msu():
 
 @pytest.fixture(scope="module")
 def maps(msu):
-    r, d = section5.workspace_grid(msu, 7, 6)
+    r, d = hexapod.workspace_grid(msu, 7, 6)
     return {"shank": hexapod.stability_map(msu, r, d, gains=[40.0, 240.0], threads=1),
             "joints": hexapod.stability_map(hexapod.msu_hexapod(sensor="joints"), r, d,
                                             gains=[40.0, 240.0], threads=1)}

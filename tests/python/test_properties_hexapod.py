@@ -5,8 +5,9 @@ tables (conftest.numpy_matrices), the affine split K0 + k K1 = K(k), stable <=> 
 degree > 0 <=> every root in the open left half-plane, stability_degree = -max Re(roots), the
 isotropic quartic = p0 + k p1 of its affine form, IsotropicModel.roots = the roots of its
 SmallMotionModel (multiset match), the stability map's points against the per-point analyses,
-NaN in a stability map only outside the workspace, simulate's finite trajectories of the
-documented shapes starting at the initial state, leg_stance's foot = the requested stance.
+NaN in a stability map only outside the workspace, the workspace grid's documented sizes and
+ends, simulate's finite trajectories of the documented shapes starting at the initial state,
+leg_stance's foot = the requested stance.
 """
 from __future__ import annotations
 
@@ -374,6 +375,25 @@ def check_stability_map(sm, call: Call) -> None:
             assert abs(sm.stability_degree[g, i, j] - ref) <= 1e-9 * max(1.0, abs(ref)), (sm.stability_degree[g, i, j], ref)
 
 
+def check_workspace_grid(out, call: Call) -> None:
+    """Two increasing axes of the requested sizes from margin·l2 to the leg's reach l0 + l1 + l2
+    and depth l1 + l2 (the documented ends)."""
+    leg = call.args[0].legs[0]
+    reach, depth = out
+    import operator
+
+    # (a corrupted argument the function accepted is an integer / a real 0-d value)
+    n_reach, n_depth = (operator.index(call.kwargs.get(n, 24)) for n in ("n_reach", "n_depth"))
+    margin = float(np.asarray(call.kwargs.get("margin", 0.01)))
+    assert reach.shape == (n_reach,) and depth.shape == (n_depth,)
+    assert reach.dtype == depth.dtype == np.float64
+    assert reach[0] == margin * leg.l2 and depth[0] == margin * leg.l2
+    if n_reach > 1:
+        assert abs(reach[-1] - (leg.l0 + leg.l1 + leg.l2)) <= 1e-15 and np.all(np.diff(reach) > 0)
+    if n_depth > 1:
+        assert abs(depth[-1] - (leg.l1 + leg.l2)) <= 1e-15 and np.all(np.diff(depth) > 0)
+
+
 _MAP_NONFINITE = tuple(rf"result\.{n}" for n in (
     "stability_degree", "fast_degree", "slow_degree", "fast_rho", "fast_rho_scalar", "slow_rho", "slow_rho_scalar",
     "fast_exact", "slow_exact", "Ps_min_eig", "d_axis", "d_out", "d_in"))
@@ -507,6 +527,9 @@ REGISTRY = {
         # (length_unit garbage and a 0-d array as gains: known bugs, see the regression tests)
         bad=garbage().filter(lambda g: not (isinstance(g, np.ndarray) and g.ndim == 0))),
         check_stability_map, nonfinite_ok=_MAP_NONFINITE, weight=0.2),
+    "walker.hexapod.workspace_grid": Entry(hexapod.workspace_grid, calls(
+        _machines, n_reach=opt(st.integers(1, 40)), n_depth=opt(st.integers(1, 40)),
+        margin=opt(floats(0.0, 0.99))), check_workspace_grid, weight=0.4),
 }
 
 RESULT_TYPES = {

@@ -205,7 +205,7 @@ def test_report_html_in_headless_chromium_images_decode_and_no_console_messages(
 
 
 def test_readme_reproduction_table_matches_the_computed_verdicts(verdicts):
-    from walker import section5
+    from walker.cli import section5
 
     text = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
     part = text.split("## What reproduces from the papers", 1)[1].split("\n## ", 1)[0]

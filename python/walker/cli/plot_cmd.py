@@ -21,7 +21,7 @@ from .reproduce import DEFAULT_LEG_MASS, DEFAULT_SENSOR_TAU, SECTION4, section4_
 
 
 def cmd_plot_maps(args: argparse.Namespace) -> int:
-    from .. import plot, section5
+    from .. import plot
 
     check_figure_path(args.out, "--out")
     if not 2 <= args.grid <= 400:
@@ -37,7 +37,7 @@ def cmd_plot_maps(args: argparse.Namespace) -> int:
               "shank-axial-soft": dict(sensor="shank", axial_ratio=0.25),
               "shank-axial-stiff": dict(sensor="shank", axial_ratio=4.0)}[sensor]
         machine = hexapod.msu_hexapod(tau=args.tau, knee=args.knee, **kw)
-        reach, depth = section5.workspace_grid(machine, args.grid, args.grid)
+        reach, depth = hexapod.workspace_grid(machine, args.grid, args.grid)
         with Progress(f"map ({sensor}, k = {args.k:g})", total=args.grid * args.grid, unit="pt") as bar:
             variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
                                                      threads=args.threads, progress=bar.points())

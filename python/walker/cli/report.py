@@ -110,7 +110,7 @@ def build_report(args: argparse.Namespace, out: Optional[Path], bar: Optional[Pr
     claims, maps = [], None
     if args.section5:
         step("section 5 maps")
-        from .. import section5
+        from . import section5
 
         claims, maps = section5.claims(args.grid)
     step("stances")
@@ -138,7 +138,7 @@ def build_report(args: argparse.Namespace, out: Optional[Path], bar: Optional[Pr
     rep.blocks.append("## Details\n")
     rep.blocks += [s4, s4full, bip, loci_md]
     if args.section5:
-        from .. import section5
+        from . import section5
 
         rep.blocks.append(section5.table(claims, args.grid))
     if args.stance_grid > 0:

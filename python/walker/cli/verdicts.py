@@ -151,7 +151,7 @@ def hexapod_verdicts(leg: "hexapod.IsotropicLeg", M: float,
                      stance_scan: Optional[Dict[str, object]] = None,
                      section5_claims: Optional[Sequence[object]] = None) -> List[Verdict]:
     """Section 4 (isotropic legs), the experiment, section 2 and section 5 (claims computed by
-    walker.section5, passed in as `section5_claims`)."""
+    walker.cli.section5, passed in as `section5_claims`)."""
     P = "hexapod"
     out: List[Verdict] = []
     e160 = hexapod.section4_estimates(leg, M, 160.0)

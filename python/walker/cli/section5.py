@@ -1,10 +1,11 @@
-"""Section 5 of Gorinevsky & Shneider, honestly: the paper's five claims about the physical
-hexapod (hexapod.md §12) against what walker's stability maps of the MSU machine give, with
+"""The report's section 5 (``walker reproduce``): Gorinevsky & Shneider's five claims about
+the physical hexapod (hexapod.md §12) against what walker's stability maps of the MSU machine give, with
 the parameters used and the sensitivity to the modelling choices of §6.6 (τ, the knee branch,
 the length unit ℓ of (2.12), the elasticity model, the tripod).
 
 The claims are phrased as regions of foot positions in the leg plane, in units of the shank
-length l2; here each is evaluated on a grid over the workspace |l1 − l2| < s < l1 + l2:
+length l2; here each is evaluated on a grid over the workspace |l1 − l2| < s < l1 + l2
+(:func:`walker.hexapod.workspace_grid`, maps by :func:`walker.hexapod.stability_map`):
 
 * region claims (i), (ii): the set where the fast condition (2.7) (matrix form) holds — its
   bounding-box size in units of l2 (claimed < 0.3 l2), per elasticity model;
@@ -21,20 +22,9 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import hexapod
+from .. import hexapod
 
 SIX = (0, 1, 2, 3, 4, 5)
-
-
-def workspace_grid(machine: "hexapod.PhysicalHexapod", n_reach: int = 24, n_depth: int = 24,
-                   margin: float = 0.01) -> Tuple[np.ndarray, np.ndarray]:
-    """Reach ρ and depth h axes covering the workspace of the first leg (§6.2): ρ from
-    margin·l2 to l0 + l1 + l2, h from margin·l2 to l1 + l2 (foot below the suspension point)."""
-    leg = machine.legs[0]
-    l0, l1, l2 = leg.l0, leg.l1, leg.l2
-    reach = np.linspace(margin * l2, l0 + l1 + l2, n_reach)
-    depth = np.linspace(margin * l2, l1 + l2, n_depth)
-    return reach, depth
 
 
 def region_size(mask: np.ndarray, reach: np.ndarray, depth: np.ndarray, l2: float) -> float:
@@ -73,7 +63,7 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
     (keyed by a short description) for plotting."""
     say = progress or (lambda s: None)
     base = hexapod.msu_hexapod()
-    reach, depth = workspace_grid(base, n, n)
+    reach, depth = hexapod.workspace_grid(base, n, n)
     l2 = base.legs[0].l2
     tripod = tuple(base.tripod)
     variants = {
