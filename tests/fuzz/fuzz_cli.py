@@ -30,6 +30,7 @@ with atheris.instrument_imports(include=["walker", "argparse"]):
     import walker.cli.common  # noqa: F401
     import walker.cli.hexapod_cmd  # noqa: F401
     import walker.cli.plot_cmd  # noqa: F401
+    import walker.cli.printed  # noqa: F401
     import walker.cli.report  # noqa: F401
     import walker.cli.reproduce  # noqa: F401
     import walker.cli.section5  # noqa: F401

@@ -17,7 +17,8 @@ import numpy as np
 
 from .. import hexapod
 from .common import CliError, Progress, check_figure_path, save_figure
-from .reproduce import DEFAULT_LEG_MASS, DEFAULT_SENSOR_TAU, SECTION4, section4_feet
+from . import printed as P
+from .reproduce import DEFAULT_LEG_MASS, section4_leg, section4_model
 
 
 def cmd_plot_maps(args: argparse.Namespace) -> int:
@@ -52,18 +53,6 @@ def cmd_plot_maps(args: argparse.Namespace) -> int:
     return 0
 
 
-def section4_isotropic_model(args: argparse.Namespace) -> "hexapod.IsotropicModel":
-    """The six-leg isotropic model of the section-4 experiment (A = M·L, §5.5)."""
-    leg = hexapod.IsotropicLeg(
-        m=args.leg_mass, m0=SECTION4["m0"], c=SECTION4["c"],
-        beta=args.sensor_damping if args.sensor_damping is not None else DEFAULT_SENSOR_TAU * SECTION4["c"],
-        beta0=SECTION4["beta0"], gamma=SECTION4["gamma"],
-    )
-    feet = section4_feet()
-    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum
-    return hexapod.IsotropicModel(SECTION4["M"] * L, feet, leg)
-
-
 def cmd_plot_transient(args: argparse.Namespace) -> int:
     from .. import plot
 
@@ -73,7 +62,7 @@ def cmd_plot_transient(args: argparse.Namespace) -> int:
             raise CliError(f"{name}: must be finite, got {v}")
     if not args.t_end > 0:
         raise CliError(f"--t-end: must be a positive duration [s], got {args.t_end:g}")
-    iso = section4_isotropic_model(args)
+    iso = section4_model(section4_leg(args.leg_mass, args.sensor_damping))
     fig, res = plot.transient(iso, args.k, (0.0, 0.0, args.force), t_end=args.t_end,
                               progress=lambda s: print(f"[walker plot transient] {s}", file=sys.stderr, flush=True))
     print(f"full model: {res['steps']} CVODE steps over {args.t_end:g} s; Tikhonov error "
@@ -91,7 +80,8 @@ def register(sub) -> None:
         help="section-4 hexapod: step force on one leg, full vs slow (Tikhonov) model, and the "
              "1/lambda convergence of the stiff family")
     tr.add_argument("--out", default="transient.png", help="output file (png, pdf, svg)")
-    tr.add_argument("--k", type=float, default=160.0, help="force-feedback gain (default 160)")
+    k = P.ESTIMATE_K.value   # the printed case of section 4
+    tr.add_argument("--k", type=float, default=k, help=f"force-feedback gain (default {k:g})")
     tr.add_argument("--force", type=float, default=-500.0,
                     help="vertical step force on leg 0 [N] (default -500)")
     tr.add_argument("--t-end", type=float, default=3.0, help="duration [s] (default 3)")
@@ -102,11 +92,13 @@ def register(sub) -> None:
         "maps", help="section-5 MSU hexapod: stability maps over the foot position (reach x depth), "
                      "one panel per elasticity model")
     mp.add_argument("--out", default="maps.png", help="output file (png, pdf, svg)")
-    mp.add_argument("--k", type=float, default=40.0, help="force-feedback gain (default 40)")
+    k = P.CLAIM_FAST_K_SIX.value   # the six-leg claim (i) of section 5
+    mp.add_argument("--k", type=float, default=k, help=f"force-feedback gain (default {k:g})")
     mp.add_argument("--stance", choices=["six", "tripod"], default="six")
     mp.add_argument("--sensor", nargs="+", default=["shank", "joints"],
                     choices=["shank", "shank-axial-soft", "shank-axial-stiff", "joints"])
-    mp.add_argument("--tau", type=float, default=0.6, help="sensor damping time B = tau C [s] (default 0.6)")
+    tau = P.MSU_TAU.value   # as printed
+    mp.add_argument("--tau", type=float, default=tau, help=f"sensor damping time B = tau C [s] (default {tau:g})")
     mp.add_argument("--knee", choices=["up", "down"], default="up")
     mp.add_argument("--grid", type=int, default=40, help="points per axis (default 40)")
     mp.add_argument("--threads", type=int, default=0, help="threads (default: all cores)")

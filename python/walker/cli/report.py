@@ -21,6 +21,7 @@ from typing import List, Optional
 import numpy as np
 
 from .. import __version__, hexapod
+from . import printed as P
 from . import verdicts as V
 from .common import CliError, Progress
 
@@ -81,22 +82,13 @@ def _remove_previous(out: Path) -> None:
     man.unlink()
 
 
-def _leg(args: argparse.Namespace) -> "hexapod.IsotropicLeg":
-    from .reproduce import DEFAULT_SENSOR_TAU, SECTION4
-
-    return hexapod.IsotropicLeg(
-        m=args.leg_mass, m0=SECTION4["m0"], c=SECTION4["c"],
-        beta=args.sensor_damping if args.sensor_damping is not None else DEFAULT_SENSOR_TAU * SECTION4["c"],
-        beta0=SECTION4["beta0"], gamma=SECTION4["gamma"])
-
-
 def build_report(args: argparse.Namespace, out: Optional[Path], bar: Optional[Progress] = None) -> Report:
     """Compute everything; figures are written into `out` (None: no figures)."""
     from . import reproduce as R
 
     step = (lambda note: bar.update(1, note)) if bar is not None else (lambda note: None)
     rep = Report(f"walker {__version__}: reproduction report")
-    leg = _leg(args)
+    leg = R.section4_leg(args.leg_mass, args.sensor_damping)
     M = R.SECTION4["M"]
 
     step("section 4")
@@ -171,46 +163,49 @@ def _save(rep: Report, out: Path, name: str, fig, caption: str, section: bool = 
 
 def _figures(rep: Report, out: Path, leg, M: float, loci: dict, maps: Optional[dict], args) -> None:
     from .. import plot
+    from .reproduce import section4_model
 
+    n0, n1, K0 = (P.BIPED_CASE[x] for x in ("n0", "n1", "K0"))
+    case = f"n0 = n1 = {n0:g}" if n0 == n1 else f"n0 = {n0:g}, n1 = {n1:g}"
     _save(rep, out, "fig2_momentum_parabola.png", plot.momentum_parabola(),
           "Fig. 2 (biped): the periodic part of the angular momentum (4.5), Δl_y against Δl_x.")
-    _save(rep, out, "fig4_theta_psi.png", plot.theta_psi(1.0, 1.0, 2.0),
-          "Fig. 4 (biped): θ(ψ) over a period, n0 = n1 = 1, K0 = 2: first (4.10) and second (4.11) "
+    _save(rep, out, "fig4_theta_psi.png", plot.theta_psi(n0, n1, K0),
+          f"Fig. 4 (biped): θ(ψ) over a period, {case}, K0 = {K0:g}: first (4.10) and second (4.11) "
           "approximations and the exact periodic solution of (4.7).")
-    _save(rep, out, "fig5_spin.png", plot.spin(1.0),
-          "Fig. 5 (biped): φ − φ0 against τ for n0 = 1 and several n1 (exact periodic solutions, K0 = 2).")
-    _save(rep, out, "fig6_periodic_vs_n0.png", plot.periodic_dependence("n0"),
-          "Fig. 6 (biped): the periodic solution against n0 at n1 = 1 (exact; first approximations dashed).")
-    _save(rep, out, "fig7_periodic_vs_n1.png", plot.periodic_dependence("n1"),
-          "Fig. 7 (biped): the periodic solution against n1 at n0 = 1.")
-    from .reproduce import section4_feet
-
-    feet = section4_feet()
-    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum
-    iso = hexapod.IsotropicModel(M * L, feet, leg)
-    _save(rep, out, "hexapod_frequency_responses.png", plot.frequency_responses(iso, gains=(80.0, 160.0, 320.0)),
-          "The experiment (hexapod §4): frequency responses of the isotropic six-leg model for k = 80, 160, 320.")
+    _save(rep, out, "fig5_spin.png", plot.spin(n0, K0=K0),
+          f"Fig. 5 (biped): φ − φ0 against τ for n0 = {n0:g} and several n1 (exact periodic solutions, K0 = {K0:g}).")
+    _save(rep, out, "fig6_periodic_vs_n0.png", plot.periodic_dependence("n0", fixed=n1, K0=K0),
+          f"Fig. 6 (biped): the periodic solution against n0 at n1 = {n1:g} (exact; first approximations dashed).")
+    _save(rep, out, "fig7_periodic_vs_n1.png", plot.periodic_dependence("n1", fixed=n0, K0=K0),
+          f"Fig. 7 (biped): the periodic solution against n1 at n0 = {n0:g}.")
+    gains = P.EXPERIMENT_GAINS.value
+    _save(rep, out, "hexapod_frequency_responses.png", plot.frequency_responses(section4_model(leg, M), gains=gains),
+          "The experiment (hexapod §4): frequency responses of the isotropic six-leg model for "
+          f"k = {', '.join(f'{k:g}' for k in gains)}.")
     for label, (Lc, cr) in loci.items():
         _save(rep, out, f"root_locus_{label.replace(' ', '_')}.png",
               plot.root_locus(Lc, crossings=cr, xlim=(-60, 5), title=f"MSU hexapod, {label}, k in [0, 1000]"),
               f"Root locus of the MSU hexapod ({label}) for 0 ≤ k ≤ 1000 (walker.locus).")
     if maps is not None:
-        six = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(i)|")}
-        tri = {k.split("|")[1]: v for k, v in maps.items() if k.startswith("(ii)|")}
+        from . import section5
+
+        six = section5.fast_region_maps(maps, section5.CLAIM_I)
+        tri = section5.fast_region_maps(maps, section5.CLAIM_II)
+        k6, k3 = P.CLAIM_FAST_K_SIX, P.CLAIM_FAST_K_TRIPOD
         if six:
-            _save(rep, out, "map_six_legs_k40.png",
-                  plot.stability_maps(six, color="fast_degree", title="six legs, k = 40: elasticity models"),
-                  "Section 5: stability maps over the foot position, six legs, k = 40 ((2.7) region boundaries).")
+            _save(rep, out, f"map_six_legs_k{k6.value:g}.png",
+                  plot.stability_maps(six, color="fast_degree", title=f"six legs, {k6.text}: elasticity models"),
+                  f"Section 5: stability maps over the foot position, six legs, {k6.text} ((2.7) region boundaries).")
         if tri:
-            _save(rep, out, "map_tripod_k240.png",
-                  plot.stability_maps(tri, color="fast_degree", title="tripod, k = 240: elasticity models"),
-                  "Section 5: tripod, k = 240.")
-        slow = maps.get("(iii) six legs, k ≤ 1000")
+            _save(rep, out, f"map_tripod_k{k3.value:g}.png",
+                  plot.stability_maps(tri, color="fast_degree", title=f"tripod, {k3.text}: elasticity models"),
+                  f"Section 5: tripod, {k3.text}.")
+        slow = maps.get(section5.CLAIM_III)
         if slow is not None:
             _save(rep, out, "map_six_legs_slow.png",
                   plot.stability_maps({"six legs (shank c_a = c_l)": slow}, gain_index=len(slow.gains) - 1,
                                       color="slow_degree", title="the slow conditions (2.12), (2.10)"),
-                  "Section 5: the slow conditions (2.12), (2.10), six legs, k = 1000.")
+                  f"Section 5: the slow conditions (2.12), (2.10), six legs, k = {slow.gains[-1]:g}.")
 
 
 def summary_text(verdicts, width: int = 110) -> str:

@@ -19,13 +19,13 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 from .. import biped, hexapod, poly
+from . import printed as P
+from .printed import BIPED_CASE, SECTION4  # noqa: F401  (the papers' data, re-exported)
+from .verdicts import ORDER_FACTOR as BIPED_ORDER_FACTOR  # a '~' statement reproduces within this factor
 
-# Section-4 data (hexapod.md §8). gamma is printed as 1.5e8, a misprint for 1.5e5 (§11.14).
-SECTION4 = dict(c=5e4, m0=1e3, beta0=3e4, gamma=1.5e5, M=10.0)
-SECTION4_GAMMA_PRINTED = 1.5e8
-SECTION4_GAINS = (80.0, 160.0, 320.0)
+SECTION4_GAINS = P.EXPERIMENT_GAINS.value
 # Not given by the paper; assumptions of the demo (flags --leg-mass, --sensor-damping):
-DEFAULT_LEG_MASS = 16.0 / 6.0  # kg: the 16 kg of legs shared by six legs
+DEFAULT_LEG_MASS = P.SECTION4_LEGS_MASS.value / 6.0  # kg: the 16 kg of legs shared by six legs
 DEFAULT_SENSOR_TAU = 1e-3  # s: beta = tau * c, a typical structural damping (hexapod.md §11.14)
 
 
@@ -92,7 +92,7 @@ def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float
     lines.append("")
     lines.append(
         f"Data (hexapod.md §8): c = {leg.c:g} N/m, m0 = {leg.m0:g} kg, beta0 = {leg.beta0:g} N·s/m, "
-        f"gamma = {leg.gamma:g} N/m (printed {SECTION4_GAMMA_PRINTED:g}: misprint, §11.14), M = {M:g} kg. "
+        f"gamma = {leg.gamma:g} N/m (printed {P.SECTION4_GAMMA.value:g}: misprint, §11.14), M = {M:g} kg. "
         f"Assumed (not printed): m = {leg.m:.4g} kg, beta = {leg.beta:g} N·s/m."
     )
     lines.append("")
@@ -106,7 +106,7 @@ def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float
             f"| {row.delta:.4f} |"
         )
     lines.append("")
-    lines.append("Frequencies and damping beside the paper's printed values (k = 160 is the printed case):")
+    lines.append(f"Frequencies and damping beside the paper's printed values ({P.ESTIMATE_K.text} is the printed case):")
     lines.append("")
     lines.append(
         "| k | quantity | paper prints | paper's formula | computed (exact roots) | verdict |"
@@ -114,11 +114,12 @@ def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float
     lines.append("|---|---|---|---|---|---|")
     for row in rows:
         e = row.estimates
-        printed_fast = "≈ 14 Hz" if row.k == 160 else "—"
-        printed_slow = "≈ 1.2 Hz" if row.k == 160 else "—"
-        printed_xi = "~ 1" if row.k == 160 else "—"
-        v_fast = _verdict(row.fast_redistribution.freq_hz, 14.0, 0.5) if row.k == 160 else ""
-        v_slow = _verdict(row.slow.freq_hz, 1.2, 0.05) if row.k == 160 else ""
+        printed_case = row.k == P.ESTIMATE_K.value
+        printed_fast = P.FAST_HZ.with_unit if printed_case else "—"
+        printed_slow = P.SLOW_HZ.with_unit if printed_case else "—"
+        printed_xi = P.XI.text if printed_case else "—"
+        v_fast = _verdict(row.fast_redistribution.freq_hz, P.FAST_HZ.value, P.FAST_HZ.half_unit) if printed_case else ""
+        v_slow = _verdict(row.slow.freq_hz, P.SLOW_HZ.value, P.SLOW_HZ.half_unit) if printed_case else ""
         lines.append(
             f"| {row.k:g} | fast ν (Hz) | {printed_fast} | (kc/m0)^½/2π = {e.fast_hz:.3f} | "
             f"redistribution pair {row.fast_redistribution.freq_hz:.3f}; quartic fast pair "
@@ -131,18 +132,19 @@ def section4_report(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float
         lines.append(
             f"| {row.k:g} | damping | {printed_xi} | ξ = β0[γ(m0+kM)]^-½ = {e.xi_paper:.3f} "
             f"(= 2ζ; (3.5) ζ = {e.zeta_rigid:.3f}) | ζ of slow pair {row.slow.zeta:.3f}, "
-            f"fast pair {row.fast_quartic.zeta:.3f} | {'order 1: reproduces' if row.k == 160 else ''} |"
+            f"fast pair {row.fast_quartic.zeta:.3f} | {'order 1: reproduces' if printed_case else ''} |"
         )
     lines.append("")
     # The misprint: with the printed gamma the slow frequency is tens of times larger.
     misprint = hexapod.IsotropicLeg(
-        m=leg.m, m0=leg.m0, c=leg.c, beta=leg.beta, beta0=leg.beta0, gamma=SECTION4_GAMMA_PRINTED
+        m=leg.m, m0=leg.m0, c=leg.c, beta=leg.beta, beta0=leg.beta0, gamma=P.SECTION4_GAMMA.value
     )
-    e = hexapod.section4_estimates(misprint, M, 160.0)
+    k = P.ESTIMATE_K.value
+    e = hexapod.section4_estimates(misprint, M, k)
     lines.append(
-        f"With the printed gamma = {SECTION4_GAMMA_PRINTED:g} N/m the slow estimate at k = 160 would be "
-        f"{e.slow_hz:.1f} Hz, not ≈ 1.2 Hz: the printed value does not reproduce; 1.5e5 (three "
-        f"times c, as the text says) does."
+        f"With the printed gamma = {P.SECTION4_GAMMA.value:g} N/m the slow estimate at k = {k:g} would be "
+        f"{e.slow_hz:.1f} Hz, not {P.SLOW_HZ.with_unit}: the printed value does not reproduce; "
+        f"{P.e_notation(SECTION4['gamma'])} (three times c, as the text says) does."
     )
     lines.append("")
     # The paper's claim: the isotropic model is stable for every k >= 0 (hexapod.md §5.3).
@@ -163,12 +165,33 @@ def section4_feet() -> np.ndarray:
     """Six feet in the section-5 footprint (hexapod.md §6.1, §7): suspension points at
     x = ±a/2, 0 and y = ±b/2 with a = 0.7 m, b = 0.21 m; each foot 0.2 m outward and 0.2 m
     below its suspension point (a mid-workspace stance)."""
-    a, b, reach, depth = 0.7, 0.21, 0.2, 0.2
+    a, b, reach, depth = P.MSU_BODY_A.value, P.MSU_BODY_B.value, 0.2, 0.2
     feet = []
     for x in (a / 2, 0.0, -a / 2):
         for side in (1.0, -1.0):
             feet.append((x, side * (b / 2 + reach), -depth))
     return np.array(feet)
+
+
+def section4_leg(leg_mass: float = DEFAULT_LEG_MASS, sensor_damping: Optional[float] = None) -> "hexapod.IsotropicLeg":
+    """The isotropic leg of the section-4 experiment: the printed c, m0, β0 and γ = 3c
+    (:data:`walker.cli.printed.SECTION4`), with the two values the paper leaves open: the leg
+    mass m = `leg_mass` and the sensor damping β = `sensor_damping` (default
+    DEFAULT_SENSOR_TAU · c)."""
+    c = SECTION4["c"]
+    return hexapod.IsotropicLeg(
+        m=leg_mass, m0=SECTION4["m0"], c=c,
+        beta=sensor_damping if sensor_damping is not None else DEFAULT_SENSOR_TAU * c,
+        beta0=SECTION4["beta0"], gamma=SECTION4["gamma"])
+
+
+def section4_model(leg: "hexapod.IsotropicLeg", M: float = SECTION4["M"]) -> "hexapod.IsotropicModel":
+    """The six-leg isotropic model of the section-4 experiment: `leg` at the feet of
+    :func:`section4_feet`, body inertia A = M·L (L = Σ L_i'L_i), so that every normal mode has
+    M_n = M, the paper's reduced mass (§5.5)."""
+    feet = section4_feet()
+    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum  # L = Σ L_i'L_i of these feet
+    return hexapod.IsotropicModel(M * L, feet, leg)
 
 
 def _frequency_clusters(freqs: Sequence[float], rel: float = 1e-8) -> List[tuple]:
@@ -199,9 +222,7 @@ def section4_full_model_report(leg: "hexapod.IsotropicLeg", M: float, gains: Seq
     roots of det(M z² + D z + K(k)) (the quadratic eigenproblem of §3), against the union of
     the six quartics (3.6) and the 3N − 6 redistribution pairs (5.1). The body inertia is
     A = M·L (L = Σ L_i'L_i), so every normal mode has M_n = M, the paper's reduced mass."""
-    feet = section4_feet()
-    L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum  # L = Σ L_i'L_i of these feet
-    iso = hexapod.IsotropicModel(M * L, feet, leg)
+    iso = section4_model(leg, M)
     full = iso.to_small_motion_model()
     _, Mn = iso.normal_modes()
     lines = [
@@ -222,7 +243,7 @@ def section4_full_model_report(leg: "hexapod.IsotropicLeg", M: float, gains: Seq
         modes = [f for f, _ in clusters]
         multiplicity = "/".join(str(n) for _, n in clusters)
         redistribution = _pairs(poly.roots(iso.redistribution_quadratic(k)))[0].freq_hz
-        printed = "slow ≈ 1.2, fast ≈ 14" if k == 160 else "—"
+        printed = f"slow {P.SLOW_HZ.text}, fast {P.FAST_HZ.text}" if k == P.ESTIMATE_K.value else "—"
         lines.append(
             f"| {k:g} | {'yes' if cr.stable else 'NO'} | {cr.stability_degree:.6f} | "
             f"{iso.stability_degree(k):.6f} | {_match_error(cr.values, iso_roots):.1e} | "
@@ -245,10 +266,6 @@ def _verdict(computed: float, printed: float, half_unit: float) -> str:
 
 
 # ------------------------------------------------------------------ biped (Beletsky, §4)
-
-BIPED_CASE = dict(n0=1.0, n1=1.0, K0=2.0)  # Fig. 4 / Fig. 5 of the paper (biped.md §14)
-BIPED_ORDER_FACTOR = 1.5  # a '~' statement reproduces within this factor
-
 
 def biped_grid() -> np.ndarray:
     """τ on one half period [0, 2]: 2001 points plus the extremal points 1 ± 1/√3 of θ1."""
@@ -314,21 +331,22 @@ def biped_rows(n0: float = BIPED_CASE["n0"], n1: float = BIPED_CASE["n1"],
     m_th2, m_ps2 = amax(th2), amax(ps2)
     dphi_formula = biped.delta_phi_approx(n0, n1, K0)
     rows = [
-        BipedRow("psi1", "max|ψ| (lateral tilt)", "0.5 (first approx.)", m_ps1,
-                 amax(ps1 + ps2), amax(ex.psi), _verdict_digits(m_ps1, 0.5, 1)),
-        BipedRow("theta1", "max|θ| (pitch)", "≈ 0.0641 (first approx.)", m_th1,
-                 amax(th1 + th2), amax(ex.theta), _verdict_digits(m_th1, 0.0641, 4)),
-        BipedRow("psi2", "max|ψ2|; exact: max|ψ − ψ1|", "~ 0.0005 (~ 0.1 % of max|ψ1|)", None,
-                 m_ps2, amax(ex.psi - ps1),
-                 _verdict_order(m_ps2, 0.0005) + f"; {100 * m_ps2 / m_ps1:.2f} % of max|ψ1|"),
-        BipedRow("theta2", "max|θ2|; exact: max|θ − θ1|", "~ 0.003 (5 % of max|θ1|)", None,
-                 m_th2, amax(ex.theta - th1),
-                 _verdict_order(m_th2, 0.003) + f"; {100 * m_th2 / m_th1:.1f} % of max|θ1|"),
-        BipedRow("delta_phi", "Δφ = φ(2) − φ0 (spin per step)", "−0.136 (Fig. 5)",
+        BipedRow("psi1", "max|ψ| (lateral tilt)", f"{P.MAX_PSI1.text} (first approx.)", m_ps1,
+                 amax(ps1 + ps2), amax(ex.psi), _verdict_digits(m_ps1, P.MAX_PSI1.value, P.MAX_PSI1.decimals)),
+        BipedRow("theta1", "max|θ| (pitch)", f"{P.MAX_THETA1.text} (first approx.)", m_th1,
+                 amax(th1 + th2), amax(ex.theta), _verdict_digits(m_th1, P.MAX_THETA1.value, P.MAX_THETA1.decimals)),
+        BipedRow("psi2", "max|ψ2|; exact: max|ψ − ψ1|", f"{P.MAX_PSI2.text} ({P.MAX_PSI2_SHARE.text} of max|ψ1|)",
+                 None, m_ps2, amax(ex.psi - ps1),
+                 _verdict_order(m_ps2, P.MAX_PSI2.value) + f"; {100 * m_ps2 / m_ps1:.2f} % of max|ψ1|"),
+        BipedRow("theta2", "max|θ2|; exact: max|θ − θ1|",
+                 f"{P.MAX_THETA2.text} ({P.MAX_THETA2_SHARE.text} of max|θ1|)", None, m_th2, amax(ex.theta - th1),
+                 _verdict_order(m_th2, P.MAX_THETA2.value) + f"; {100 * m_th2 / m_th1:.1f} % of max|θ1|"),
+        BipedRow("delta_phi", "Δφ = φ(2) − φ0 (spin per step)", f"{P.DELTA_PHI.text} (Fig. 5)",
                  dphi_formula, None, gait.delta_phi,
-                 "exact: " + _verdict_digits(gait.delta_phi, -0.136, 3) + "; formula (2/45) n0 n1 "
-                 "(1 − 2K0): " + _verdict_digits(dphi_formula, -0.136, 3)),
-        BipedRow("ly0", "l_y⁰ (mean momentum)", "≈ −(2/315) n1²", biped.ly0_first(n1), None,
+                 "exact: " + _verdict_digits(gait.delta_phi, P.DELTA_PHI.value, P.DELTA_PHI.decimals)
+                 + "; formula (2/45) n0 n1 (1 − 2K0): "
+                 + _verdict_digits(dphi_formula, P.DELTA_PHI.value, P.DELTA_PHI.decimals)),
+        BipedRow("ly0", "l_y⁰ (mean momentum)", f"≈ {P.LY0_FIRST.text}", biped.ly0_first(n1), None,
                  gait.ly0, _verdict_order(gait.ly0, biped.ly0_first(n1))
                  + f"; −(2/315) n1²/(1 − n1²/15) = {_num(biped.ly0_first_resummed(n1))}"),
     ]
@@ -358,9 +376,9 @@ def biped_report() -> str:
                      f"{dash(r.second)} | {_num(r.exact)} | {_cell(r.verdict)} |")
     lines.append("")
     lines.append(
-        "The paper's Δφ = −0.136 is the exact periodic solution's, not its formula's "
+        f"The paper's Δφ = {P.DELTA_PHI.text} is the exact periodic solution's, not its formula's "
         "(2/45)·n0·n1·(1 − 2K0) = −2/15 (biped.md §13); max|θ1| = 1/(9√3) = 0.064150 "
-        "(printed 0.0641; the OCR has √(1/3)).")
+        f"(printed {P.MAX_THETA1.value:g}; the OCR has √(1/3)).")
     return "\n".join(lines) + "\n"
 
 
@@ -413,7 +431,7 @@ def locus_report(kmax: float = 1000.0):
                     f"| {n_fast} ~ k^(1/2), {n_slow} ~ k^(-1/2), {len(e) - n_fast - n_slow} other |")
     text = (
         "## Hexapod: root locus over the force-feedback gain\n\n"
-        f"MSU machine (τ = 0.6 s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
+        f"MSU machine (τ = {msu.sensor_tau:g} s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
         f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on the "
         "adaptive sweep and refined by Newton to 1e-12 relative in k.\n\n"
         "The last column: power laws |z| ≈ c k^e fitted per branch over k in [1e6, 1e7] (exponent within 0.05): "

@@ -23,8 +23,20 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .. import hexapod
+from . import printed as P
 
 SIX = (0, 1, 2, 3, 4, 5)
+
+# The claims' row labels (also the keys of the maps claims() returns) and the gains of the
+# printed range k ≤ 10³ that the threshold claims are evaluated at: walker's samples 40 and
+# 160 and the printed bounds 320 (the experiment) and 10³.
+CLAIM_I = f"(i) six legs, {P.CLAIM_FAST_K_SIX.text}"
+CLAIM_II = f"(ii) tripod, {P.CLAIM_FAST_K_TRIPOD.text}"
+CLAIM_III = f"(iii) six legs, k ≤ {P.CLAIM_SLOW_KMAX.value:g}"
+CLAIM_IV_TRIPOD = f"(iv) tripod, k ≤ {P.CLAIM_SLOW_KMAX.value:g}"
+CLAIM_IV_SIX = f"(iv) six legs, {P.CLAIM_EXPERIMENT_KMAX.text}"
+CLAIM_V = f"(v) six legs, {P.CLAIM_EXPERIMENT_KMAX.text}"
+SLOW_GAINS = (40.0, 160.0, P.CLAIM_EXPERIMENT_KMAX.value, P.CLAIM_SLOW_KMAX.value)
 
 
 def region_size(mask: np.ndarray, reach: np.ndarray, depth: np.ndarray, l2: float) -> float:
@@ -51,6 +63,13 @@ class Claim:
     printed: str
     computed: str
     verdict: str
+
+
+def fast_region_maps(maps: Dict[str, object], label: str) -> Dict[str, "hexapod.StabilityMap"]:
+    """The (2.7) maps of the region claim `label` (CLAIM_I or CLAIM_II) that :func:`claims`
+    returned, keyed by elasticity model."""
+    head = label.split(" ")[0] + "|"
+    return {k.split("|")[1]: v for k, v in maps.items() if k.startswith(head)}
 
 
 def _maps(machine, reach, depth, gains, stance, progress=None, length_unit=None):
@@ -99,23 +118,28 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
             o_frac = ((m_other.fast_rho[0] > 1) & (m_other.workspace == 1)).sum() / max(1, (m_other.workspace == 1).sum())
             parts.append(f"the other tripod {tuple(i + 1 for i in other)}: {100 * o_frac:.1f} % (its mirror image)")
         nonempty = [s for s in sizes if s > 0]
+        region = P.CLAIM_FAST_REGION
         if not nonempty:
             verdict = "does not reproduce (no region for any elasticity model)"
-        elif all(s < 0.3 for s in nonempty):
-            verdict = "reproduces (regions smaller than 0.3 l2, model dependent)"
+        elif all(s < region.value for s in nonempty):
+            verdict = f"reproduces (regions smaller than {region.text}, model dependent)"
         else:
             verdict = (f"qualitatively only: small model-dependent regions that vanish for τ = 1e-3 s, but "
-                       f"{min(nonempty):.2f}–{max(nonempty):.2f} l2 across, not < 0.3 l2"
-                       if tau_frac == 0 else "does not reproduce (regions ≥ 0.3 l2, also for τ = 1e-3 s)")
+                       f"{min(nonempty):.2f}–{max(nonempty):.2f} l2 across, not < {region.text}"
+                       if tau_frac == 0 else f"does not reproduce (regions ≥ {region.text}, also for τ = 1e-3 s)")
         rows.append(Claim(label, printed, "; ".join(parts), verdict))
 
-    fast_region(SIX, 40.0, "(i) six legs, k = 40",
-                "(2.7) holds only in a region smaller than 0.3 l2; shape depends on the elasticity model")
-    fast_region(tripod, 240.0, "(ii) tripod, k = 240", "the same situation at k = 240")
+    fast_region(SIX, P.CLAIM_FAST_K_SIX.value, CLAIM_I,
+                f"(2.7) holds only in a region smaller than {P.CLAIM_FAST_REGION.text}; shape depends on the "
+                "elasticity model")
+    fast_region(tripod, P.CLAIM_FAST_K_TRIPOD.value, CLAIM_II, f"the same situation at {P.CLAIM_FAST_K_TRIPOD.text}")
 
-    gains = [40.0, 160.0, 320.0, 1000.0]
+    gains = list(SLOW_GAINS)
 
-    def slow_threshold(stance, ks, other, label, printed, claimed_axis):
+    def slow_threshold(stance, kmax, axis, other_claim, label):
+        ks = [k for k in gains if k <= kmax]
+        other, claimed_axis = other_claim.value, axis.value
+        printed = f"(2.12) holds if d_axis > {axis.text} and the other distances > {other_claim.text}"
         say(f"section 5: (2.12) map, {label}")
         m = _maps(base, reach, depth, gains, stance)
         out[label] = m
@@ -140,17 +164,15 @@ def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tup
                           f"printed scalar form: {verdict_scalar}; the actual slow stability {verdict_slow}"))
         return m, tests
 
-    m6, t6 = slow_threshold(SIX, gains, 0.03, "(iii) six legs, k ≤ 1000",
-                            "(2.12) holds if d_axis > 0.35 l2 and the other distances > 0.03 l2", 0.35)
-    slow_threshold(tripod, gains, 0.02, "(iv) tripod, k ≤ 1000",
-                   "(2.12) holds if d_axis > 0.06 l2 and the other distances > 0.02 l2", 0.06)
-    slow_threshold(SIX, [40.0, 160.0, 320.0], 0.02, "(iv) six legs, k ≤ 320",
-                   "(2.12) holds if d_axis > 0.06 l2 and the other distances > 0.02 l2", 0.06)
+    kmax, kexp = P.CLAIM_SLOW_KMAX.value, P.CLAIM_EXPERIMENT_KMAX.value
+    m6, t6 = slow_threshold(SIX, kmax, P.CLAIM_SIX_AXIS, P.CLAIM_SIX_OTHER, CLAIM_III)
+    slow_threshold(tripod, kmax, P.CLAIM_TRIPOD_AXIS, P.CLAIM_TRIPOD_OTHER, CLAIM_IV_TRIPOD)
+    slow_threshold(SIX, kexp, P.CLAIM_TRIPOD_AXIS, P.CLAIM_TRIPOD_OTHER, CLAIM_IV_SIX)
     ws = m6.workspace == 1
-    idx = [0, 1, 2]
+    idx = [g for g, k in enumerate(gains) if k <= kexp]
     frac_scalar = np.all([m6.slow_rho_scalar[g] > 1 for g in idx], axis=0)[ws].mean()
     frac_slow = np.all([m6.slow_degree[g] > 0 for g in idx], axis=0)[ws].mean()
-    rows.append(Claim("(v) six legs, k ≤ 320", "(2.12) holds for practically all configurations",
+    rows.append(Claim(CLAIM_V, P.CLAIM_PRACTICALLY_ALL.text,
                       f"printed scalar (2.12) holds on {100 * frac_scalar:.1f} % of the workspace; "
                       f"the slow problem (2.10) is stable on {100 * frac_slow:.1f} %",
                       "reproduces" if frac_scalar > 0.9 else
@@ -173,7 +195,7 @@ def table(rows: List[Claim], n: int) -> str:
         "",
         f"Model: hexapod.md §6–§7 (τ = {m.sensor_tau:g} s as printed, knee up, tripod legs "
         f"{tuple(i + 1 for i in m.tripod)} (1-based), ℓ = l_d = {m.length_unit:.4g} m); grid {n} × {n} over the "
-        "workspace (reach × depth); distances in units of l2 = 0.174 m. Region sizes are bounding boxes of the "
+        f"workspace (reach × depth); distances in units of l2 = {m.legs[0].l2:g} m. Region sizes are bounding boxes of the "
         "grid points where the condition holds; thresholds are the largest distance from the joint-1 axis "
         "among the points where it fails.",
         "",
