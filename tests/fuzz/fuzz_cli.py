@@ -29,12 +29,13 @@ with atheris.instrument_imports(include=["walker", "argparse"]):
     import walker.cli.biped_cmd  # noqa: F401
     import walker.cli.common  # noqa: F401
     import walker.cli.hexapod_cmd  # noqa: F401
+    import walker.cli.plot_cmd  # noqa: F401
+    import walker.cli.printed  # noqa: F401
     import walker.cli.report  # noqa: F401
     import walker.cli.reproduce  # noqa: F401
+    import walker.cli.section5  # noqa: F401
     import walker.models  # noqa: F401
     import walker.plot  # noqa: F401
-    import walker.plots  # noqa: F401
-    import walker.section5  # noqa: F401
 
 import cli_harness  # noqa: E402  (the harness itself is not instrumented)
 
