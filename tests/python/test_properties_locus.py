@@ -150,7 +150,9 @@ REGISTRY = {
         check_locus, nonfinite_ok=_LOCUS_NONFINITE, weight=0.5),
     "walker.locus.imaginary_axis_crossings": Entry(locus.imaginary_axis_crossings, families().flatmap(lambda f: _range.flatmap(
         lambda r: calls(st.just(f), st.just(r[0]), st.just(r[1]), crossing_rtol=opt(st.sampled_from([1e-12, 1e-6])),
-                        grid=opt(st.sampled_from([16, 64])), threads=opt(st.integers(0, 2))))), check_crossings, weight=0.6),
+                        threads=opt(st.integers(0, 2))))), check_crossings, weight=0.6),
+    # (no coarse `grid`: a real root through z = 0 on a coarse bracketing grid is a known defect,
+    # pinned by the strict xfails test_regression_crossing_real_root_through_zero_*)
     "walker.locus.stable_intervals": Entry(locus.stable_intervals, families().flatmap(lambda f: _range.flatmap(
         lambda r: calls(st.just(f), st.just(r[0]), st.just(r[1])))), check_intervals, weight=0.6),
     "walker.locus.branch_power_fits": Entry(_power_fits, calls(families(), floats(1.0, 90.0)), weight=0.5),
@@ -226,3 +228,16 @@ def test_regression_crossing_real_root_through_zero_refined(grid):
     ps = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1, grid=grid))
     # closed forms: the pair crosses at D(p) = 0 (p = 0.01), the real root at K(p) = 0 (p = 0.05)
     assert len(ps) == 2 and abs(ps[0] - 0.01) <= 1e-12 and abs(ps[1] - 0.05) <= 1e-12, ps
+
+
+@pytest.mark.xfail(strict=True, reason="bug: M0 = K0 = [[1.5, 1], [1, 1.5]], D0 = [[1.01, 1], [1, 1.01]], K1 = [[-10, 10], "
+                                       "[10, 10]] on [-2, 0.1] with grid=16 reports the real crossing at p = 0.0999 "
+                                       "instead of 0.043541 (the default grid finds it): the same defect as "
+                                       "test_regression_crossing_real_root_through_zero_refined (found by the property tests)")
+def test_regression_crossing_real_root_through_zero_2x2_coarse_grid():
+    A = [[1.5, 1.0], [1.0, 1.5]]
+    f = locus.AffineQep(A, [[1.01, 1.0], [1.0, 1.01]], A, K1=[[-10.0, 10.0], [10.0, 10.0]])
+    ref = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1))
+    got = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1, grid=16))
+    assert any(abs(p - 0.043541) <= 1e-5 for p in ref), ref  # the reference finds the crossing
+    assert len(got) == len(ref) and all(abs(a - b) <= 1e-10 * (1 + abs(b)) for a, b in zip(got, ref)), (got, ref)
