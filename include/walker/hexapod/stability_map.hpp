@@ -9,6 +9,7 @@
 // threaded map equals the single-threaded one bit for bit.
 #pragma once
 
+#include <walker/detail/parallel_for.hpp>
 #include <walker/error.hpp>
 #include <walker/hexapod/characteristic_roots.hpp>
 #include <walker/hexapod/fast_slow.hpp>
@@ -19,14 +20,11 @@
 #include <Eigen/Core>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
 #include <limits>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 namespace walker::hexapod {
@@ -113,9 +111,7 @@ StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<cons
     v->assign(G, Eigen::MatrixXd::Constant(nd, nr, nan));
 
   const std::size_t total = static_cast<std::size_t>(nr * nd);
-  std::atomic<std::size_t> next{0}, done{0}, failed{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
+  std::atomic<std::size_t> failed{0};
   auto point = [&](std::size_t idx) {
     const Eigen::Index i = static_cast<Eigen::Index>(idx) / nr, j = static_cast<Eigen::Index>(idx) % nr;
     std::optional<BuiltModel> built;
@@ -158,53 +154,16 @@ StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<cons
       }
     }
   };
-  auto worker = [&] {
-    try {
-      for (std::size_t idx; (idx = next.fetch_add(1)) < total;) {
-        point(idx);
-        done.fetch_add(1);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next.store(total);
-    }
-  };
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t nthreads =
-      std::min<std::size_t>(total, o.threads > 0 ? static_cast<std::size_t>(o.threads) : hw);
-  std::vector<std::thread> pool;
-  if (!o.progress) {
-    for (std::size_t t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-    worker();  // the calling thread works too
-  } else if (nthreads == 1) {
-    for (std::size_t idx; (idx = next.fetch_add(1)) < total;) {
-      point(idx);
-      done.fetch_add(1);
-      if (idx % 16 == 0) o.progress(done.load(), total);  // an exception here just propagates
-    }
-  } else {
-    // the pool works, the calling thread reports progress (a callback that throws, e.g. a
-    // KeyboardInterrupt from Python, stops the pool and is rethrown after the join)
-    for (std::size_t t = 0; t < nthreads; ++t) pool.emplace_back(worker);
-    try {
-      while (done.load() < total) {
-        {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (error) break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        o.progress(done.load(), total);
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next.store(total);
-    }
-  }
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
-  if (o.progress) o.progress(total, total);
+  // the one pool (walker/detail/parallel_for.hpp): one point per chunk; with a progress
+  // callback the calling thread reports (a callback that throws, e.g. a KeyboardInterrupt from
+  // Python, stops the pool and is rethrown after the join)
+  walker::detail::ParallelOptions po;
+  po.threads = walker::detail::resolve_threads(o.threads, total, where);
+  po.chunk = 1;
+  po.progress = o.progress;
+  walker::detail::parallel_for(total, po, [&point](unsigned, std::size_t b, std::size_t e) {
+    for (std::size_t idx = b; idx < e; ++idx) point(idx);
+  });
   m.failed_points = failed.load();
   return m;
 }
