@@ -142,7 +142,7 @@ void bind_biped_balancer(py::module_& m) {
       },
       py::arg("start"), py::arg("velocity"),
       "r0(t) = start + velocity t ((4.1) generalised): start [m], velocity [m/s] (3-vectors).");
-  m.def("comfortable_line", &wb::comfortable_line, py::arg("x0"), py::arg("z0"), py::arg("V"),
+  m.def("comfortable_line", &wb::comfortable_line<>, py::arg("x0"), py::arg("z0"), py::arg("V"),
         "(4.1): r0 = (x0 + V t, 0, z0); x0, z0 [m], V [m/s].");
   m.def(
       "bobbing_line",

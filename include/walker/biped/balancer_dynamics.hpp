@@ -7,6 +7,7 @@
 #include <walker/biped/body.hpp>
 #include <walker/biped/trajectory.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -44,28 +45,31 @@ struct BalancerAcceleration {
 /// then R = −P + M(r̈0 + ω̇ × ρ + ω × (ω × ρ)) (1.1) and R_j = W_j R ((1.3), (1.5)).
 /// NumericalError when the matrix's reciprocal condition number falls below min_rcond (it can
 /// become singular for ρ ≠ 0 when ρ · (ρ + d) is sufficiently negative).
-inline BalancerAcceleration balancer_acceleration(const Body& body, const Eigen::Matrix3d& Q,
-                                                  const Eigen::Vector3d& omega_body,
-                                                  const SuspensionState& r0, const ContactLoads& loads,
-                                                  double min_rcond = 1e-10, double t = 0) {
+template <class Lazy = void>
+BalancerAcceleration balancer_acceleration(const Body& body, const Eigen::Matrix3d& Q,
+                                           const Eigen::Vector3d& omega_body,
+                                           const SuspensionState& r0, const ContactLoads& loads,
+                                           double min_rcond = 1e-10, double t = 0) {
+  using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;  // Eigen::Vector3d, analysed on use
+  using Matrix3 = detail::lazy_t<Eigen::Matrix3d, Lazy>;  // Eigen::Matrix3d, analysed on use
   const double M = body.mass;
-  const Eigen::Vector3d P = body.gravity_force();
-  const Eigen::Vector3d rho = Q * body.rho;
-  const Eigen::Matrix3d I_fix = Q * body.inertia * Q.transpose();
-  const Eigen::Vector3d omega = Q * omega_body;
-  const Eigen::Vector3d centripetal = omega.cross(omega.cross(rho));  // ω × (ω × ρ)
-  const Eigen::Vector3d drive = -P + M * r0.a + M * centripetal;
-  Eigen::Matrix3d A = I_fix;
-  Eigen::Vector3d rhs = rho.cross(P - M * r0.a) - omega.cross(I_fix * omega);
-  const Eigen::Matrix3d rho_x = cross_matrix(rho);
+  const Vector3 P = body.gravity_force();
+  const Vector3 rho = Q * body.rho;
+  const Matrix3 I_fix = Q * body.inertia * Q.transpose();
+  const Vector3 omega = Q * omega_body;
+  const Vector3 centripetal = omega.cross(omega.cross(rho));  // ω × (ω × ρ)
+  const Vector3 drive = -P + M * r0.a + M * centripetal;
+  Matrix3 A = I_fix;
+  Vector3 rhs = rho.cross(P - M * r0.a) - omega.cross(I_fix * omega);
+  const Matrix3 rho_x = cross_matrix(rho);
   for (int j = 0; j < loads.count; ++j) {
     const LoadedContact& c = loads.contact[static_cast<std::size_t>(j)];
-    const Eigen::Vector3d s = c.point - r0.r;
+    const Vector3 s = c.point - r0.r;
     A.noalias() += M * cross_matrix(s) * c.weight.asDiagonal() * rho_x;
     rhs += s.cross(c.weight.cwiseProduct(drive));
   }
   BalancerAcceleration out;
-  const Eigen::Matrix3d Ainv = A.inverse();  // 3×3: cofactor formula
+  const Matrix3 Ainv = A.inverse();  // 3×3: cofactor formula
   out.rcond = 1.0 / (A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff());
   if (!(out.rcond >= min_rcond))
     fail<NumericalError>("balancer_acceleration: the ω' matrix I + M Σ [s_j]x W_j [ρ]x is near "
@@ -82,9 +86,10 @@ inline BalancerAcceleration balancer_acceleration(const Body& body, const Eigen:
 
 /// Standing still (biped.md §7, (3.1)): with ρ = 0 and r0, r_ν constant,
 /// L(t) = L(0) + t (r0 − r_ν) × P exactly, for any inertia tensor.
-inline Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Vector3d& r0,
-                                               const Eigen::Vector3d& r_support,
-                                               const Eigen::Vector3d& L0, double t) {
+template <class = void>
+Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Vector3d& r0,
+                                        const Eigen::Vector3d& r_support,
+                                        const Eigen::Vector3d& L0, double t) {
   constexpr const char* where = "standing_still_momentum";
   require_finite(r0, where, "r0");
   require_finite(r_support, where, "r_support");
@@ -95,5 +100,15 @@ inline Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Ve
                           ", |r0 - r_support| = ", (r0 - r_support).norm(), ")");
   return L;
 }
+
+WALKER_INSTANCE(biped_balancer_dynamics,
+                BalancerAcceleration balancer_acceleration<>(const Body&, const Eigen::Matrix3d&,
+                                                             const Eigen::Vector3d&,
+                                                             const SuspensionState&,
+                                                             const ContactLoads&, double, double))
+WALKER_INSTANCE(biped_balancer_dynamics,
+                Eigen::Vector3d standing_still_momentum<>(const Body&, const Eigen::Vector3d&,
+                                                          const Eigen::Vector3d&,
+                                                          const Eigen::Vector3d&, double))
 
 }  // namespace walker::biped

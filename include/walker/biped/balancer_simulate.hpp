@@ -10,6 +10,7 @@
 #include <walker/biped/footprint_track.hpp>
 #include <walker/biped/trajectory.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/ode/integrator.hpp>
 
 #include <Eigen/Core>
@@ -25,15 +26,25 @@ struct BalancerState {
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();
 
   /// From the paper's Euler angles (§2) and ω_b.
+  template <class = void>
   static BalancerState from_euler(double psi, double theta, double phi,
-                                  const Eigen::Vector3d& omega_b = Eigen::Vector3d::Zero()) {
-    return {quaternion_from_rotation(rotation_from_euler(psi, theta, phi)), omega_b};
-  }
+                                  const Eigen::Vector3d& omega_b = Eigen::Vector3d::Zero());
   /// From an attitude and the angular momentum about O in the fixed frame, ω_b = I⁻¹ Qᵀ L.
-  static BalancerState from_momentum(const Body& body, const Eigen::Matrix3d& Q, const Eigen::Vector3d& L) {
-    return {quaternion_from_rotation(Q), body.inertia.llt().solve(Q.transpose() * L)};
-  }
+  template <class = void>
+  static BalancerState from_momentum(const Body& body, const Eigen::Matrix3d& Q, const Eigen::Vector3d& L);
 };
+
+template <class>
+BalancerState BalancerState::from_euler(double psi, double theta, double phi,
+                                        const Eigen::Vector3d& omega_b) {
+  return {quaternion_from_rotation(rotation_from_euler(psi, theta, phi)), omega_b};
+}
+
+template <class>
+BalancerState BalancerState::from_momentum(const Body& body, const Eigen::Matrix3d& Q,
+                                           const Eigen::Vector3d& L) {
+  return {quaternion_from_rotation(Q), body.inertia.llt().solve(Q.transpose() * L)};
+}
 
 struct BalancerOptions {
   ode::Method method = ode::Method::Adams;  ///< the balancer is not stiff
@@ -61,13 +72,20 @@ struct BalancerMotion {
   std::vector<Phase> phases;     ///< the phases run (switch times located when state-dependent)
   ode::Statistics stats;         ///< CVODE's counters summed over the phases
 
-  Eigen::Matrix3d rotation(Eigen::Index j) const { return rotation_from_quaternion(q.col(j)); }
+  template <class = void>
+  Eigen::Matrix3d rotation(Eigen::Index j) const;
 };
+
+template <class>
+Eigen::Matrix3d BalancerMotion::rotation(Eigen::Index j) const {
+  return rotation_from_quaternion(q.col(j));
+}
 
 namespace detail {
 
 /// Loaded contacts of `phase` at time t (§3: single W = E; double W_π = E − Λ, W_ν = Λ).
-inline ContactLoads phase_loads(const FootprintTrack& track, const Phase& phase, double t) {
+template <class = void>
+ContactLoads phase_loads(const FootprintTrack& track, const Phase& phase, double t) {
   ContactLoads loads;
   if (!phase.double_support()) {
     loads.count = 1;
@@ -106,10 +124,11 @@ inline double unwrap(double value, double previous) {
 /// Integrate the balancer from (times(0), initial) over the requested times (non-decreasing,
 /// times(0) ≥ track.start). Timed tracks switch at their schedule; a track with a
 /// DistanceSwitch switches where CVODE locates (r0 − r_k)·u = d.
-inline BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& trajectory,
-                                        const FootprintTrack& track, const BalancerState& initial,
-                                        const Eigen::Ref<const Eigen::VectorXd>& times,
-                                        const BalancerOptions& options = {}) {
+template <class = void>
+BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& trajectory,
+                                 const FootprintTrack& track, const BalancerState& initial,
+                                 const Eigen::Ref<const Eigen::VectorXd>& times,
+                                 const BalancerOptions& options = {}) {
   constexpr const char* where = "simulate_balancer";
   body.validate();
   track.validate();
@@ -285,5 +304,21 @@ inline BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajec
     out.phase[k] = std::min<int>(out.phase[k], static_cast<int>(out.phases.size()) - 1);
   return out;
 }
+
+WALKER_INSTANCE(biped_balancer_simulate,
+                BalancerState BalancerState::from_euler<>(double, double, double,
+                                                          const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_balancer_simulate,
+                BalancerState BalancerState::from_momentum<>(const Body&, const Eigen::Matrix3d&,
+                                                             const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_balancer_simulate,
+                Eigen::Matrix3d BalancerMotion::rotation<>(Eigen::Index) const)
+WALKER_INSTANCE(biped_balancer_simulate,
+                ContactLoads detail::phase_loads<>(const FootprintTrack&, const Phase&, double))
+WALKER_INSTANCE(biped_balancer_simulate,
+                BalancerMotion simulate_balancer<>(const Body&, const SuspensionTrajectory&,
+                                                   const FootprintTrack&, const BalancerState&,
+                                                   const Eigen::Ref<const Eigen::VectorXd>&,
+                                                   const BalancerOptions&))
 
 }  // namespace walker::biped

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -17,21 +18,22 @@
 namespace walker::biped {
 
 /// The balancer: plain data, validated once at construction.
-struct Body {
+template <class Lazy = void>
+struct BasicBody {
   double mass = 1;                                          ///< M > 0
   double g = 9.81;                                          ///< gravitational acceleration, ≥ 0
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();    ///< I about O, body axes (SPD)
   Eigen::Vector3d rho = Eigen::Vector3d::Zero();            ///< ρ_b: O → centre of mass, body axes
 
-  Body() = default;
-  Body(double M, double gravity, const Eigen::Matrix3d& I, const Eigen::Vector3d& rho_b = Eigen::Vector3d::Zero())
+  BasicBody() = default;
+  BasicBody(double M, double gravity, const Eigen::Matrix3d& I, const Eigen::Vector3d& rho_b = Eigen::Vector3d::Zero())
       : mass(M), g(gravity), inertia(I), rho(rho_b) {
     validate();
   }
 
   /// The dynamically symmetric body I = diag(A, A, C) with ρ = 0 (biped.md §8).
-  static Body symmetric(double M, double gravity, double A, double C) {
-    return Body(M, gravity, Eigen::Vector3d(A, A, C).asDiagonal().toDenseMatrix());
+  static BasicBody symmetric(double M, double gravity, double A, double C) {
+    return BasicBody(M, gravity, Eigen::Vector3d(A, A, C).asDiagonal().toDenseMatrix());
   }
 
   double weight() const { return mass * g; }  ///< P = Mg
@@ -39,26 +41,31 @@ struct Body {
   Eigen::Vector3d gravity_force() const { return {0.0, 0.0, -mass * g}; }
 
   /// Checks M > 0, g ≥ 0 (finite), ρ finite, I symmetric (relative 1e-12) and positive definite.
-  void validate() const {
-    constexpr const char* where = "Body";
-    require(std::isfinite(mass) && mass > 0, arg_context(where, "mass"),
-            "must be finite and positive, got ", mass);
-    require(std::isfinite(g) && g >= 0, arg_context(where, "g"), "must be finite and >= 0, got ", g);
-    require_finite(inertia, where, "inertia");
-    require_finite(rho, where, "rho");
-    const double scale = inertia.cwiseAbs().maxCoeff();
-    require(scale > 0, arg_context(where, "inertia"), "is zero");
-    require((inertia - inertia.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale,
-            arg_context(where, "inertia"), "is not symmetric (max |I - I^T| = ",
-            (inertia - inertia.transpose()).cwiseAbs().maxCoeff(), ")");
-    const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
-    const Eigen::LLT<Eigen::Matrix3d> llt(sym);
-    require(llt.info() == Eigen::Success && llt.rcond() > 1e-14, arg_context(where, "inertia"),
-            "is not positive definite (Cholesky ",
-            llt.info() == Eigen::Success ? "reciprocal condition " : "failed", 
-            llt.info() == Eigen::Success ? llt.rcond() : 0.0, ")");
-  }
+  void validate() const;
 };
+
+using Body = BasicBody<>;
+
+template <class Lazy>
+void BasicBody<Lazy>::validate() const {
+  constexpr const char* where = "Body";
+  require(std::isfinite(mass) && mass > 0, arg_context(where, "mass"),
+          "must be finite and positive, got ", mass);
+  require(std::isfinite(g) && g >= 0, arg_context(where, "g"), "must be finite and >= 0, got ", g);
+  require_finite(inertia, where, "inertia");
+  require_finite(rho, where, "rho");
+  const double scale = inertia.cwiseAbs().maxCoeff();
+  require(scale > 0, arg_context(where, "inertia"), "is zero");
+  require((inertia - inertia.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale,
+          arg_context(where, "inertia"), "is not symmetric (max |I - I^T| = ",
+          (inertia - inertia.transpose()).cwiseAbs().maxCoeff(), ")");
+  const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
+  const Eigen::LLT<Eigen::Matrix3d> llt(sym);
+  require(llt.info() == Eigen::Success && llt.rcond() > 1e-14, arg_context(where, "inertia"),
+          "is not positive definite (Cholesky ",
+          llt.info() == Eigen::Success ? "reciprocal condition " : "failed", 
+          llt.info() == Eigen::Success ? llt.rcond() : 0.0, ")");
+}
 
 /// [a]×: the cross-product matrix, [a]× b = a × b.
 inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
@@ -68,7 +75,8 @@ inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
 }
 
 /// Q(q) for q = (w, x, y, z), normalised first (§2: v_fixed = Q v_body).
-inline Eigen::Matrix3d rotation_from_quaternion(const Eigen::Vector4d& q) {
+template <class = void>
+Eigen::Matrix3d rotation_from_quaternion(const Eigen::Vector4d& q) {
   const double n = q.norm();
   require(std::isfinite(n) && n > 0, arg_context("rotation_from_quaternion", "q"),
           "must be a finite non-zero quaternion");
@@ -76,7 +84,8 @@ inline Eigen::Matrix3d rotation_from_quaternion(const Eigen::Vector4d& q) {
 }
 
 /// Unit quaternion (w ≥ 0) of a rotation matrix.
-inline Eigen::Vector4d quaternion_from_rotation(const Eigen::Matrix3d& Q) {
+template <class = void>
+Eigen::Vector4d quaternion_from_rotation(const Eigen::Matrix3d& Q) {
   Eigen::Quaterniond q(Q);
   q.normalize();
   Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
@@ -91,7 +100,8 @@ struct EulerAngles {
 };
 
 /// Q = R_x(ψ) R_y(θ) R_z(φ) (§2, the corrected direction-cosine table).
-inline Eigen::Matrix3d rotation_from_euler(double psi, double theta, double phi) {
+template <class = void>
+Eigen::Matrix3d rotation_from_euler(double psi, double theta, double phi) {
   return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitX()) *
           Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()))
@@ -117,5 +127,10 @@ inline Eigen::Vector3d body_rate_from_euler_rates(const EulerAngles& a, double p
           -psi_dot * ct * sf + theta_dot * cf,  // (4.6) ω_y'
           psi_dot * st + phi_dot};              // (4.6) ω_z'
 }
+
+WALKER_INSTANCE(biped_body, struct BasicBody<void>)
+WALKER_INSTANCE(biped_body, Eigen::Matrix3d rotation_from_quaternion<>(const Eigen::Vector4d&))
+WALKER_INSTANCE(biped_body, Eigen::Vector4d quaternion_from_rotation<>(const Eigen::Matrix3d&))
+WALKER_INSTANCE(biped_body, Eigen::Matrix3d rotation_from_euler<>(double, double, double))
 
 }  // namespace walker::biped

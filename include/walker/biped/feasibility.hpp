@@ -10,6 +10,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -33,14 +34,16 @@ struct ContactConditions {
 namespace detail {
 
 /// v/|v| without overflow; the zero vector for v = 0.
-inline Eigen::Vector3d feasibility_unit(const Eigen::Vector3d& v) {
+template <class = void>
+Eigen::Vector3d feasibility_unit(const Eigen::Vector3d& v) {
   const double m = v.cwiseAbs().maxCoeff();
   if (m == 0) return Eigen::Vector3d::Zero();
   return (v / m).normalized();
 }
 
 /// n validated (finite, |n| = 1 to 1e-12) and renormalised.
-inline Eigen::Vector3d feasibility_normal(const char* where, const Eigen::Vector3d& n) {
+template <class = void>
+Eigen::Vector3d feasibility_normal(const char* where, const Eigen::Vector3d& n) {
   require_finite(n, where, "n");
   const double nn = n.norm();
   require(std::abs(nn - 1) <= 1e-12, arg_context(where, "n"),
@@ -54,15 +57,17 @@ inline void feasibility_require_K(const char* where, double K) {
 }
 
 /// K (R·n) − |R − n (R·n)| for a unit n, (2.1).
-inline double feasibility_friction(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
+template <class = void>
+double feasibility_friction(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
   const double Rn = R.dot(n);
   return K * Rn - (R - n * Rn).norm();  // (2.1)
 }
 
 /// τ̂ and e_ν of (2.2), or an error naming r0dot / r_support when they are undefined.
-inline double feasibility_push(const char* where, const Eigen::Vector3d& R,
-                               const Eigen::Vector3d& r0, const Eigen::Vector3d& r_support,
-                               const Eigen::Vector3d& r0dot) {
+template <class = void>
+double feasibility_push(const char* where, const Eigen::Vector3d& R,
+                        const Eigen::Vector3d& r0, const Eigen::Vector3d& r_support,
+                        const Eigen::Vector3d& r0dot) {
   const Eigen::Vector3d tau = feasibility_unit(r0dot);
   require(tau.squaredNorm() > 0, arg_context(where, "r0dot"),
           "is zero: the tangent tau = r0dot/|r0dot| of the path of O is undefined");
@@ -77,7 +82,8 @@ inline double feasibility_push(const char* where, const Eigen::Vector3d& R,
 }  // namespace detail
 
 /// Normal component n·R of the reaction (§5 item 1: no lift-off iff > 0); n unit to 1e-12.
-inline double normal_force(const Eigen::Vector3d& R, const Eigen::Vector3d& n) {
+template <class = void>
+double normal_force(const Eigen::Vector3d& R, const Eigen::Vector3d& n) {
   constexpr const char* where = "normal_force";
   require_finite(R, where, "R");
   const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
@@ -86,7 +92,8 @@ inline double normal_force(const Eigen::Vector3d& R, const Eigen::Vector3d& n) {
 
 /// Friction-cone margin (2.1): K (R·n) − |R − n (R·n)|; the reaction is inside the cone iff
 /// ≥ 0. n unit to 1e-12, K ≥ 0 finite.
-inline double friction_margin(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
+template <class = void>
+double friction_margin(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
   constexpr const char* where = "friction_margin";
   require_finite(R, where, "R");
   const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
@@ -96,8 +103,9 @@ inline double friction_margin(const Eigen::Vector3d& R, const Eigen::Vector3d& n
 
 /// Push quantity (2.2): (R·τ̂)(e_ν·τ̂) with τ̂ = ṙ0/|ṙ0| and e_ν = (r0 − r_ν)/|r0 − r_ν|; the
 /// surface pushes the leg iff ≥ 0. Throws InvalidArgument for ṙ0 = 0 or r0 = r_ν.
-inline double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
-                            const Eigen::Vector3d& r_support, const Eigen::Vector3d& r0dot) {
+template <class = void>
+double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
+                     const Eigen::Vector3d& r_support, const Eigen::Vector3d& r0dot) {
   constexpr const char* where = "push_quantity";
   require_finite(R, where, "R");
   require_finite(r0, where, "r0");
@@ -110,11 +118,12 @@ inline double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
 /// item 3) (2.2) is not checked (push_ok = true); push is still reported when defined and is
 /// NaN when ṙ0 = 0 or r0 = r_ν (with require_push = true these raise InvalidArgument).
 /// Lift-off and (2.1) are always checked as stated (the spec gives no relaxed form).
-inline ContactConditions contact_conditions(const Eigen::Vector3d& R, const Eigen::Vector3d& n,
-                                            double K, const Eigen::Vector3d& r0,
-                                            const Eigen::Vector3d& r_support,
-                                            const Eigen::Vector3d& r0dot,
-                                            bool require_push = true) {
+template <class = void>
+ContactConditions contact_conditions(const Eigen::Vector3d& R, const Eigen::Vector3d& n,
+                                     double K, const Eigen::Vector3d& r0,
+                                     const Eigen::Vector3d& r_support,
+                                     const Eigen::Vector3d& r0dot,
+                                     bool require_push = true) {
   constexpr const char* where = "contact_conditions";
   require_finite(R, where, "R");
   const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
@@ -139,5 +148,29 @@ inline ContactConditions contact_conditions(const Eigen::Vector3d& R, const Eige
   c.friction_ok = c.friction_margin >= 0;
   return c;
 }
+
+WALKER_INSTANCE(biped_feasibility, Eigen::Vector3d detail::feasibility_unit<>(const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_feasibility,
+                Eigen::Vector3d detail::feasibility_normal<>(const char*, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_feasibility,
+                double detail::feasibility_friction<>(const Eigen::Vector3d&,
+                                                      const Eigen::Vector3d&, double))
+WALKER_INSTANCE(biped_feasibility,
+                double detail::feasibility_push<>(const char*, const Eigen::Vector3d&,
+                                                  const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                                  const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_feasibility,
+                double normal_force<>(const Eigen::Vector3d&, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_feasibility,
+                double friction_margin<>(const Eigen::Vector3d&, const Eigen::Vector3d&, double))
+WALKER_INSTANCE(biped_feasibility,
+                double push_quantity<>(const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                       const Eigen::Vector3d&, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_feasibility,
+                ContactConditions contact_conditions<>(const Eigen::Vector3d&,
+                                                       const Eigen::Vector3d&, double,
+                                                       const Eigen::Vector3d&,
+                                                       const Eigen::Vector3d&,
+                                                       const Eigen::Vector3d&, bool))
 
 }  // namespace walker::biped

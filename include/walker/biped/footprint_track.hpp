@@ -6,6 +6,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -78,7 +79,8 @@ struct Phase {
 /// foothold carries the body until the end of any simulation. Timed switching: switch_times =
 /// (t_1, …, t_{K−1}) strictly increasing after start; state-dependent switching
 /// (distance_switch set): switch_times is empty and the times are located by events.
-struct FootprintTrack {
+template <class Lazy = void>
+struct BasicFootprintTrack {
   Eigen::Matrix3Xd footholds;
   Eigen::VectorXi legs;
   double start = 0;
@@ -87,10 +89,10 @@ struct FootprintTrack {
   LoadTransfer transfer;
   std::optional<DistanceSwitch> distance_switch;
 
-  FootprintTrack() = default;
-  FootprintTrack(Eigen::Matrix3Xd points, Eigen::VectorXi leg_of_step, double t_start,
-                 Eigen::VectorXd switches, double tau_ds = 0, LoadTransfer weights = {},
-                 std::optional<DistanceSwitch> by_distance = std::nullopt)
+  BasicFootprintTrack() = default;
+  BasicFootprintTrack(Eigen::Matrix3Xd points, Eigen::VectorXi leg_of_step, double t_start,
+                      Eigen::VectorXd switches, double tau_ds = 0, LoadTransfer weights = {},
+                      std::optional<DistanceSwitch> by_distance = std::nullopt)
       : footholds(std::move(points)),
         legs(std::move(leg_of_step)),
         start(t_start),
@@ -104,70 +106,78 @@ struct FootprintTrack {
   Eigen::Index steps() const { return footholds.cols(); }
   bool timed() const { return !distance_switch.has_value(); }
 
-  void validate() const {
-    constexpr const char* where = "FootprintTrack";
-    const Eigen::Index K = footholds.cols();
-    require<DimensionError>(K >= 1, arg_context(where, "footholds"), "is empty");
-    require_finite(footholds, where, "footholds");
-    require<DimensionError>(legs.size() == K, arg_context(where, "legs"), "has ", legs.size(),
-                            " entries, expected one per foothold (", K, ")");
-    for (Eigen::Index k = 0; k < K; ++k)
-      require(legs[k] == 0 || legs[k] == 1, arg_context(where, "legs"), "entry ", k,
-              " must be 0 or 1, got ", legs[k]);
-    for (Eigen::Index k = 1; k < K; ++k)
-      require(legs[k] != legs[k - 1], arg_context(where, "legs"), "steps ", k - 1, " and ", k,
-              " are on the same leg ", legs[k], " (a walking biped alternates its legs)");
-    require(std::isfinite(start), arg_context(where, "start"), "is not finite (", start, ")");
-    require(std::isfinite(double_support) && double_support >= 0, arg_context(where, "double_support"),
-            "must be finite and >= 0, got ", double_support);
-    require_finite(switch_times, where, "switch_times");
-    if (distance_switch) {
-      require<DimensionError>(switch_times.size() == 0, arg_context(where, "switch_times"),
-                              "must be empty with state-dependent switching (the times are located "
-                              "by events), got ", switch_times.size(), " entries");
-      const double n = distance_switch->direction.norm();
-      require(std::isfinite(n) && n > 0, arg_context(where, "distance_switch.direction"),
-              "must be a finite non-zero vector");
-      require(std::isfinite(distance_switch->distance), arg_context(where, "distance_switch.distance"),
-              "is not finite");
-      return;
-    }
-    require<DimensionError>(switch_times.size() == K - 1, arg_context(where, "switch_times"), "has ",
-                            switch_times.size(), " entries, expected one per step change (", K - 1, ")");
-    double prev = start;
-    for (Eigen::Index k = 0; k + 1 < K; ++k) {
-      const double tk = switch_times[k];
-      require(tk > prev, arg_context(where, "switch_times"), "is out of time order: t_", k + 1, " = ",
-              tk, " is not after ", k == 0 ? "start = " : "the previous switch ", prev);
-      if (k > 0)
-        require(double_support < tk - prev, arg_context(where, "double_support"), "(", double_support,
-                ") does not fit in step ", k, " of duration ", tk - prev);
-      prev = tk;
-    }
-  }
+  void validate() const;
 
   /// The phases of a timed track over [start, t_end] (the last one ends at t_end).
-  std::vector<Phase> phases(double t_end) const {
-    require(timed(), "FootprintTrack.phases: state-dependent switching has no schedule before "
-                     "the simulation (use the switch times the simulation reports)");
-    require(std::isfinite(t_end) && t_end > start, arg_context("FootprintTrack.phases", "t_end"),
-            "must be after start = ", start, ", got ", t_end);
-    std::vector<Phase> out;
-    const Eigen::Index K = steps();
-    for (Eigen::Index k = 0; k < K; ++k) {
-      const double tk = k == 0 ? start : switch_times[k - 1];
-      if (tk >= t_end) break;
-      const double tnext = k + 1 < K ? std::min(switch_times[k], t_end) : t_end;
-      double ts = tk;
-      if (k > 0 && double_support > 0) {
-        ts = std::min(tk + double_support, tnext);
-        out.push_back({tk, ts, static_cast<int>(k - 1), static_cast<int>(k)});
-      }
-      if (ts < tnext) out.push_back({ts, tnext, static_cast<int>(k), static_cast<int>(k)});
-    }
-    return out;
-  }
+  std::vector<Phase> phases(double t_end) const;
 };
+
+using FootprintTrack = BasicFootprintTrack<>;
+
+template <class Lazy>
+void BasicFootprintTrack<Lazy>::validate() const {
+  constexpr const char* where = "FootprintTrack";
+  const Eigen::Index K = footholds.cols();
+  require<DimensionError>(K >= 1, arg_context(where, "footholds"), "is empty");
+  require_finite(footholds, where, "footholds");
+  require<DimensionError>(legs.size() == K, arg_context(where, "legs"), "has ", legs.size(),
+                          " entries, expected one per foothold (", K, ")");
+  for (Eigen::Index k = 0; k < K; ++k)
+    require(legs[k] == 0 || legs[k] == 1, arg_context(where, "legs"), "entry ", k,
+            " must be 0 or 1, got ", legs[k]);
+  for (Eigen::Index k = 1; k < K; ++k)
+    require(legs[k] != legs[k - 1], arg_context(where, "legs"), "steps ", k - 1, " and ", k,
+            " are on the same leg ", legs[k], " (a walking biped alternates its legs)");
+  require(std::isfinite(start), arg_context(where, "start"), "is not finite (", start, ")");
+  require(std::isfinite(double_support) && double_support >= 0, arg_context(where, "double_support"),
+          "must be finite and >= 0, got ", double_support);
+  require_finite(switch_times, where, "switch_times");
+  if (distance_switch) {
+    require<DimensionError>(switch_times.size() == 0, arg_context(where, "switch_times"),
+                            "must be empty with state-dependent switching (the times are located "
+                            "by events), got ", switch_times.size(), " entries");
+    const double n = distance_switch->direction.norm();
+    require(std::isfinite(n) && n > 0, arg_context(where, "distance_switch.direction"),
+            "must be a finite non-zero vector");
+    require(std::isfinite(distance_switch->distance), arg_context(where, "distance_switch.distance"),
+            "is not finite");
+    return;
+  }
+  require<DimensionError>(switch_times.size() == K - 1, arg_context(where, "switch_times"), "has ",
+                          switch_times.size(), " entries, expected one per step change (", K - 1, ")");
+  double prev = start;
+  for (Eigen::Index k = 0; k + 1 < K; ++k) {
+    const double tk = switch_times[k];
+    require(tk > prev, arg_context(where, "switch_times"), "is out of time order: t_", k + 1, " = ",
+            tk, " is not after ", k == 0 ? "start = " : "the previous switch ", prev);
+    if (k > 0)
+      require(double_support < tk - prev, arg_context(where, "double_support"), "(", double_support,
+              ") does not fit in step ", k, " of duration ", tk - prev);
+    prev = tk;
+  }
+}
+
+template <class Lazy>
+std::vector<Phase> BasicFootprintTrack<Lazy>::phases(double t_end) const {
+  require(timed(), "FootprintTrack.phases: state-dependent switching has no schedule before "
+                   "the simulation (use the switch times the simulation reports)");
+  require(std::isfinite(t_end) && t_end > start, arg_context("FootprintTrack.phases", "t_end"),
+          "must be after start = ", start, ", got ", t_end);
+  std::vector<Phase> out;
+  const Eigen::Index K = steps();
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const double tk = k == 0 ? start : switch_times[k - 1];
+    if (tk >= t_end) break;
+    const double tnext = k + 1 < K ? std::min(switch_times[k], t_end) : t_end;
+    double ts = tk;
+    if (k > 0 && double_support > 0) {
+      ts = std::min(tk + double_support, tnext);
+      out.push_back({tk, ts, static_cast<int>(k - 1), static_cast<int>(k)});
+    }
+    if (ts < tnext) out.push_back({ts, tnext, static_cast<int>(k), static_cast<int>(k)});
+  }
+  return out;
+}
 
 /// Parameters of the paper's gait (4.1), (4.2): O at (x0 + V t, 0, z0); step i on
 /// [t_i, t_{i+1}), t_i = start + iT/2, foothold (x_ν⁰ + V t_i, (−1)^i y0, 0), x_ν⁰ = x0 − Δ0.
@@ -185,7 +195,8 @@ struct ComfortableGaitSpec {
 };
 
 /// The footprint track of (4.2) (the (−1)^i alternation of §13), with (4.4) by default.
-inline FootprintTrack comfortable_gait_track(const ComfortableGaitSpec& s) {
+template <class = void>
+FootprintTrack comfortable_gait_track(const ComfortableGaitSpec& s) {
   constexpr const char* where = "comfortable_gait_track";
   require(std::isfinite(s.V), arg_context(where, "V"), "is not finite (", s.V, ")");
   require(std::isfinite(s.T) && s.T > 0, arg_context(where, "T"), "must be finite and positive, got ", s.T);
@@ -206,5 +217,9 @@ inline FootprintTrack comfortable_gait_track(const ComfortableGaitSpec& s) {
   }
   return FootprintTrack(points, legs, s.start, switches, s.double_support, s.transfer);
 }
+
+WALKER_INSTANCE(biped_footprint_track, struct BasicFootprintTrack<void>)
+WALKER_INSTANCE(biped_footprint_track,
+                FootprintTrack comfortable_gait_track<>(const ComfortableGaitSpec&))
 
 }  // namespace walker::biped

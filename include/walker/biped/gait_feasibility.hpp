@@ -9,6 +9,7 @@
 #include <walker/biped/footprint_track.hpp>
 #include <walker/biped/legs.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 
@@ -78,8 +79,9 @@ struct GaitFeasibility {
 };
 
 /// Check the §5 conditions on a simulated motion (the track it was simulated with).
-inline GaitFeasibility gait_feasibility(const BalancerMotion& m, const FootprintTrack& track,
-                                        const FeasibilityOptions& o = {}) {
+template <class = void>
+GaitFeasibility gait_feasibility(const BalancerMotion& m, const FootprintTrack& track,
+                                 const FeasibilityOptions& o = {}) {
   constexpr const char* where = "gait_feasibility";
   require(std::isfinite(o.friction) && o.friction >= 0, arg_context(where, "friction"),
           "must be finite and >= 0, got ", o.friction);
@@ -130,8 +132,9 @@ struct LegMotion {
   Eigen::VectorXi loaded;                   ///< 1 where the leg is on the ground
 };
 
-inline LegMotion leg_motion(const BalancerMotion& m, const FootprintTrack& track, int leg,
-                            const LegGeometry& geometry) {
+template <class = void>
+LegMotion leg_motion(const BalancerMotion& m, const FootprintTrack& track, int leg,
+                     const LegGeometry& geometry) {
   constexpr const char* where = "leg_motion";
   require(leg == 0 || leg == 1, arg_context(where, "leg"), "must be 0 or 1, got ", leg);
   geometry.validate(where);
@@ -169,5 +172,12 @@ inline LegMotion leg_motion(const BalancerMotion& m, const FootprintTrack& track
   }
   return out;
 }
+
+WALKER_INSTANCE(biped_gait_feasibility,
+                GaitFeasibility gait_feasibility<>(const BalancerMotion&, const FootprintTrack&,
+                                                   const FeasibilityOptions&))
+WALKER_INSTANCE(biped_gait_feasibility,
+                LegMotion leg_motion<>(const BalancerMotion&, const FootprintTrack&, int,
+                                       const LegGeometry&))
 
 }  // namespace walker::biped

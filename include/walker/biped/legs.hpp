@@ -13,6 +13,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -75,8 +76,9 @@ inline void legs_require_lengths(const char* where, double l0, double l1) {
 }
 
 /// Rounding allowance of the reachability test on D = |target − hip|.
-inline double legs_reach_tolerance(const Eigen::Vector3d& hip, const Eigen::Vector3d& target,
-                                   double l0, double l1) {
+template <class = void>
+double legs_reach_tolerance(const Eigen::Vector3d& hip, const Eigen::Vector3d& target,
+                            double l0, double l1) {
   return 8 * std::numeric_limits<double>::epsilon() *
          (l0 + l1 + hip.cwiseAbs().maxCoeff() + target.cwiseAbs().maxCoeff());
 }
@@ -87,21 +89,24 @@ inline bool legs_in_reach(double D, double l0, double l1, double tol) {
 }
 
 /// |v| without overflow of the squares (+inf only if |v| itself overflows).
-inline double legs_norm(const Eigen::Vector3d& v) {
+template <class = void>
+double legs_norm(const Eigen::Vector3d& v) {
   const double m = v.cwiseAbs().maxCoeff();
   if (!(m > 0) || !std::isfinite(m)) return m;
   return m * (v / m).norm();
 }
 
 /// v/|v| without overflow; the zero vector for v = 0.
-inline Eigen::Vector3d legs_unit(const Eigen::Vector3d& v) {
+template <class = void>
+Eigen::Vector3d legs_unit(const Eigen::Vector3d& v) {
   const double m = v.cwiseAbs().maxCoeff();
   if (m == 0) return Eigen::Vector3d::Zero();
   return (v / m).normalized();
 }
 
 /// ĉ validated (finite, unit to 1e-12) and renormalised.
-inline Eigen::Vector3d legs_ankle_direction(const char* where, const Eigen::Vector3d& c) {
+template <class = void>
+Eigen::Vector3d legs_ankle_direction(const char* where, const Eigen::Vector3d& c) {
   require_finite(c, where, "ankle_direction");
   const double n = c.norm();
   require(std::abs(n - 1) <= 1e-12, arg_context(where, "ankle_direction"),
@@ -130,10 +135,11 @@ inline std::pair<double, double> legs_triangle(double l0, double l1, double D) {
 
 /// The 2-link IK of §6 on validated input. target_ctx names the target argument(s) in errors,
 /// target_name the target point ("foot", or "ankle" for the 3-link leg).
-inline TwoLinkJoints legs_two_link(const char* where, const std::string& target_ctx,
-                                   const char* target_name, const Eigen::Vector3d& hip,
-                                   const Eigen::Vector3d& target, double l0, double l1,
-                                   KneeConfiguration knee, const Eigen::Vector3d& reference) {
+template <class = void>
+TwoLinkJoints legs_two_link(const char* where, const std::string& target_ctx,
+                            const char* target_name, const Eigen::Vector3d& hip,
+                            const Eigen::Vector3d& target, double l0, double l1,
+                            KneeConfiguration knee, const Eigen::Vector3d& reference) {
   const Eigen::Vector3d d = target - hip;
   const double D = legs_norm(d);
   require(std::isfinite(D), target_ctx, "the distance |", target_name,
@@ -168,7 +174,8 @@ inline TwoLinkJoints legs_two_link(const char* where, const std::string& target_
   return j;
 }
 
-inline void legs_require_reference(const char* where, const Eigen::Vector3d& reference) {
+template <class = void>
+void legs_require_reference(const char* where, const Eigen::Vector3d& reference) {
   require_finite(reference, where, "reference");
   require(reference.cwiseAbs().maxCoeff() > 0, arg_context(where, "reference"),
           "has zero length: the leg plane is undefined");
@@ -181,10 +188,11 @@ inline void legs_require_reference(const char* where, const Eigen::Vector3d& ref
 /// Throws InvalidArgument for non-finite points, non-positive/non-finite lengths, foot at the
 /// hip or out of reach ([|l0 − l1|, l0 + l1] up to rounding), f = 0 or f ∥ ê
 /// (|f − (f·ê)ê| ≤ 1e-12 |f|).
-inline TwoLinkJoints two_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
-                                 double l1,
-                                 KneeConfiguration knee = KneeConfiguration::Forward,
-                                 const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX()) {
+template <class = void>
+TwoLinkJoints two_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
+                          double l1,
+                          KneeConfiguration knee = KneeConfiguration::Forward,
+                          const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX()) {
   constexpr const char* where = "two_link_ik";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -197,11 +205,12 @@ inline TwoLinkJoints two_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector
 /// 3-link leg IK (§6): ankle = foot + l2 ĉ (ĉ = ankle_direction, unit to 1e-12, from the
 /// contact to the ankle), then the 2-link IK hip → ankle for the knee. Errors as two_link_ik,
 /// plus a non-finite or non-unit ankle_direction and a non-positive l2.
-inline ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
-                                     double l0, double l1, double l2,
-                                     const Eigen::Vector3d& ankle_direction,
-                                     KneeConfiguration knee = KneeConfiguration::Forward,
-                                     const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX()) {
+template <class = void>
+ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+                              double l0, double l1, double l2,
+                              const Eigen::Vector3d& ankle_direction,
+                              KneeConfiguration knee = KneeConfiguration::Forward,
+                              const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX()) {
   constexpr const char* where = "three_link_ik";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -225,8 +234,9 @@ inline ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Ve
 
 /// Torque (2.3) in one joint: u^i = (r^i − r_contact) × R, the moment across the joint on the
 /// distal part of the leg (§6 sign convention). The body receives −u^0 at the hip.
-inline Eigen::Vector3d joint_torque(const Eigen::Vector3d& joint, const Eigen::Vector3d& contact,
-                                    const Eigen::Vector3d& R) {
+template <class = void>
+Eigen::Vector3d joint_torque(const Eigen::Vector3d& joint, const Eigen::Vector3d& contact,
+                             const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torque";
   require_finite(joint, where, "joint");
   require_finite(contact, where, "contact");
@@ -236,8 +246,9 @@ inline Eigen::Vector3d joint_torque(const Eigen::Vector3d& joint, const Eigen::V
 
 /// Joint torques (2.3) of a 2-link support leg with reaction R at its contact: columns
 /// u^0 (hip), u^1 (knee).
-inline Eigen::Matrix<double, 3, 2> joint_torques(const TwoLinkJoints& leg,
-                                                 const Eigen::Vector3d& R) {
+template <class = void>
+Eigen::Matrix<double, 3, 2> joint_torques(const TwoLinkJoints& leg,
+                                          const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torques";
   require_finite(R, where, "R");
   require_finite(leg.hip, where, "leg.hip");
@@ -250,7 +261,8 @@ inline Eigen::Matrix<double, 3, 2> joint_torques(const TwoLinkJoints& leg,
 }
 
 /// Joint torques (2.3) of a 3-link support leg: columns u^0 (hip), u^1 (knee), u^2 (ankle).
-inline Eigen::Matrix3d joint_torques(const ThreeLinkJoints& leg, const Eigen::Vector3d& R) {
+template <class = void>
+Eigen::Matrix3d joint_torques(const ThreeLinkJoints& leg, const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torques";
   require_finite(R, where, "R");
   require_finite(leg.hip, where, "leg.hip");
@@ -266,8 +278,9 @@ inline Eigen::Matrix3d joint_torques(const ThreeLinkJoints& leg, const Eigen::Ve
 
 /// Signed reachability margin of a 2-link leg (§5 item 4): min(D − |l0 − l1|, l0 + l1 − D),
 /// D = |foot − hip|; ≥ 0 iff |l0 − l1| ≤ D ≤ l0 + l1 (before the rounding allowance).
-inline double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
-                                  double l0, double l1) {
+template <class = void>
+double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+                           double l0, double l1) {
   constexpr const char* where = "reachability_margin";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -278,9 +291,10 @@ inline double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vecto
 
 /// Signed reachability margin of a 3-link leg: that of the 2-link chain hip → ankle,
 /// ankle = foot + l2 ĉ.
-inline double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
-                                  double l0, double l1, double l2,
-                                  const Eigen::Vector3d& ankle_direction) {
+template <class = void>
+double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+                           double l0, double l1, double l2,
+                           const Eigen::Vector3d& ankle_direction) {
   constexpr const char* where = "reachability_margin";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -294,8 +308,9 @@ inline double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vecto
 /// Whether two_link_ik(hip, foot, l0, l1, ...) finds the foot within reach (§5 item 4):
 /// |l0 − l1| ≤ D ≤ l0 + l1 up to rounding, and D > 0 (a foot at the hip is degenerate and
 /// reported unreachable even for l0 = l1). Throws only for invalid arguments.
-inline bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
-                         double l1) {
+template <class = void>
+bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
+                  double l1) {
   constexpr const char* where = "is_reachable";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -307,8 +322,9 @@ inline bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot
 
 /// Whether three_link_ik(hip, foot, l0, l1, l2, ankle_direction, ...) finds the ankle
 /// foot + l2 ĉ within reach of the hip.
-inline bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
-                         double l1, double l2, const Eigen::Vector3d& ankle_direction) {
+template <class = void>
+bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
+                  double l1, double l2, const Eigen::Vector3d& ankle_direction) {
   constexpr const char* where = "is_reachable";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
@@ -321,5 +337,44 @@ inline bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot
   return std::isfinite(D) &&
          detail::legs_in_reach(D, l0, l1, detail::legs_reach_tolerance(hip, ankle, l0, l1));
 }
+
+WALKER_INSTANCE(biped_legs, double detail::legs_reach_tolerance<>(const Eigen::Vector3d&,
+                                                                 const Eigen::Vector3d&, double,
+                                                                 double))
+WALKER_INSTANCE(biped_legs, double detail::legs_norm<>(const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs, Eigen::Vector3d detail::legs_unit<>(const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                Eigen::Vector3d detail::legs_ankle_direction<>(const char*, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                TwoLinkJoints detail::legs_two_link<>(const char*, const std::string&, const char*,
+                                                      const Eigen::Vector3d&,
+                                                      const Eigen::Vector3d&, double, double,
+                                                      KneeConfiguration, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                void detail::legs_require_reference<>(const char*, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                TwoLinkJoints two_link_ik<>(const Eigen::Vector3d&, const Eigen::Vector3d&, double,
+                                            double, KneeConfiguration, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                ThreeLinkJoints three_link_ik<>(const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                                double, double, double, const Eigen::Vector3d&,
+                                                KneeConfiguration, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs, Eigen::Vector3d joint_torque<>(const Eigen::Vector3d&,
+                                                           const Eigen::Vector3d&,
+                                                           const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs, Eigen::Matrix<double, 3, 2> joint_torques<>(const TwoLinkJoints&,
+                                                                        const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs,
+                Eigen::Matrix3d joint_torques<>(const ThreeLinkJoints&, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs, double reachability_margin<>(const Eigen::Vector3d&,
+                                                         const Eigen::Vector3d&, double, double))
+WALKER_INSTANCE(biped_legs,
+                double reachability_margin<>(const Eigen::Vector3d&, const Eigen::Vector3d&, double,
+                                             double, double, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_legs, bool is_reachable<>(const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                                double, double))
+WALKER_INSTANCE(biped_legs,
+                bool is_reachable<>(const Eigen::Vector3d&, const Eigen::Vector3d&, double, double,
+                                    double, const Eigen::Vector3d&))
 
 }  // namespace walker::biped

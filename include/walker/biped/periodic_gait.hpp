@@ -20,6 +20,7 @@
 #include <walker/biped/approximations.hpp>
 #include <walker/biped/reduced_model.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 #include <walker/linalg/detail/balance.hpp>
 
 #include <Eigen/Core>
@@ -53,8 +54,9 @@ struct HalfPeriodResidual {
 };
 
 /// F and J at p.ly0, (θ0, ψ0) (p.lx0 and p.lz as given; the natural solution has them 0).
-inline HalfPeriodResidual half_period_residual(const ReducedParams& p, double theta0, double psi0,
-                                               const TaylorOptions& o = {}) {
+template <class = void>
+HalfPeriodResidual half_period_residual(const ReducedParams& p, double theta0, double psi0,
+                                        const TaylorOptions& o = {}) {
   constexpr const char* where = "half_period_residual";
   constexpr double two_pi = 6.283185307179586476925286766559;
   validate(p, where);
@@ -122,10 +124,11 @@ struct GaussLegendre20 {
 
 /// Walks e(τ) forward with the Taylor integrator and accumulates φ and the unwrapped ψ;
 /// `visit(τ, θ, ψ, φ', weight)` is called at every quadrature node.
-class AxisWalker {
+template <class Lazy = void>
+class BasicAxisWalker {
  public:
-  AxisWalker(const ReducedParams& p, double theta0, double psi0, double phi0,
-             const TaylorOptions& o)
+  BasicAxisWalker(const ReducedParams& p, double theta0, double psi0, double phi0,
+                  const TaylorOptions& o)
       : p_(p), o_(o), e_(axis_from_angles(theta0, psi0)), psi_(psi0), phi_(phi0) {
     const double om = std::abs(p.n1) * (std::abs(p.lx0) + 1) +
                       std::abs(p.n0) * (std::abs(p.ly0) + 1.0 / 3.0 + std::abs(p.lz));
@@ -145,9 +148,7 @@ class AxisWalker {
       panel(t_, b, visit);
     }
   }
-  void advance(double t1) {
-    advance(t1, [](double, double, double, double, double) {});
-  }
+  void advance(double t1);
 
  private:
   template <class Visit>
@@ -192,6 +193,13 @@ class AxisWalker {
   double t_ = 0, psi_ = 0, phi_ = 0, width_ = 1.0;
 };
 
+template <class Lazy>
+void BasicAxisWalker<Lazy>::advance(double t1) {
+  advance(t1, [](double, double, double, double, double) {});
+}
+
+using AxisWalker = BasicAxisWalker<>;
+
 inline void check_start(double theta0, double psi0, double phi0, const char* where) {
   require(std::isfinite(theta0) && std::abs(theta0) < 1.5707963267948966,
           arg_context(where, "theta0"), "must be finite with |θ0| < π/2, got ", theta0);
@@ -202,8 +210,9 @@ inline void check_start(double theta0, double psi0, double phi0, const char* whe
 /// (l_y⁰, ψ0) from the integrals (4.8) of the solution started at (θ0, ψ0) with p.ly0 — or,
 /// if `first`, of the first approximation (4.10) (θ1, ψ1 with ψ0 = psi0). The new l_y⁰ is used
 /// in the ψ0 integral.
-inline Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, double psi0,
-                                       bool first, const TaylorOptions& o) {
+template <class = void>
+Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, double psi0,
+                                bool first, const TaylorOptions& o) {
   // ∫Δl_y sin²(ψ/2), ∫sin²(ψ/2), ∫Δl_y tanθ sinψ, ∫tanθ sinψ over [0, 2]
   double I_num = 0, I_den = 0, I_dts = 0, I_ts = 0;
   auto visit = [&](double t, double th, double ps, double, double w) {
@@ -234,9 +243,10 @@ inline Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, do
 /// returned. NumericalError, with θ and τ in the message, when the axis passes (through or
 /// next to) a pole: ψ jumps by more than π/2 between two quadrature nodes, or cos θ <= 1e-14
 /// at a node (φ' ~ 1/cos²θ, phi_rate); |θ0| >= π/2 is InvalidArgument naming 'theta0'.
-inline ReducedTrajectory integrate_reduced(const ReducedParams& p, double theta0, double psi0,
-                                           double phi0, const Eigen::VectorXd& taus,
-                                           const TaylorOptions& o = {}) {
+template <class = void>
+ReducedTrajectory integrate_reduced(const ReducedParams& p, double theta0, double psi0,
+                                    double phi0, const Eigen::VectorXd& taus,
+                                    const TaylorOptions& o = {}) {
   constexpr const char* where = "integrate_reduced";
   validate(p, where);
   detail::check_start(theta0, psi0, phi0, where);
@@ -273,7 +283,8 @@ struct PeriodicGait {
 };
 
 namespace detail {
-inline void finish(PeriodicGait& g) {
+template <class = void>
+void finish(PeriodicGait& g) {
   g.residual = half_period_residual(g.params, g.theta0, g.psi0, g.taylor).F.cwiseAbs().maxCoeff();
   AxisWalker walk(g.params, g.theta0, g.psi0, g.phi0, g.taylor);
   walk.advance(2.0);
@@ -287,8 +298,9 @@ inline void finish(PeriodicGait& g) {
 /// the message names θ and τ — a Newton iterate that meets the pole gives SolverError (a
 /// NumericalError) with that message inside; a converged solution whose axis passes a pole
 /// gives the NumericalError of integrate_reduced). Never a NaN result.
-inline PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 = 0,
-                                       const PeriodicOptions& opt = {}) {
+template <class = void>
+PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 = 0,
+                                const PeriodicOptions& opt = {}) {
   constexpr const char* where = "find_periodic_gait";
   PeriodicGait g;
   g.params.n0 = n0;
@@ -380,13 +392,15 @@ inline PeriodicGait find_periodic_gait(double n0, double n1, double K0, double t
 }
 
 /// θ, ψ, φ of the periodic solution at `taus` (≥ 0, non-decreasing).
-inline ReducedTrajectory sample(const PeriodicGait& g, const Eigen::VectorXd& taus) {
+template <class = void>
+ReducedTrajectory sample(const PeriodicGait& g, const Eigen::VectorXd& taus) {
   return integrate_reduced(g.params, g.theta0, g.psi0, g.phi0, taus, g.taylor);
 }
 
 /// Monodromy matrix Φ(4) = (S Φ(2))², S = diag(1, −1, 1), of the axis form (§10); requires
 /// l_x⁰ = l_z = 0 (the symmetry behind the formula).
-inline Eigen::Matrix3d monodromy_matrix(const ReducedParams& p, const TaylorOptions& o = {}) {
+template <class = void>
+Eigen::Matrix3d monodromy_matrix(const ReducedParams& p, const TaylorOptions& o = {}) {
   constexpr const char* where = "monodromy_matrix";
   validate(p, where);
   require(p.lx0 == 0 && p.lz == 0, where, ": needs l_x⁰ = l_z = 0 (got ", p.lx0, ", ", p.lz, ")");
@@ -396,7 +410,8 @@ inline Eigen::Matrix3d monodromy_matrix(const ReducedParams& p, const TaylorOpti
 }
 
 /// Floquet multipliers = eigenvalues of the monodromy matrix (for a rotation: 1, e^{±iα}).
-inline Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
+template <class = void>
+Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
   require_finite(monodromy, "floquet_multipliers", "monodromy");
   // balanced first (D^-1 A D, D powers of 2: the same eigenvalues), as LAPACK's dgeev does:
   // Eigen's EigenSolver does not balance, and entries 1e-38 next to -10 gave real multipliers
@@ -409,5 +424,27 @@ inline Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
                           "floquet_multipliers: the eigenvalue iteration did not converge");
   return es.eigenvalues();
 }
+
+WALKER_INSTANCE(biped_periodic_gait,
+                HalfPeriodResidual half_period_residual<>(const ReducedParams&, double, double,
+                                                          const TaylorOptions&))
+WALKER_INSTANCE(biped_periodic_gait, class detail::BasicAxisWalker<void>)
+WALKER_INSTANCE(biped_periodic_gait,
+                Eigen::Vector2d detail::fixed_point_map<>(const ReducedParams&, double, double,
+                                                          bool, const TaylorOptions&))
+WALKER_INSTANCE(biped_periodic_gait,
+                ReducedTrajectory integrate_reduced<>(const ReducedParams&, double, double, double,
+                                                      const Eigen::VectorXd&,
+                                                      const TaylorOptions&))
+WALKER_INSTANCE(biped_periodic_gait, void detail::finish<>(PeriodicGait&))
+WALKER_INSTANCE(biped_periodic_gait,
+                PeriodicGait find_periodic_gait<>(double, double, double, double,
+                                                  const PeriodicOptions&))
+WALKER_INSTANCE(biped_periodic_gait,
+                ReducedTrajectory sample<>(const PeriodicGait&, const Eigen::VectorXd&))
+WALKER_INSTANCE(biped_periodic_gait,
+                Eigen::Matrix3d monodromy_matrix<>(const ReducedParams&, const TaylorOptions&))
+WALKER_INSTANCE(biped_periodic_gait,
+                Eigen::Vector3cd floquet_multipliers<>(const Eigen::Matrix3d&))
 
 }  // namespace walker::biped

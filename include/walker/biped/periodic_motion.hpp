@@ -9,6 +9,7 @@
 
 #include <walker/biped/balancer_simulate.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,7 +38,8 @@ struct PeriodicMotion {
 
 namespace detail {
 
-struct PeriodicProblem {
+template <class Lazy = void>
+struct BasicPeriodicProblem {
   const Body& body;
   const SuspensionTrajectory& trajectory;
   const FootprintTrack& track;
@@ -46,40 +48,50 @@ struct PeriodicProblem {
 
   double span() const { return o.mirror ? 0.5 * period : period; }
 
-  BalancerState state(const Eigen::Matrix3d& Qref, const Eigen::Matrix<double, 6, 1>& x) const {
-    const Eigen::Vector3d d = x.head<3>();
-    const double a = d.norm();
-    const Eigen::Matrix3d dQ = a > 0 ? Eigen::AngleAxisd(a, d / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
-    return {quaternion_from_rotation(Qref * dQ), x.tail<3>()};
-  }
+  BalancerState state(const Eigen::Matrix3d& Qref, const Eigen::Matrix<double, 6, 1>& x) const;
 
   /// F = (log(Q0ᵀ Q1'), (ω_b1' − ω_b0) · span/(2π)), primes: mirrored when o.mirror.
-  Eigen::Matrix<double, 6, 1> residual(const BalancerState& s0) const {
-    const BalancerMotion m =
-        simulate_balancer(body, trajectory, track, s0, Eigen::Vector2d(t0, t0 + span()), o.integration);
-    const Eigen::Matrix3d Q0 = rotation_from_quaternion(s0.q);
-    Eigen::Matrix3d Q1 = m.rotation(1);
-    Eigen::Vector3d w1 = m.omega_body.col(1);
-    if (o.mirror) {
-      const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, 1).asDiagonal();
-      Q1 = S * Q1 * S;
-      w1 = -(S * w1);
-    }
-    const Eigen::AngleAxisd aa(Q0.transpose() * Q1);
-    Eigen::Matrix<double, 6, 1> F;
-    F.head<3>() = aa.angle() * aa.axis();
-    F.tail<3>() = (w1 - s0.omega_body) * (span() / (2 * 3.14159265358979323846));
-    return F;
-  }
+  Eigen::Matrix<double, 6, 1> residual(const BalancerState& s0) const;
 };
+
+template <class Lazy>
+BalancerState BasicPeriodicProblem<Lazy>::state(const Eigen::Matrix3d& Qref,
+                                                const Eigen::Matrix<double, 6, 1>& x) const {
+  const Eigen::Vector3d d = x.head<3>();
+  const double a = d.norm();
+  const Eigen::Matrix3d dQ = a > 0 ? Eigen::AngleAxisd(a, d / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  return {quaternion_from_rotation(Qref * dQ), x.tail<3>()};
+}
+
+template <class Lazy>
+Eigen::Matrix<double, 6, 1> BasicPeriodicProblem<Lazy>::residual(const BalancerState& s0) const {
+  const BalancerMotion m =
+      simulate_balancer(body, trajectory, track, s0, Eigen::Vector2d(t0, t0 + span()), o.integration);
+  const Eigen::Matrix3d Q0 = rotation_from_quaternion(s0.q);
+  Eigen::Matrix3d Q1 = m.rotation(1);
+  Eigen::Vector3d w1 = m.omega_body.col(1);
+  if (o.mirror) {
+    const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    Q1 = S * Q1 * S;
+    w1 = -(S * w1);
+  }
+  const Eigen::AngleAxisd aa(Q0.transpose() * Q1);
+  Eigen::Matrix<double, 6, 1> F;
+  F.head<3>() = aa.angle() * aa.axis();
+  F.tail<3>() = (w1 - s0.omega_body) * (span() / (2 * 3.14159265358979323846));
+  return F;
+}
+
+using PeriodicProblem = BasicPeriodicProblem<>;
 
 }  // namespace detail
 
 /// Newton search for a periodic motion from `guess` at t0 over `period` (see the header).
 /// SolverError (with the residual and the iteration count) when it does not converge.
-inline PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory& trajectory,
-                                           const FootprintTrack& track, double t0, double period,
-                                           const BalancerState& guess, const PeriodicMotionOptions& o = {}) {
+template <class Lazy = void>
+PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory& trajectory,
+                                    const FootprintTrack& track, double t0, double period,
+                                    const BalancerState& guess, const PeriodicMotionOptions& o = {}) {
   constexpr const char* where = "find_periodic_motion";
   require(std::isfinite(t0), arg_context(where, "t0"), "is not finite");
   require(std::isfinite(period) && period > 0, arg_context(where, "period"), "must be finite and positive, got ",
@@ -89,7 +101,7 @@ inline PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTra
   require(std::isfinite(o.fd_step) && o.fd_step > 0, arg_context(where, "fd_step"), "must be positive");
   require_finite(guess.q, where, "guess.q");
   require_finite(guess.omega_body, where, "guess.omega_body");
-  const detail::PeriodicProblem prob{body, trajectory, track, t0, period, o};
+  const detail::BasicPeriodicProblem<Lazy> prob{body, trajectory, track, t0, period, o};
   Eigen::Matrix3d Qref = rotation_from_quaternion(guess.q);
   Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
   x.tail<3>() = guess.omega_body;
@@ -108,7 +120,8 @@ inline PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTra
       if (k >= 3) J.col(k) *= w_scale;  // columns in the residual's units
     }
     // dynamic size: GCC 12 warns (maybe-uninitialized) inside the fixed-size 6×6 JacobiSVD
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(J), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::JacobiSVD<detail::lazy_t<Eigen::MatrixXd, Lazy>> svd(
+        Eigen::MatrixXd(J), Eigen::ComputeFullU | Eigen::ComputeFullV);
     out.singular_values = svd.singularValues();
     out.rank = 0;
     for (int k = 0; k < 6; ++k)
@@ -140,5 +153,12 @@ inline PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTra
   out.initial = prob.state(Qref, x);
   return out;
 }
+
+WALKER_INSTANCE(biped_periodic_motion, struct detail::BasicPeriodicProblem<void>)
+WALKER_INSTANCE(biped_periodic_motion,
+                PeriodicMotion find_periodic_motion<>(const Body&, const SuspensionTrajectory&,
+                                                      const FootprintTrack&, double, double,
+                                                      const BalancerState&,
+                                                      const PeriodicMotionOptions&))
 
 }  // namespace walker::biped

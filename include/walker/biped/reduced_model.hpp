@@ -19,6 +19,7 @@
 
 #include <walker/biped/comfortable_gait.hpp>
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -272,8 +273,9 @@ inline void check_interval(const ReducedParams& p, double t0, double t1, const c
 }  // namespace detail
 
 /// e(τ1) of e' = Ω(τ) × e from e(τ0) = e0 (Taylor series; either direction; any τ0, τ1).
-inline Eigen::Vector3d propagate_axis(const ReducedParams& p, double tau0, double tau1,
-                                      const Eigen::Vector3d& e0, const TaylorOptions& o = {}) {
+template <class = void>
+Eigen::Vector3d propagate_axis(const ReducedParams& p, double tau0, double tau1,
+                               const Eigen::Vector3d& e0, const TaylorOptions& o = {}) {
   detail::check_interval(p, tau0, tau1, "propagate_axis");
   require_finite(e0, "propagate_axis", "e0");
   detail::Block<1> X = e0, G;
@@ -283,8 +285,9 @@ inline Eigen::Vector3d propagate_axis(const ReducedParams& p, double tau0, doubl
 }
 
 /// Fundamental matrix Φ(τ1, τ0) of e' = Ω × e (a rotation: ΦᵀΦ = E, det Φ = 1).
-inline Eigen::Matrix3d axis_fundamental_matrix(const ReducedParams& p, double tau0, double tau1,
-                                               const TaylorOptions& o = {}) {
+template <class = void>
+Eigen::Matrix3d axis_fundamental_matrix(const ReducedParams& p, double tau0, double tau1,
+                                        const TaylorOptions& o = {}) {
   detail::check_interval(p, tau0, tau1, "axis_fundamental_matrix");
   detail::Block<3> X = Eigen::Matrix3d::Identity(), G;
   G.setZero();
@@ -294,14 +297,27 @@ inline Eigen::Matrix3d axis_fundamental_matrix(const ReducedParams& p, double ta
 
 /// X(τ1) and G(τ1) = ∂X/∂l_y⁰ for K columns of e' = Ω × e started at X(τ0), G(τ0).
 template <int K>
-inline void propagate_axis_sensitivity(const ReducedParams& p, double tau0, double tau1,
-                                       Eigen::Matrix<double, 3, K>& X,
-                                       Eigen::Matrix<double, 3, K>& G,
-                                       const TaylorOptions& o = {}) {
+void propagate_axis_sensitivity(const ReducedParams& p, double tau0, double tau1,
+                                Eigen::Matrix<double, 3, K>& X,
+                                Eigen::Matrix<double, 3, K>& G,
+                                const TaylorOptions& o = {}) {
   detail::check_interval(p, tau0, tau1, "propagate_axis_sensitivity");
   require_finite(X, "propagate_axis_sensitivity", "X");
   require_finite(G, "propagate_axis_sensitivity", "G");
   detail::propagate<K, true>(p, tau0, tau1, X, G, o);
 }
+
+WALKER_INSTANCE(biped_reduced_model,
+                Eigen::Vector3d propagate_axis<>(const ReducedParams&, double, double,
+                                                 const Eigen::Vector3d&, const TaylorOptions&))
+WALKER_INSTANCE(biped_reduced_model,
+                Eigen::Matrix3d axis_fundamental_matrix<>(const ReducedParams&, double, double,
+                                                          const TaylorOptions&))
+// the sensitivity for the two columns (e, ∂e(0)/∂ψ0) of periodic_gait.hpp's Newton
+WALKER_INSTANCE(biped_reduced_model,
+                void propagate_axis_sensitivity<2>(const ReducedParams&, double, double,
+                                                   Eigen::Matrix<double, 3, 2>&,
+                                                   Eigen::Matrix<double, 3, 2>&,
+                                                   const TaylorOptions&))
 
 }  // namespace walker::biped

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/instance.hpp>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/Splines>
@@ -26,21 +27,17 @@ struct SuspensionState {
 
 /// A prescribed suspension-point trajectory: a callable t ↦ (r0, ṙ0, r̈0). Every value it
 /// returns is checked for finiteness (a NaN from a user functor raises, naming the time).
-class SuspensionTrajectory {
+template <class Lazy = void>
+class BasicSuspensionTrajectory {
  public:
   using Function = std::function<SuspensionState(double t)>;
 
-  SuspensionTrajectory(Function f, std::string name = "user functor")
+  BasicSuspensionTrajectory(Function f, std::string name = "user functor")
       : f_(std::move(f)), name_(std::move(name)) {
     require(static_cast<bool>(f_), arg_context("SuspensionTrajectory", "f"), "is empty");
   }
 
-  SuspensionState operator()(double t) const {
-    SuspensionState s = f_(t);
-    if (!(s.r.allFinite() && s.v.allFinite() && s.a.allFinite()))
-      fail<NumericalError>("SuspensionTrajectory (", name_, "): non-finite r0, r0' or r0'' at t = ", t);
-    return s;
-  }
+  SuspensionState operator()(double t) const;
   const std::string& name() const noexcept { return name_; }
 
  private:
@@ -48,14 +45,36 @@ class SuspensionTrajectory {
   std::string name_;
 };
 
+using SuspensionTrajectory = BasicSuspensionTrajectory<>;
+
+template <class Lazy>
+SuspensionState BasicSuspensionTrajectory<Lazy>::operator()(double t) const {
+  SuspensionState s = f_(t);
+  if (!(s.r.allFinite() && s.v.allFinite() && s.a.allFinite()))
+    fail<NumericalError>("SuspensionTrajectory (", name_, "): non-finite r0, r0' or r0'' at t = ", t);
+  return s;
+}
+
 namespace detail {
-inline void require_finite3(const Eigen::Vector3d& v, const char* where, const char* name) {
+/// T, spelled as a type that depends on Lazy. The heaviest bodies declare their locals with it
+/// (same types, same code): expressions on them are then dependent, so a translation unit that
+/// only includes the header does not even instantiate Eigen's expression classes for them.
+template <class T, class Lazy>
+struct lazy {
+  using type = T;
+};
+template <class T, class Lazy>
+using lazy_t = typename lazy<T, Lazy>::type;
+
+template <class = void>
+void require_finite3(const Eigen::Vector3d& v, const char* where, const char* name) {
   require_finite(v, where, name);
 }
 }  // namespace detail
 
 /// (4.1) generalised: r0(t) = start + velocity · t.
-inline SuspensionTrajectory uniform_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity) {
+template <class = void>
+SuspensionTrajectory uniform_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity) {
   detail::require_finite3(start, "uniform_line", "start");
   detail::require_finite3(velocity, "uniform_line", "velocity");
   return SuspensionTrajectory(
@@ -64,14 +83,16 @@ inline SuspensionTrajectory uniform_line(const Eigen::Vector3d& start, const Eig
 }
 
 /// The paper's comfortable-gait trajectory (4.1): r0 = (x0 + V t, 0, z0).
-inline SuspensionTrajectory comfortable_line(double x0, double z0, double V) {
+template <class = void>
+SuspensionTrajectory comfortable_line(double x0, double z0, double V) {
   return uniform_line(Eigen::Vector3d(x0, 0, z0), Eigen::Vector3d(V, 0, 0));
 }
 
 /// A straight line with a periodic bob: r0 = start + velocity·t + amplitude · sin(ω t + phase)
 /// (amplitude (0, 0, a): vertical bob; (0, a, 0): lateral sway).
-inline SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity,
-                                         const Eigen::Vector3d& amplitude, double omega, double phase = 0) {
+template <class = void>
+SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity,
+                                  const Eigen::Vector3d& amplitude, double omega, double phase = 0) {
   constexpr const char* where = "bobbing_line";
   detail::require_finite3(start, where, "start");
   detail::require_finite3(velocity, where, "velocity");
@@ -92,8 +113,9 @@ inline SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eig
 /// points): cubic for ≥ 4 points (it reproduces cubic polynomials exactly), of degree n − 1
 /// below. Outside [times(0), times(n−1)] it continues with the end point's value, velocity and
 /// acceleration (constant acceleration), so an integration slightly past the end stays C².
-inline SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::VectorXd>& times,
-                                              const Eigen::Ref<const Eigen::Matrix3Xd>& points) {
+template <class Lazy = void>
+SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::VectorXd>& times,
+                                       const Eigen::Ref<const Eigen::Matrix3Xd>& points) {
   constexpr const char* where = "spline_trajectory";
   const Eigen::Index n = times.size();
   require<DimensionError>(n >= 2, arg_context(where, "times"), "needs at least 2 samples, got ", n);
@@ -105,7 +127,8 @@ inline SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::Vect
     require(times[j] > times[j - 1], arg_context(where, "times"),
             "must be strictly increasing (times[", j, "] = ", times[j], " <= times[", j - 1,
             "] = ", times[j - 1], ")");
-  using Spline = Eigen::Spline<double, 3>;  // runtime degree (the fixed Degree = 3 type broke below 4 points)
+  // runtime degree (the fixed Degree = 3 type broke below 4 points)
+  using Spline = detail::lazy_t<Eigen::Spline<double, 3>, Lazy>;
   const double t0 = times[0], span = times[n - 1] - times[0];
   const Eigen::RowVectorXd u = ((times.array() - t0) / span).transpose();
   const Eigen::DenseIndex degree = std::min<Eigen::DenseIndex>(3, n - 1);
@@ -118,8 +141,8 @@ inline SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::Vect
         // derivatives beyond the degree are zero: Eigen's derivatives() must not be asked for
         // them (a degree-1 or -2 spline from 2 or 3 points returned non-finite values)
         const Eigen::DenseIndex order = std::min<Eigen::DenseIndex>(2, degree);
-        const Eigen::Matrix3Xd d = spline->derivatives(uc, order);
-        SuspensionState s{d.col(0), d.col(1) / span,
+        const detail::lazy_t<Eigen::Matrix3Xd, Lazy> d = spline->derivatives(uc, order);
+        detail::lazy_t<SuspensionState, Lazy> s{d.col(0), d.col(1) / span,
                           order >= 2 ? Eigen::Vector3d(d.col(2) / (span * span)) : Eigen::Vector3d::Zero()};
         const double dt = (ut - uc) * span;  // ≠ 0 only outside the samples
         if (dt != 0) {
@@ -130,5 +153,18 @@ inline SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::Vect
       },
       "spline");
 }
+
+WALKER_INSTANCE(biped_trajectory, class BasicSuspensionTrajectory<void>)
+WALKER_INSTANCE(biped_trajectory,
+                void detail::require_finite3<>(const Eigen::Vector3d&, const char*, const char*))
+WALKER_INSTANCE(biped_trajectory,
+                SuspensionTrajectory uniform_line<>(const Eigen::Vector3d&, const Eigen::Vector3d&))
+WALKER_INSTANCE(biped_trajectory, SuspensionTrajectory comfortable_line<>(double, double, double))
+WALKER_INSTANCE(biped_trajectory,
+                SuspensionTrajectory bobbing_line<>(const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                                    const Eigen::Vector3d&, double, double))
+WALKER_INSTANCE(biped_trajectory,
+                SuspensionTrajectory spline_trajectory<>(const Eigen::Ref<const Eigen::VectorXd>&,
+                                                         const Eigen::Ref<const Eigen::Matrix3Xd>&))
 
 }  // namespace walker::biped
