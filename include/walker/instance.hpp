@@ -23,6 +23,9 @@
 //
 // Public member functions of class templates that do the heavy work are defined out of the
 // class (not inline), since `extern template` does not suppress inline member functions.
+// Compilers still type-check the non-dependent expressions of a template body where it is
+// defined; the heaviest bodies declare their Eigen locals as detail::lazy_t<T, Lazy> (below),
+// which makes those expressions dependent too.
 #pragma once
 
 #define WALKER_DETAIL_CAT_(a, b) a##b
@@ -46,3 +49,16 @@
 #define WALKER_INSTANCE(key, ...)                                                             \
   WALKER_DETAIL_CAT(WALKER_DETAIL_INSTANCE_, WALKER_DETAIL_IS_ONE(WALKER_INSTANTIATE_##key)) \
   (__VA_ARGS__)
+
+namespace walker::detail {
+/// T, spelled as a type that depends on Lazy (the parameter of a lazy template): a body that
+/// declares its locals or members with it (same types, same code) has dependent expressions,
+/// so a translation unit that only includes the header does not even instantiate Eigen's
+/// expression classes for them.
+template <class T, class Lazy>
+struct lazy {
+  using type = T;
+};
+template <class T, class Lazy>
+using lazy_t = typename lazy<T, Lazy>::type;
+}  // namespace walker::detail

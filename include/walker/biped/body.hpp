@@ -6,6 +6,7 @@
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/linalg/skew.hpp>
 #include <walker/instance.hpp>
 
 #include <Eigen/Cholesky>
@@ -68,11 +69,7 @@ void BasicBody<Lazy>::validate() const {
 }
 
 /// [a]×: the cross-product matrix, [a]× b = a × b.
-inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d m;
-  m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return m;
-}
+inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) { return linalg::skew(a); }
 
 /// Q(q) for q = (w, x, y, z), normalised first (§2: v_fixed = Q v_body).
 template <class = void>

@@ -56,15 +56,7 @@ SuspensionState BasicSuspensionTrajectory<Lazy>::operator()(double t) const {
 }
 
 namespace detail {
-/// T, spelled as a type that depends on Lazy. The heaviest bodies declare their locals with it
-/// (same types, same code): expressions on them are then dependent, so a translation unit that
-/// only includes the header does not even instantiate Eigen's expression classes for them.
-template <class T, class Lazy>
-struct lazy {
-  using type = T;
-};
-template <class T, class Lazy>
-using lazy_t = typename lazy<T, Lazy>::type;
+using walker::detail::lazy_t;  // walker/instance.hpp
 
 template <class = void>
 void require_finite3(const Eigen::Vector3d& v, const char* where, const char* name) {

@@ -150,14 +150,6 @@ struct QepResult {
   double mass_rcond = 0;                    ///< reciprocal 1-norm condition estimate of M
 };
 
-namespace detail {
-/// T itself, named through Lazy (a type that depends on a template parameter only formally).
-template <class T, class Lazy>
-struct LazyType {
-  using type = T;
-};
-}  // namespace detail
-
 /// Reusable QEP workspace for sweeps. Two ways to use it:
 ///   * compute(M, D, K, opts): one problem (factorises M each time);
 ///   * set_mass_damping(M, D) once, then compute_stiffness(K, opts) or
@@ -720,10 +712,10 @@ class BasicQuadraticEigenSolver {
   // Eigen's MatrixXd, VectorXd, MatrixXcd, VectorXcd, spelled through Lazy: the member bodies
   // that use the workspace are then analysed where the class is instantiated, not in every
   // file that includes this header.
-  using Mat = typename detail::LazyType<Eigen::MatrixXd, Lazy>::type;
-  using Vec = typename detail::LazyType<Eigen::VectorXd, Lazy>::type;
-  using CMat = typename detail::LazyType<Eigen::MatrixXcd, Lazy>::type;
-  using CVec = typename detail::LazyType<Eigen::VectorXcd, Lazy>::type;
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  using CMat = walker::detail::lazy_t<Eigen::MatrixXcd, Lazy>;
+  using CVec = walker::detail::lazy_t<Eigen::VectorXcd, Lazy>;
   Index cap_ = -1;
   bool has_md_ = false;
   Mat M_, D_, K_, MinvD_;
