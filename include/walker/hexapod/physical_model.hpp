@@ -25,7 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,26 +83,40 @@ struct PhysicalHexapod {
 };
 
 namespace detail {
-inline void require_finite_scalar(double x, const std::string& who, const char* name) {
+// `who` is a message prefix streamed only when a check fails (ArgContext, LegWho, a string).
+template <class Who>
+void require_finite_scalar(double x, const Who& who, const char* name) {
   require(std::isfinite(x), who, "'", name, "' is not finite (", x, ")");
 }
-inline void require_positive_scalar(double x, const std::string& who, const char* name) {
+template <class Who>
+void require_positive_scalar(double x, const Who& who, const char* name) {
   require(std::isfinite(x) && x > 0, who, "'", name, "' must be finite and > 0, got ", x);
 }
-inline void require_nonnegative_scalar(double x, const std::string& who, const char* name) {
+template <class Who>
+void require_nonnegative_scalar(double x, const Who& who, const char* name) {
   require(std::isfinite(x) && x >= 0, who, "'", name, "' must be finite and >= 0, got ", x);
 }
-inline void require_finite_vec(const Eigen::Vector3d& v, const std::string& who,
-                               const char* name) {
+template <class Who>
+void require_finite_vec(const Eigen::Vector3d& v, const Who& who, const char* name) {
   for (int i = 0; i < 3; ++i)
     require(std::isfinite(v[i]), who, "'", name, "' entry ", i, " is not finite (", v[i], ")");
+}
+/// The prefix "where: argument 'legs': leg i: " of validate(PhysicalLeg) (no "leg i: " for
+/// index < 0), streamed only on failure.
+struct LegWho {
+  const char* where;
+  int index;
+};
+inline std::ostream& operator<<(std::ostream& os, const LegWho& w) {
+  os << arg_context(w.where, "legs");
+  if (w.index >= 0) os << "leg " << w.index << ": ";
+  return os;
 }
 }  // namespace detail
 
 /// Validate one leg (InvalidArgument naming `where`, the leg index and the field).
 inline void validate(const PhysicalLeg& leg, const char* where = "validate", int index = -1) {
-  const std::string who = arg_context(where, "legs").str() +
-                          (index >= 0 ? "leg " + std::to_string(index) + ": " : std::string());
+  const detail::LegWho who{where, index};
   detail::require_finite_vec(leg.suspension, who, "suspension");
   require(leg.side == 1.0 || leg.side == -1.0, who, "'side' must be +1 or -1, got ", leg.side);
   detail::require_nonnegative_scalar(leg.l0, who, "l0");
@@ -132,7 +146,7 @@ inline void validate(const PhysicalLeg& leg, const char* where = "validate", int
 template <class = void>
 void validate(const PhysicalHexapod& h) {
   constexpr const char* where = "PhysicalHexapod";
-  const std::string body = arg_context(where, "body");
+  const ArgContext body = arg_context(where, "body");
   detail::require_positive_scalar(h.body.mass, body, "mass");
   detail::require_finite_vec(h.body.com, body, "com");
   const Eigen::Matrix3d& I = h.body.inertia;
@@ -150,7 +164,7 @@ void validate(const PhysicalHexapod& h) {
   require(h.legs.size() >= 3, arg_context(where, "legs"), "at least 3 legs are needed, got ",
           h.legs.size());
   for (std::size_t i = 0; i < h.legs.size(); ++i) validate(h.legs[i], where, static_cast<int>(i));
-  const std::string sen = arg_context(where, "sensor");
+  const ArgContext sen = arg_context(where, "sensor");
   if (h.sensor.model == SensorModel::ShankDiagonal) {
     detail::require_positive_scalar(h.sensor.c_axial, sen, "c_axial");
     detail::require_positive_scalar(h.sensor.c_lateral, sen, "c_lateral");
@@ -203,13 +217,20 @@ struct LegStance {
 };
 
 namespace detail {
-inline std::string stance_who(const char* where, int index, double reach, double depth) {
-  std::ostringstream os;
-  os.precision(17);
-  os << where << ": leg";
-  if (index >= 0) os << ' ' << index;
-  os << ", stance (reach = " << reach << ", depth = " << depth << "): ";
-  return os.str();
+/// The prefix "where: leg i, stance (reach = r, depth = d): " of the stance errors (no " i"
+/// for index < 0), streamed (17 digits, as fail()) only when a check fails.
+struct StanceWho {
+  const char* where;
+  int index;
+  double reach, depth;
+};
+inline std::ostream& operator<<(std::ostream& os, const StanceWho& w) {
+  const std::streamsize precision = os.precision(17);
+  os << w.where << ": leg";
+  if (w.index >= 0) os << ' ' << w.index;
+  os << ", stance (reach = " << w.reach << ", depth = " << w.depth << "): ";
+  os.precision(precision);
+  return os;
 }
 }  // namespace detail
 
@@ -224,20 +245,21 @@ inline std::string stance_who(const char* where, int index, double reach, double
 ///                     accepted — stated behaviour, issue 9: a stance 1e-9 m from a singular
 ///                     set is rejected with the default options);
 ///   NumericalError  — J_f numerically singular (|det J_f| / (l0 + l1 + l2)³ below opt.min_jacobian_det).
+/// leg_stance_into() writes the stance into `st` and allocates nothing unless it throws (the
+/// per-tick kernel of StanceWorkspace); leg_stance() returns it.
 template <class = void>
-LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                     const StanceOptions& opt = {}, int index = -1) {
+void leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
+                     const StanceOptions& opt, int index, LegStance& st) {
   constexpr const char* where = "leg_stance";
   require(std::isfinite(opt.min_distance) && opt.min_distance >= 0 &&
               std::isfinite(opt.min_jacobian_det) && opt.min_jacobian_det >= 0,
           arg_context(where, "opt"), "tolerances must be finite and >= 0, got min_distance = ",
           opt.min_distance, ", min_jacobian_det = ", opt.min_jacobian_det);
-  require(std::isfinite(reach) && std::isfinite(depth), detail::stance_who(where, index, reach, depth),
+  require(std::isfinite(reach) && std::isfinite(depth), detail::StanceWho{where, index, reach, depth},
           "reach and depth must be finite");
   const double sg = leg.side;
   const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
   const double ce = std::cos(leg.l0_elevation), se = std::sin(leg.l0_elevation);
-  LegStance st;
   st.reach = reach;
   st.depth = depth;
   st.p1 = leg.suspension;
@@ -252,15 +274,15 @@ LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBra
   const double tol = opt.min_distance * (leg.l1 + leg.l2);
   auto check = [&](double d, const char* name, const char* set) {
     if (d == 0)  // reachable, but exactly on the singular set (issue 9: was "unreachable")
-      fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
+      fail<InvalidArgument>(detail::StanceWho{where, index, reach, depth},
                             "singular stance: the foot is exactly on the singular set, ", name,
                             " = 0 (", set, ")");
     if (d < 0)
-      fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
+      fail<InvalidArgument>(detail::StanceWho{where, index, reach, depth},
                             "foot unreachable: outside the open workspace, ", name, " = ", d,
                             " < 0 (", set, ")");
     if (d < tol)
-      fail<InvalidArgument>(detail::stance_who(where, index, reach, depth),
+      fail<InvalidArgument>(detail::StanceWho{where, index, reach, depth},
                             "near-singular stance: distance ", name, " = ", d, " to the ", set,
                             " is below the tolerance ", tol);
   };
@@ -285,12 +307,19 @@ LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBra
   const double scale = leg.l0 + leg.l1 + leg.l2;
   const double scaled = std::abs(det) / (scale * scale * scale);
   if (!(scaled >= opt.min_jacobian_det))
-    fail<NumericalError>(detail::stance_who(where, index, reach, depth),
+    fail<NumericalError>(detail::StanceWho{where, index, reach, depth},
                          "foot Jacobian J_f is numerically singular (det = ", det,
                          ", |det| / (l0 + l1 + l2)^3 = ", scaled, " < ", opt.min_jacobian_det,
                          "; distances d_axis = ", st.d_axis, ", d_out = ", st.d_out,
                          ", d_in = ", st.d_in, ")");
   st.Jf_inv = st.Jf.inverse();
+}
+
+template <class = void>
+LegStance leg_stance(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
+                     const StanceOptions& opt = {}, int index = -1) {
+  LegStance st;
+  leg_stance_into(leg, reach, depth, knee, opt, index, st);
   return st;
 }
 
@@ -543,6 +572,9 @@ PhysicalHexapod msu_hexapod(const MsuOptions& o = {}) {
 // ---- compiled instances (walker/instance.hpp) -----------------------------------------------
 
 WALKER_INSTANCE(hexapod_physical_model, void validate<>(const PhysicalHexapod&))
+WALKER_INSTANCE(hexapod_physical_model,
+                void leg_stance_into<>(const PhysicalLeg&, double, double, KneeBranch,
+                                       const StanceOptions&, int, LegStance&))
 WALKER_INSTANCE(hexapod_physical_model,
                 LegStance leg_stance<>(const PhysicalLeg&, double, double, KneeBranch,
                                        const StanceOptions&, int))

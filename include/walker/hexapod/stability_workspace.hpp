@@ -207,52 +207,6 @@ void BasicSmallMotionMatrices<Lazy>::assign(const SmallMotionModel& model) {
 
 // ---- the physical hexapod at a new stance ---------------------------------------------------
 
-namespace detail {
-/// The numbers of leg_stance() (§6.2) into `st`, by the same operations, without allocating
-/// (leg_stance() builds its error-message prefixes eagerly, i.e. allocates on every call);
-/// false where leg_stance() would throw (the caller then re-runs build_model() for the
-/// exception and its message).
-template <class = void>
-bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                     const StanceOptions& opt, LegStance& st) {
-  if (!(std::isfinite(reach) && std::isfinite(depth))) return false;
-  const double sg = leg.side;
-  const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
-  const double ce = std::cos(leg.l0_elevation), se = std::sin(leg.l0_elevation);
-  st.reach = reach;
-  st.depth = depth;
-  st.p1 = leg.suspension;
-  st.foot = leg.suspension + reach * eo - depth * ez;
-  st.p2 = leg.suspension + leg.l0 * (ce * eo + se * ez);
-  const double u = reach - leg.l0 * ce, v = -depth - leg.l0 * se;
-  st.s = std::hypot(u, v);
-  st.d_axis = reach;
-  st.d_out = leg.l1 + leg.l2 - st.s;
-  st.d_in = st.s - std::abs(leg.l1 - leg.l2);
-  const double tol = opt.min_distance * (leg.l1 + leg.l2);
-  for (double d : {st.d_axis, st.d_out, st.d_in})
-    if (d <= 0 || d < tol) return false;
-  const double psi = std::atan2(v, u);
-  const double cb = std::clamp(
-      (leg.l1 * leg.l1 + st.s * st.s - leg.l2 * leg.l2) / (2 * leg.l1 * st.s), -1.0, 1.0);
-  const double beta = std::acos(cb);
-  const double th2abs = knee == KneeBranch::Up ? psi + beta : psi - beta;
-  st.p3 = st.p2 + leg.l1 * (std::cos(th2abs) * eo + std::sin(th2abs) * ez);
-  const double alpha = std::atan2(v - leg.l1 * std::sin(th2abs), u - leg.l1 * std::cos(th2abs));
-  constexpr double pi = 3.141592653589793238462643383279;
-  const double th3 = std::remainder(alpha - th2abs, 2 * pi);
-  st.theta << 0, std::remainder(th2abs - leg.l0_elevation, 2 * pi), th3;
-  st.Jf.col(0) = ez.cross(st.foot - st.p1);
-  st.Jf.col(1) = n.cross(st.foot - st.p2);
-  st.Jf.col(2) = n.cross(st.foot - st.p3);
-  const double det = st.Jf.determinant();
-  const double scale = leg.l0 + leg.l1 + leg.l2;
-  if (!(std::abs(det) / (scale * scale * scale) >= opt.min_jacobian_det)) return false;
-  st.Jf_inv = st.Jf.inverse();
-  return true;
-}
-}  // namespace detail
-
 /// build_model(machine, reach, depth, stance_legs, opt) (hexapod.md §6.2–§6.5) for a fixed
 /// machine and stance set, into preallocated storage: construct once (validates and
 /// allocates), then update(reach, depth) per stance — every foot at f = s_i + ρ e_o − h e_z,
@@ -293,7 +247,7 @@ class BasicStanceWorkspace {
     for (int i = 0; i < nl; ++i) {
       const auto u = static_cast<std::size_t>(i);
       const PhysicalLeg& leg = machine_.legs[u];
-      if (!detail::leg_stance_into(leg, reach, depth, machine_.knee, opt_, stances_[u])) return false;
+      leg_stance_into(leg, reach, depth, machine_.knee, opt_, i, stances_[u]);  // throws
       const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
       A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
       if (!in_stance_[u]) A += leg_mass_matrix(leg, stances_[u]).topLeftCorner<6, 6>();  // swing
@@ -724,9 +678,6 @@ StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const SmallMotionModel& 
 // ---- compiled instances (walker/instance.hpp) -----------------------------------------------
 
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicSmallMotionMatrices<void>)
-WALKER_INSTANCE(hexapod_stability_workspace,
-                bool detail::leg_stance_into<>(const PhysicalLeg&, double, double, KneeBranch,
-                                               const StanceOptions&, LegStance&))
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStanceWorkspace<void>)
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicMetelitsynWorkspace<void>)
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStabilityWorkspace<void>)
