@@ -21,6 +21,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <string>
@@ -165,6 +166,129 @@ class SmallMotionModel {
   Matrix6d Lsum_, Aq_, AF_, Bq_, Gq_;
 };
 
+namespace detail {
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Matrix36d = Eigen::Matrix<double, 3, 6>;
+
+// The one implementation of the model's aggregates, symmetric-form blocks and the two
+// validation checks that depend on the legs jointly: SmallMotionModel's constructor and
+// accessors call them on freshly allocated storage, BasicSmallMotionMatrices /
+// BasicStanceWorkspace (stability_workspace.hpp) on preallocated storage. None allocates
+// unless it throws.
+
+/// The aggregates of hexapod.md §4.2 / (2.10) from A, the legs and their L_i:
+/// Σ L_i'L_i, A_q, A_F, B_q, G_q (symmetric ones symmetrised, linalg::sym).
+template <class = void>
+void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
+                      const std::vector<Matrix36d>& L, Matrix6d& Lsum, Matrix6d& Aq,
+                      Matrix6d& AF, Matrix6d& Bq, Matrix6d& Gq) {
+  Lsum.setZero();
+  Aq = A;
+  AF = A;
+  Bq.setZero();
+  Gq.setZero();
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const Matrix36d& Li = L[i];
+    const Leg& leg = legs[i];
+    Lsum += Li.transpose() * Li;
+    Aq += Li.transpose() * leg.A0 * Li;
+    AF += Li.transpose() * leg.A_star;
+    Bq += Li.transpose() * leg.B0 * Li;
+    Gq += Li.transpose() * leg.G * Li;
+  }
+  Lsum = linalg::sym(Lsum);
+  Aq = linalg::sym(Aq);
+  Bq = linalg::sym(Bq);
+  Gq = linalg::sym(Gq);
+}
+
+/// The nonzero blocks of the mass matrix M of the given form (hexapod.md §3) into M
+/// (n x n; the structurally zero blocks are not written).
+template <class = void>
+void mass_blocks(Form form, const Matrix6d& Aq, const Matrix6d& AF, const std::vector<Leg>& legs,
+                 const std::vector<Matrix36d>& L, Eigen::MatrixXd& M) {
+  using Matrix63d = Eigen::Matrix<double, 6, 3>;
+  const bool paper = form == Form::Paper;
+  M.topLeftCorner<6, 6>() = paper ? AF : Aq;              // A_F | A_q
+  for (std::size_t j = 0; j < legs.size(); ++j) {
+    const Leg& leg = legs[j];
+    const Matrix36d& Lj = L[j];
+    const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
+    M.block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.A + leg.A_star.transpose())
+                                : Matrix63d(leg.A_star.transpose() - Lj.transpose() * leg.A0);
+    M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
+    M.block<3, 3>(c, c) = leg.A + leg.A0;
+  }
+}
+
+/// The nonzero blocks of the damping matrix D of the given form (hexapod.md §3) into D.
+template <class = void>
+void damping_blocks(Form form, const Matrix6d& Bq, const std::vector<Leg>& legs,
+                    const std::vector<Matrix36d>& L, Eigen::MatrixXd& D) {
+  using Matrix63d = Eigen::Matrix<double, 6, 3>;
+  const bool paper = form == Form::Paper;
+  if (!paper) D.topLeftCorner<6, 6>() = Bq;
+  for (std::size_t j = 0; j < legs.size(); ++j) {
+    const Leg& leg = legs[j];
+    const Matrix36d& Lj = L[j];
+    const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
+    D.block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.B)
+                                : Matrix63d(-Lj.transpose() * leg.B0);
+    D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
+    D.block<3, 3>(c, c) = leg.B + leg.B0;
+  }
+}
+
+/// The nonzero blocks of K(k) = K0 + k K1 of the given form (hexapod.md §3) into K0, K1.
+template <class = void>
+void stiffness_blocks(Form form, const Matrix6d& Gq, const std::vector<Leg>& legs,
+                      const std::vector<Matrix36d>& L, Eigen::MatrixXd& K0,
+                      Eigen::MatrixXd& K1) {
+  const bool paper = form == Form::Paper;
+  if (!paper) K0.topLeftCorner<6, 6>() = Gq;
+  for (std::size_t j = 0; j < legs.size(); ++j) {
+    const Leg& leg = legs[j];
+    const Matrix36d& Lj = L[j];
+    const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
+    if (paper) {
+      K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
+    } else {
+      K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
+      K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
+    }
+    K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
+    K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
+    K1.block<3, 3>(c, c) = leg.C;
+  }
+}
+
+/// SmallMotionModel's rank check of the foot-point inertia Σ L_i'L_i (InvalidArgument
+/// "SmallMotionModel: argument 'legs': ..." when λmin <= rank λmax: collinear feet).
+template <class = void>
+void require_foot_inertia_rank(const Matrix6d& Lsum, double rank) {
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum, Eigen::EigenvaluesOnly);
+  const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
+  require(lmin > rank * lmax, arg_context("SmallMotionModel", "legs"),
+          "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
+          lmax, "): the feet are collinear (or the explicit L_i are degenerate); rank 6 "
+          "needs at least 3 non-collinear feet");
+}
+
+/// SmallMotionModel's check that M_s is positive definite (linalg::is_positive_definite: the
+/// Cholesky factorisation of sym(M_s), computed into `llt`, succeeds with a positive
+/// diagonal); InvalidArgument "SmallMotionModel: argument 'legs': ..." otherwise.
+template <class = void>
+void require_mass_positive_definite(const Eigen::MatrixXd& Ms,
+                                    Eigen::LLT<Eigen::MatrixXd>& llt) {
+  llt.compute(0.5 * Ms + 0.5 * Ms.transpose());  // sym(M_s) (linalg::sym), into llt's storage
+  if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().array() > 0).all())
+    fail<InvalidArgument>(arg_context("SmallMotionModel", "legs"),
+                          "the kinetic-energy matrix M_s of (1.2) in (q', y') is not "
+                          "positive definite (smallest eigenvalue ",
+                          linalg::lambda_min(Ms), "): the cross terms A_i^* are too large");
+}
+}  // namespace detail
+
 template <class>
 SmallMotionModel::SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs,
                                    ModelTolerances tol)
@@ -216,40 +340,13 @@ SmallMotionModel::SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs,
     spd(leg.G, "G");
     L_.push_back(leg.has_L ? leg.L : foot_L(leg.r));
   }
-  // Aggregates (hexapod.md §4.2).
-  Lsum_.setZero();
-  Aq_ = A_;
-  AF_ = A_;
-  Bq_.setZero();
-  Gq_.setZero();
-  for (std::size_t i = 0; i < legs_.size(); ++i) {
-    const Matrix36d& Li = L_[i];
-    const Leg& leg = legs_[i];
-    Lsum_ += Li.transpose() * Li;
-    Aq_ += Li.transpose() * leg.A0 * Li;
-    AF_ += Li.transpose() * leg.A_star;
-    Bq_ += Li.transpose() * leg.B0 * Li;
-    Gq_ += Li.transpose() * leg.G * Li;
-  }
-  Lsum_ = linalg::sym(Lsum_);
-  Aq_ = linalg::sym(Aq_);
-  Bq_ = linalg::sym(Bq_);
-  Gq_ = linalg::sym(Gq_);
-  {
-    Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum_, Eigen::EigenvaluesOnly);
-    const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
-    require(lmin > tol_.rank * lmax, arg_context(where, "legs"),
-            "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
-            lmax, "): the feet are collinear (or the explicit L_i are degenerate); rank 6 "
-            "needs at least 3 non-collinear feet");
-  }
+  // Aggregates (hexapod.md §4.2) and the joint checks of the legs.
+  detail::model_aggregates(A_, legs_, L_, Lsum_, Aq_, AF_, Bq_, Gq_);
+  detail::require_foot_inertia_rank(Lsum_, tol_.rank);
   {
     const Eigen::MatrixXd Ms = mass_matrix(Form::Symmetric);
-    if (!linalg::is_positive_definite(Ms))
-      fail<InvalidArgument>(arg_context(where, "legs"),
-                            "the kinetic-energy matrix M_s of (1.2) in (q', y') is not "
-                            "positive definite (smallest eigenvalue ",
-                            linalg::lambda_min(Ms), "): the cross terms A_i^* are too large");
+    Eigen::LLT<Eigen::MatrixXd> llt(Ms.rows());
+    detail::require_mass_positive_definite(Ms, llt);
   }
 }
 
@@ -271,22 +368,7 @@ AffineStiffness SmallMotionModel::stiffness(Form form) const {
   AffineStiffness s;
   s.K0 = Eigen::MatrixXd::Zero(n, n);
   s.K1 = Eigen::MatrixXd::Zero(n, n);
-  const bool paper = form == Form::Paper;
-  if (!paper) s.K0.topLeftCorner<6, 6>() = Gq_;
-  for (Eigen::Index j = 0; j < num_legs(); ++j) {
-    const Leg& leg = legs_[static_cast<std::size_t>(j)];
-    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-    const Eigen::Index c = 6 + 3 * j;
-    if (paper) {
-      s.K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
-    } else {
-      s.K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
-      s.K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
-    }
-    s.K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
-    s.K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
-    s.K1.block<3, 3>(c, c) = leg.C;
-  }
+  detail::stiffness_blocks(form, Gq_, legs_, L_, s.K0, s.K1);
   return s;
 }
 
@@ -294,17 +376,7 @@ template <class>
 Eigen::MatrixXd SmallMotionModel::mass_matrix(Form form) const {
   const Eigen::Index n = dimension();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-  const bool paper = form == Form::Paper;
-  M.topLeftCorner<6, 6>() = paper ? AF_ : Aq_;              // A_F | A_q
-  for (Eigen::Index j = 0; j < num_legs(); ++j) {
-    const Leg& leg = legs_[static_cast<std::size_t>(j)];
-    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-    const Eigen::Index c = 6 + 3 * j;
-    M.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.A + leg.A_star.transpose())
-                                : Matrix<6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
-    M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
-    M.block<3, 3>(c, c) = leg.A + leg.A0;
-  }
+  detail::mass_blocks(form, Aq_, AF_, legs_, L_, M);
   return M;
 }
 
@@ -312,17 +384,7 @@ template <class>
 Eigen::MatrixXd SmallMotionModel::damping_matrix(Form form) const {
   const Eigen::Index n = dimension();
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
-  const bool paper = form == Form::Paper;
-  if (!paper) D.topLeftCorner<6, 6>() = Bq_;
-  for (Eigen::Index j = 0; j < num_legs(); ++j) {
-    const Leg& leg = legs_[static_cast<std::size_t>(j)];
-    const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-    const Eigen::Index c = 6 + 3 * j;
-    D.block<6, 3>(0, c) = paper ? Matrix<6, 3>(Lj.transpose() * leg.B)
-                                : Matrix<6, 3>(-Lj.transpose() * leg.B0);
-    D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
-    D.block<3, 3>(c, c) = leg.B + leg.B0;
-  }
+  detail::damping_blocks(form, Bq_, legs_, L_, D);
   return D;
 }
 
@@ -346,6 +408,32 @@ Eigen::MatrixXd SmallMotionModel::input_matrix(Form form) const {
   return F;
 }
 
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::model_aggregates<>(const detail::Matrix6d&, const std::vector<Leg>&,
+                                                const std::vector<detail::Matrix36d>&,
+                                                detail::Matrix6d&, detail::Matrix6d&,
+                                                detail::Matrix6d&, detail::Matrix6d&,
+                                                detail::Matrix6d&))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::mass_blocks<>(Form, const detail::Matrix6d&,
+                                           const detail::Matrix6d&, const std::vector<Leg>&,
+                                           const std::vector<detail::Matrix36d>&,
+                                           Eigen::MatrixXd&))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::damping_blocks<>(Form, const detail::Matrix6d&,
+                                              const std::vector<Leg>&,
+                                              const std::vector<detail::Matrix36d>&,
+                                              Eigen::MatrixXd&))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::stiffness_blocks<>(Form, const detail::Matrix6d&,
+                                                const std::vector<Leg>&,
+                                                const std::vector<detail::Matrix36d>&,
+                                                Eigen::MatrixXd&, Eigen::MatrixXd&))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::require_foot_inertia_rank<>(const detail::Matrix6d&, double))
+WALKER_INSTANCE(hexapod_small_motion_model,
+                void detail::require_mass_positive_definite<>(const Eigen::MatrixXd&,
+                                                              Eigen::LLT<Eigen::MatrixXd>&))
 WALKER_INSTANCE(hexapod_small_motion_model,
                 SmallMotionModel::SmallMotionModel(const Matrix6d&, std::vector<Leg>,
                                                    ModelTolerances))

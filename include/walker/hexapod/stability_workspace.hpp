@@ -105,53 +105,14 @@ class BasicSmallMotionMatrices {
   template <class>
   friend class BasicStanceWorkspace;
 
-  // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's constructor).
-  void aggregate() {
-    Lsum_.setZero();
-    Aq_ = A_;
-    AF_ = A_;
-    Bq_.setZero();
-    Gq_.setZero();
-    for (std::size_t i = 0; i < legs_.size(); ++i) {
-      const Matrix36d& Li = L_[i];
-      const Leg& leg = legs_[i];
-      Lsum_ += Li.transpose() * Li;
-      Aq_ += Li.transpose() * leg.A0 * Li;
-      AF_ += Li.transpose() * leg.A_star;
-      Bq_ += Li.transpose() * leg.B0 * Li;
-      Gq_ += Li.transpose() * leg.G * Li;
-    }
-    symmetrise(Lsum_);
-    symmetrise(Aq_);
-    symmetrise(Bq_);
-    symmetrise(Gq_);
-  }
-  static void symmetrise(Matrix6d& X) {  // X <- sym X = (X + X')/2 (linalg::sym)
-    const Matrix6d S = (X + X.transpose()) / 2.0;
-    X = S;
-  }
+  // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's kernel).
+  void aggregate() { detail::model_aggregates(A_, legs_, L_, Lsum_, Aq_, AF_, Bq_, Gq_); }
 
-  // The nonzero blocks of M_s, D_s, K0, K1 (hexapod.md §3, symmetric-form table).
+  // The nonzero blocks of M_s, D_s, K0, K1 (hexapod.md §3; SmallMotionModel's kernels).
   void assemble_blocks() {
-    M_.topLeftCorner<6, 6>() = Aq_;
-    D_.topLeftCorner<6, 6>() = Bq_;
-    K0_.topLeftCorner<6, 6>() = Gq_;
-    for (Index j = 0; j < N_; ++j) {
-      const Leg& leg = legs_[static_cast<std::size_t>(j)];
-      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-      const Index c = 6 + 3 * j;
-      M_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
-      M_.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;  // A_i^* - A_i^0 L_i
-      M_.block<3, 3>(c, c) = leg.A + leg.A0;
-      D_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(-Lj.transpose() * leg.B0);
-      D_.block<3, 6>(c, 0) = -leg.B0 * Lj;  // -B_i^0 L_i
-      D_.block<3, 3>(c, c) = leg.B + leg.B0;
-      K0_.block<6, 3>(0, c) = -Lj.transpose() * leg.G;  // -L_j'(G_j + k C_j)
-      K1_.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
-      K0_.block<3, 6>(c, 0) = -leg.G * Lj;  // -G_i L_i
-      K0_.block<3, 3>(c, c) = leg.C + leg.G;  // (1+k)C_i + G_i
-      K1_.block<3, 3>(c, c) = leg.C;
-    }
+    detail::mass_blocks(Form::Symmetric, Aq_, AF_, legs_, L_, M_);
+    detail::damping_blocks(Form::Symmetric, Bq_, legs_, L_, D_);
+    detail::stiffness_blocks(Form::Symmetric, Gq_, legs_, L_, K0_, K1_);
   }
 
   Index N_ = 0;
@@ -241,7 +202,7 @@ class BasicStanceWorkspace {
   const PhysicalHexapod& machine() const { return machine_; }
 
  private:
-  bool try_update(double reach, double depth) {
+  void try_update(double reach, double depth) {
     const int nl = static_cast<int>(machine_.legs.size());
     Matrix6d A = body_A_;
     for (int i = 0; i < nl; ++i) {
@@ -275,21 +236,15 @@ class BasicStanceWorkspace {
     }
     matrices_.A_ = (0.5 * (A + A.transpose())).eval();  // §9 (build_model)
     matrices_.aggregate();
-    // SmallMotionModel's validation that can fail for a physical machine: rank of Σ L_i'L_i
-    // (collinear feet) and M_s > 0 (the per-leg matrices are SPD / PSD by construction).
-    {
-      const Eigen::SelfAdjointEigenSolver<Matrix6d> es(matrices_.Lsum_, Eigen::EigenvaluesOnly);
-      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
-      if (!(lmin > ModelTolerances{}.rank * lmax)) return false;
-    }
+    // SmallMotionModel's validation that can fail for a physical machine (its kernels, its
+    // messages): rank of Σ L_i'L_i (collinear feet) and M_s > 0 (the per-leg matrices are
+    // SPD / PSD by construction).
+    detail::require_foot_inertia_rank(matrices_.Lsum_, ModelTolerances{}.rank);
     matrices_.assemble_blocks();
-    ms_llt_.compute(matrices_.M_);  // reads the lower triangle (as is_positive_definite(sym M_s))
-    if (ms_llt_.info() != Eigen::Success || !(ms_llt_.matrixLLT().diagonal().array() > 0).all())
-      return false;
+    detail::require_mass_positive_definite(matrices_.M_, ms_llt_);
     d_axis_ = da;
     d_out_ = dout;
     d_in_ = din;
-    return true;
   }
 
   PhysicalHexapod machine_;
@@ -338,11 +293,7 @@ BasicStanceWorkspace<Lazy>::BasicStanceWorkspace(const PhysicalHexapod& machine,
 template <class Lazy>
 const BasicSmallMotionMatrices<Lazy>& BasicStanceWorkspace<Lazy>::update(double reach,
                                                                          double depth) {
-  if (!try_update(reach, depth)) {
-    (void)build_model(machine_, reach, depth, stance_, opt_);  // throws the library's error
-    fail<NumericalError>("StanceWorkspace::update: stance (reach = ", reach, ", depth = ",
-                         depth, ") failed a check that build_model() passes");
-  }
+  try_update(reach, depth);  // throws build_model()'s errors
   return matrices_;
 }
 
