@@ -453,6 +453,59 @@ Eigen::Matrix<double, 6, 6> body_inertia(const PhysicalBody& b) {
   return A;
 }
 
+/// Minima over the stance legs of the distances to the singular sets (§6.2) [m].
+struct StanceDistances {
+  double d_axis, d_out, d_in;
+};
+
+namespace detail {
+/// The one stance assembly (§6.2–§6.5) of build_model() and StanceWorkspace::update(), into
+/// caller storage: every machine leg's stance into stances[i] (leg_stance_into(), its errors),
+/// the body matrix A (in: body_inertia(h.body); out: A + Σ_all M1 L_s'L_s + Σ_swing
+/// M_leg[q,q] + Σ_stance A^(i), symmetrised §9), stance leg t into legs[t] (r = foot, no
+/// explicit L). in_stance[i]: whether machine leg i is in stance_legs. Sizes: stances =
+/// h.legs, legs = stance_legs. Allocates nothing unless it throws.
+template <class = void>
+StanceDistances assemble_stance(const PhysicalHexapod& h, double reach, double depth,
+                                const std::vector<int>& stance_legs,
+                                const std::vector<char>& in_stance, const StanceOptions& opt,
+                                std::vector<LegStance>& stances, Eigen::Matrix<double, 6, 6>& A,
+                                std::vector<Leg>& legs) {
+  const int nl = static_cast<int>(h.legs.size());
+  for (int i = 0; i < nl; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const PhysicalLeg& leg = h.legs[u];
+    leg_stance_into(leg, reach, depth, h.knee, opt, i, stances[u]);
+    const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
+    A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
+    if (!in_stance[u])
+      A += leg_mass_matrix(leg, stances[u]).topLeftCorner<6, 6>();  // swing leg, rigid
+  }
+  double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
+  for (std::size_t t = 0; t < stance_legs.size(); ++t) {
+    const auto u = static_cast<std::size_t>(stance_legs[t]);
+    const LegStance& st = stances[u];
+    const LegMatrices m = stance_leg_matrices(h.legs[u], st, h.sensor);
+    A += m.A_leg;
+    Leg& leg = legs[t];
+    leg.r = st.foot;
+    leg.has_L = false;
+    leg.A = m.A;
+    leg.A0 = m.A0;
+    leg.A_star = m.A_star;
+    leg.B = m.B;
+    leg.B0 = m.B0;
+    leg.C = m.C;
+    leg.G = m.G;
+    da = std::min(da, st.d_axis);
+    dout = std::min(dout, st.d_out);
+    din = std::min(din, st.d_in);
+  }
+  A = (0.5 * (A + A.transpose())).eval();  // §9
+  return StanceDistances{da, dout, din};
+}
+}  // namespace detail
+
 /// Build the small-motion model (1.6) of the machine at the stance (reach, depth) — the same for
 /// every leg, left/right legs mirror images (§6.1) — with the given stance legs (0-based,
 /// distinct, >= 3); the other legs swing, frozen at the same joint angles and rigid with the body.
@@ -474,41 +527,13 @@ BuiltModel build_model(const PhysicalHexapod& h, double reach, double depth,
             i, " listed twice");
     in_stance[static_cast<std::size_t>(i)] = 1;
   }
-  std::vector<LegStance> stances;
-  stances.reserve(h.legs.size());
+  std::vector<LegStance> stances(h.legs.size());
+  std::vector<Leg> legs(stance_legs.size());
   Eigen::Matrix<double, 6, 6> A = body_inertia(h.body);
-  for (int i = 0; i < nl; ++i) {
-    const PhysicalLeg& leg = h.legs[static_cast<std::size_t>(i)];
-    stances.push_back(leg_stance(leg, reach, depth, h.knee, opt, i));
-    const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
-    A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
-    if (!in_stance[static_cast<std::size_t>(i)])
-      A += leg_mass_matrix(leg, stances.back()).topLeftCorner<6, 6>();  // swing leg, rigid
-  }
-  std::vector<Leg> legs;
-  legs.reserve(stance_legs.size());
-  double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
-  for (int i : stance_legs) {
-    const LegStance& st = stances[static_cast<std::size_t>(i)];
-    const LegMatrices m = stance_leg_matrices(h.legs[static_cast<std::size_t>(i)], st, h.sensor);
-    A += m.A_leg;
-    Leg leg;
-    leg.r = st.foot;
-    leg.A = m.A;
-    leg.A0 = m.A0;
-    leg.A_star = m.A_star;
-    leg.B = m.B;
-    leg.B0 = m.B0;
-    leg.C = m.C;
-    leg.G = m.G;
-    legs.push_back(leg);
-    da = std::min(da, st.d_axis);
-    dout = std::min(dout, st.d_out);
-    din = std::min(din, st.d_in);
-  }
-  A = (0.5 * (A + A.transpose())).eval();  // §9
-  return BuiltModel{SmallMotionModel(A, std::move(legs)), stance_legs, std::move(stances), A, da,
-                    dout, din};
+  const StanceDistances d =
+      detail::assemble_stance(h, reach, depth, stance_legs, in_stance, opt, stances, A, legs);
+  return BuiltModel{SmallMotionModel(A, std::move(legs)), stance_legs, std::move(stances), A,
+                    d.d_axis, d.d_out, d.d_in};
 }
 
 // ---- the MSU machine (§7) -------------------------------------------------------------------
@@ -593,6 +618,11 @@ WALKER_INSTANCE(hexapod_physical_model,
                                                   const SensorSpec&))
 WALKER_INSTANCE(hexapod_physical_model,
                 Eigen::Matrix<double, 6, 6> body_inertia<>(const PhysicalBody&))
+WALKER_INSTANCE(hexapod_physical_model,
+                StanceDistances detail::assemble_stance<>(
+                    const PhysicalHexapod&, double, double, const std::vector<int>&,
+                    const std::vector<char>&, const StanceOptions&, std::vector<LegStance>&,
+                    Eigen::Matrix<double, 6, 6>&, std::vector<Leg>&))
 WALKER_INSTANCE(hexapod_physical_model,
                 BuiltModel build_model<>(const PhysicalHexapod&, double, double,
                                          const std::vector<int>&, const StanceOptions&))

@@ -202,39 +202,13 @@ class BasicStanceWorkspace {
   const PhysicalHexapod& machine() const { return machine_; }
 
  private:
-  void try_update(double reach, double depth) {
-    const int nl = static_cast<int>(machine_.legs.size());
+  void assemble(double reach, double depth) {
     Matrix6d A = body_A_;
-    for (int i = 0; i < nl; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      const PhysicalLeg& leg = machine_.legs[u];
-      leg_stance_into(leg, reach, depth, machine_.knee, opt_, i, stances_[u]);  // throws
-      const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
-      A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
-      if (!in_stance_[u]) A += leg_mass_matrix(leg, stances_[u]).topLeftCorner<6, 6>();  // swing
-    }
-    double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
-    for (std::size_t t = 0; t < stance_.size(); ++t) {
-      const auto u = static_cast<std::size_t>(stance_[t]);
-      const LegStance& st = stances_[u];
-      const LegMatrices m = stance_leg_matrices(machine_.legs[u], st, machine_.sensor);
-      A += m.A_leg;
-      Leg& leg = matrices_.legs_[t];
-      leg.r = st.foot;
-      leg.has_L = false;
-      leg.A = m.A;
-      leg.A0 = m.A0;
-      leg.A_star = m.A_star;
-      leg.B = m.B;
-      leg.B0 = m.B0;
-      leg.C = m.C;
-      leg.G = m.G;
-      matrices_.L_[t] = SmallMotionModel::foot_L(st.foot);
-      da = std::min(da, st.d_axis);
-      dout = std::min(dout, st.d_out);
-      din = std::min(din, st.d_in);
-    }
-    matrices_.A_ = (0.5 * (A + A.transpose())).eval();  // §9 (build_model)
+    const StanceDistances d = detail::assemble_stance(machine_, reach, depth, stance_, in_stance_,
+                                                      opt_, stances_, A, matrices_.legs_);
+    for (std::size_t t = 0; t < stance_.size(); ++t)
+      matrices_.L_[t] = SmallMotionModel::foot_L(matrices_.legs_[t].r);
+    matrices_.A_ = A;
     matrices_.aggregate();
     // SmallMotionModel's validation that can fail for a physical machine (its kernels, its
     // messages): rank of Σ L_i'L_i (collinear feet) and M_s > 0 (the per-leg matrices are
@@ -242,9 +216,9 @@ class BasicStanceWorkspace {
     detail::require_foot_inertia_rank(matrices_.Lsum_, ModelTolerances{}.rank);
     matrices_.assemble_blocks();
     detail::require_mass_positive_definite(matrices_.M_, ms_llt_);
-    d_axis_ = da;
-    d_out_ = dout;
-    d_in_ = din;
+    d_axis_ = d.d_axis;
+    d_out_ = d.d_out;
+    d_in_ = d.d_in;
   }
 
   PhysicalHexapod machine_;
@@ -293,7 +267,7 @@ BasicStanceWorkspace<Lazy>::BasicStanceWorkspace(const PhysicalHexapod& machine,
 template <class Lazy>
 const BasicSmallMotionMatrices<Lazy>& BasicStanceWorkspace<Lazy>::update(double reach,
                                                                          double depth) {
-  try_update(reach, depth);  // throws build_model()'s errors
+  assemble(reach, depth);  // throws build_model()'s errors
   return matrices_;
 }
 
