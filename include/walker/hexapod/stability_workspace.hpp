@@ -8,7 +8,7 @@
 //                        assign(model) copies a validated SmallMotionModel into them.
 //   StanceWorkspace      build_model() (§6.2–§6.5) of a physical hexapod for a stance
 //                        (reach, depth) into a SmallMotionMatrices, for a fixed stance set.
-//   MetelitsynWorkspace  the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
+//   MetelitsynWorkspace  (metelitsyn.hpp) the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
 //                        det(𝒜 w² + ℬ w + 𝒫) = 0 (metelitsyn.hpp) for one size n, and (by
 //                        default) the exact per-eigenvector test b²p > e²a.
 //   StabilityWorkspace   all three per (matrices, k): δ = −max Re z of det(M_s z² + D_s z +
@@ -16,9 +16,14 @@
 //                        companion path), the fast problem (2.4)–(2.5) and (2.7), the slow
 //                        problem (2.10)–(2.11) and (2.12); returns a plain StabilityReport.
 //
-// The numbers are those of the allocating library functions — stability_degree(),
-// fast_metelitsyn(), slow_metelitsyn() on build_model() — computed by the same operations in
-// the same order (the tests compare them to 1e-10, in practice they agree bit for bit). Of the
+// The physics is not repeated here: the workspaces call the library's own non-allocating
+// kernels — leg_stance_into() and detail::assemble_stance() (physical_model.hpp; build_model()
+// calls them too), detail::model_aggregates(), mass/damping/stiffness_blocks(),
+// require_foot_inertia_rank(), require_mass_positive_definite() (small_motion_model.hpp;
+// SmallMotionModel calls them too) and BasicMetelitsynWorkspace (metelitsyn.hpp; metelitsyn()
+// is its allocating wrapper). The numbers are therefore those of stability_degree(),
+// fast_metelitsyn(), slow_metelitsyn() on build_model() (the tests compare them to 1e-10, in
+// practice they agree bit for bit). Of the
 // per-eigenvector test only the verdict and the smallest margin are kept (not the vectors a,
 // b, p, e, exact_margin of MetelitsynMargins).
 //
@@ -30,14 +35,15 @@
 //     leading matrix > 1e-10: M_s, Λ, S G_q S are kinetic-energy or stiffness matrices, SPD);
 //     the QZ fallback would allocate. The eigenvector path of QuadraticEigenSolver allocates
 //     its vector workspace on first use: MetelitsynWorkspace's constructor runs it once;
-//   * errors are thrown only on failure, and messages are built only then (the library's
-//     `require(cond, arg_context(...))` builds its message eagerly, which allocates; the
-//     checks here are written as `if (!cond) fail(...)`). A stance update that fails re-runs
-//     build_model() to throw the library's own exception and message.
+//   * errors are thrown only on failure, and messages are built only then (arg_context() and
+//     the stance prefixes are streamed lazily, so a passing check does not allocate). A stance
+//     update that fails throws the exception and message build_model() throws, from the same
+//     kernels.
 // Not thread-safe: one workspace per thread.
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/hexapod/metelitsyn.hpp>
 #include <walker/hexapod/physical_model.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
 #include <walker/instance.hpp>
@@ -155,7 +161,7 @@ void BasicSmallMotionMatrices<Lazy>::assign(const SmallMotionModel& model) {
     const auto u = static_cast<std::size_t>(j);
     const Leg& leg = model.legs()[u];
     legs_[u] = leg;
-    // (not model.L(j): its range check builds its message eagerly, i.e. allocates)
+    // (the same matrix as model.L(j), without its range check)
     L_[u] = leg.has_L ? leg.L : SmallMotionModel::foot_L(leg.r);
   }
   Lsum_ = model.foot_inertia();
@@ -184,7 +190,7 @@ class BasicStanceWorkspace {
 
   /// The model at the stance (reach, depth) [m] (§6.2): the numbers of
   /// build_model(machine, reach, depth, stance_legs, opt).model. No allocation. Errors are
-  /// build_model()'s (it is re-run to throw them): InvalidArgument for a foot outside the
+  /// build_model()'s (the same kernels throw them): InvalidArgument for a foot outside the
   /// workspace or a near-singular stance, NumericalError for a singular foot Jacobian, and the
   /// model's validation (collinear feet, M_s not positive definite). After an error the
   /// matrices are unspecified until the next successful update.
@@ -269,176 +275,6 @@ const BasicSmallMotionMatrices<Lazy>& BasicStanceWorkspace<Lazy>::update(double 
                                                                          double depth) {
   assemble(reach, depth);  // throws build_model()'s errors
   return matrices_;
-}
-
-// ---- the Metelitsyn bounds in preallocated storage ------------------------------------------
-
-/// The sufficient part of MetelitsynMargins (metelitsyn.hpp) for det(𝒜 w² + ℬ w + 𝒫) = 0.
-struct MetelitsynBounds {
-  double b0 = 0;          ///< λmin(ℬ)
-  double e0_sq = 0;       ///< σmax(𝒫_a)²
-  double mu = 0;          ///< λmin(b0² 𝒫_s − e0² 𝒜): > 0 is the matrix condition (2.7)/(2.12)
-  double rho = 0;         ///< b0² λmin(𝒫_s, 𝒜) / e0²: > 1 ⇔ μ > 0 (±inf if 𝒫_a = 0)
-  double mu_scalar = 0;   ///< b0² λmin(𝒫_s) − e0² λmax(𝒜): > 0 is the scalar condition
-  double rho_scalar = 0;  ///< b0² λmin(𝒫_s) / (e0² λmax(𝒜)) (±inf if 𝒫_a = 0)
-  bool matrix_condition = false;  ///< μ > 0
-  bool scalar_condition = false;  ///< μ_scalar > 0
-  /// The exact per-eigenvector test (metelitsyn.hpp: u the unit eigenvectors of the QEP,
-  /// a = u*𝒜u, b = u*ℬu, p = u*𝒫_s u, e = 2 u_1'𝒫_a u_2): every eigenvector has a, b, p > 0
-  /// and b²p > e²a. False when not computed (exact_tested = false).
-  bool exact_condition = false;
-  /// min over the eigenvectors of b²p − e²a (MetelitsynMargins::exact_margin.minCoeff()); NaN
-  /// when not computed.
-  double exact_margin_min = std::numeric_limits<double>::quiet_NaN();
-  bool exact_tested = false;  ///< whether the per-eigenvector test ran
-};
-
-/// metelitsyn()'s bounds (μ, ρ, μ_scalar, ρ_scalar) and, when exact_test, its per-eigenvector
-/// verdict for n x n problems, in preallocated storage. 𝒜, ℬ must be symmetric positive
-/// definite (they are, for the fast and slow problems of a validated model; not re-checked for
-/// symmetry here — a failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
-template <class Lazy = void>
-class BasicMetelitsynWorkspace {
- public:
-  using Index = Eigen::Index;
-  using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
-
-  /// Workspace for n x n problems (allocates). exact_test: also run the per-eigenvector test
-  /// (the QEP with eigenvectors: the dearer part).
-  explicit BasicMetelitsynWorkspace(Index n, bool exact_test = true);
-
-  Index size() const { return n_; }
-  bool exact_test() const { return exact_; }
-
-  /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
-  MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal);
-
- private:
-  static linalg::QepOptions vector_options() {
-    linalg::QepOptions o;
-    o.eigenvectors = true;
-    return o;
-  }
-
-  // metelitsyn()'s exact per-eigenvector test, on As_, Bs_, Ps_, Pa_ of evaluate().
-  void exact(const MatrixRef& Pcal, MetelitsynBounds& m) {
-    const linalg::QepResult& q = qep_.compute(As_, Bs_, Pcal, vector_options());
-    m.exact_tested = true;
-    m.exact_condition = true;
-    m.exact_margin_min = std::numeric_limits<double>::infinity();
-    for (Index j = 0; j < q.values.size(); ++j) {
-      u_ = q.right.col(j);
-      const double nu = u_.norm();
-      if (!(nu > 0 && std::isfinite(nu)))
-        fail<NumericalError>("MetelitsynWorkspace: eigenvector ", j, " is zero or not finite");
-      u_ /= nu;
-      u1_ = u_.real();
-      u2_ = u_.imag();
-      // u*Xu = u1'Xu1 + u2'Xu2 for symmetric X
-      const double a = quad(As_, u1_) + quad(As_, u2_);
-      const double b = quad(Bs_, u1_) + quad(Bs_, u2_);
-      const double p = quad(Ps_, u1_) + quad(Ps_, u2_);
-      t_.noalias() = Pa_ * u2_;
-      const double e = 2 * u1_.dot(t_);
-      const double margin = b * b * p - e * e * a;
-      m.exact_margin_min = std::min(m.exact_margin_min, margin);
-      if (!(a > 0 && b > 0 && p > 0 && margin > 0)) m.exact_condition = false;
-    }
-  }
-  double quad(const Eigen::MatrixXd& X, const Eigen::VectorXd& v) {  // v'Xv
-    t_.noalias() = X * v;
-    return v.dot(t_);
-  }
-
-  static Index checked_size(Index n) {
-    if (n < 1) fail<InvalidArgument>(arg_context("MetelitsynWorkspace", "n"), "must be >= 1, got ", n);
-    return n;
-  }
-
-  // λmin / λmax of sym(X) (linalg::lambda_min / lambda_max); X is overwritten by sym(X).
-  double lambda(Eigen::MatrixXd& X, bool largest) {
-    C_ = (X + X.transpose()) / 2.0;
-    X = C_;
-    es_.compute(X, Eigen::EigenvaluesOnly);
-    if (es_.info() != Eigen::Success)
-      fail<NumericalError>("MetelitsynWorkspace: symmetric eigensolver failed");
-    return largest ? es_.eigenvalues()(n_ - 1) : es_.eigenvalues()(0);
-  }
-
-  Index n_;
-  bool exact_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  linalg::QuadraticEigenSolver qep_;
-  Eigen::MatrixXd As_, Bs_, Ps_, Pa_, W_, C_, T_;
-  Eigen::VectorXcd u_;
-  Eigen::VectorXd u1_, u2_, t_;
-};
-
-using MetelitsynWorkspace = BasicMetelitsynWorkspace<>;
-
-template <class Lazy>
-BasicMetelitsynWorkspace<Lazy>::BasicMetelitsynWorkspace(Index n, bool exact_test)
-    : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
-  for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
-  for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
-  u_.setZero(n);
-  if (exact_) {  // first use of the eigenvector path allocates its workspace: do it now
-    Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
-    const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
-    (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
-  }
-}
-
-template <class Lazy>
-MetelitsynBounds BasicMetelitsynWorkspace<Lazy>::evaluate(const MatrixRef& Acal,
-                                                         const MatrixRef& Bcal,
-                                                         const MatrixRef& Pcal) {
-  constexpr const char* where = "MetelitsynWorkspace::evaluate";
-  for (const MatrixRef* X : {&Acal, &Bcal, &Pcal})
-    if (X->rows() != n_ || X->cols() != n_)
-      fail<DimensionError>(arg_context(where, "Acal, Bcal, Pcal"), "must be ", n_, " x ", n_,
-                           " (the workspace size), got ", X->rows(), " x ", X->cols());
-  // the operations of metelitsyn() and linalg::{sym, asym, lambda_min, lambda_max,
-  // sigma_max, generalized_lambda_min}, in their order
-  As_ = (Acal + Acal.transpose()) / 2.0;
-  Bs_ = (Bcal + Bcal.transpose()) / 2.0;
-  Ps_ = (Pcal + Pcal.transpose()) / 2.0;
-  Pa_ = (Pcal - Pcal.transpose()) / 2.0;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  MetelitsynBounds m;
-  m.b0 = lambda(Bs_, false);
-  if (!(m.b0 > 0))
-    fail<NumericalError>(where, ": 'Bcal' is not positive definite (smallest eigenvalue ", m.b0, ")");
-  svd_.compute(Pa_);
-  const double e0 = svd_.singularValues()(0);
-  m.e0_sq = e0 * e0;
-  const double b0sq = m.b0 * m.b0;
-  W_ = b0sq * Ps_ - m.e0_sq * As_;
-  m.mu = lambda(W_, false);  // (2.7) / (2.12), matrix form
-  // λmin(𝒫_s, 𝒜) = λmin(L^{-1} 𝒫_s L^{-T}), 𝒜 = L L'
-  llt_.compute(As_);
-  if (llt_.info() != Eigen::Success || !(llt_.matrixLLT().diagonal().array() > 0).all())
-    fail<NumericalError>(where, ": 'Acal' is not positive definite (Cholesky failed)");
-  C_ = Ps_;
-  llt_.matrixL().solveInPlace(C_);
-  T_ = C_.transpose();
-  llt_.matrixL().solveInPlace(T_);
-  const double gmin = lambda(T_, false);
-  const double ps_min = lambda(Ps_, false), a_max = lambda(As_, true);
-  m.mu_scalar = b0sq * ps_min - m.e0_sq * a_max;  // scalar form
-  if (m.e0_sq > 0) {
-    m.rho = b0sq * gmin / m.e0_sq;
-    m.rho_scalar = b0sq * ps_min / (m.e0_sq * a_max);
-  } else {
-    m.rho = gmin > 0 ? inf : -inf;
-    m.rho_scalar = ps_min > 0 ? inf : -inf;
-  }
-  m.matrix_condition = m.mu > 0;
-  m.scalar_condition = m.mu_scalar > 0;
-  if (exact_) exact(Pcal, m);
-  return m;
 }
 
 // ---- the whole evaluation ---------------------------------------------------------------------
@@ -604,7 +440,6 @@ StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const SmallMotionModel& 
 
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicSmallMotionMatrices<void>)
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStanceWorkspace<void>)
-WALKER_INSTANCE(hexapod_stability_workspace, class BasicMetelitsynWorkspace<void>)
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStabilityWorkspace<void>)
 
 }  // namespace walker::hexapod
