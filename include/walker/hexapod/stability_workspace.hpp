@@ -8,7 +8,7 @@
 //                        assign(model) copies a validated SmallMotionModel into them.
 //   StanceWorkspace      build_model() (§6.2–§6.5) of a physical hexapod for a stance
 //                        (reach, depth) into a SmallMotionMatrices, for a fixed stance set.
-//   MetelitsynWorkspace  the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
+//   MetelitsynWorkspace  (metelitsyn.hpp) the matrix and scalar Metelitsyn bounds μ, ρ, μ_scalar, ρ_scalar of
 //                        det(𝒜 w² + ℬ w + 𝒫) = 0 (metelitsyn.hpp) for one size n, and (by
 //                        default) the exact per-eigenvector test b²p > e²a.
 //   StabilityWorkspace   all three per (matrices, k): δ = −max Re z of det(M_s z² + D_s z +
@@ -16,9 +16,14 @@
 //                        companion path), the fast problem (2.4)–(2.5) and (2.7), the slow
 //                        problem (2.10)–(2.11) and (2.12); returns a plain StabilityReport.
 //
-// The numbers are those of the allocating library functions — stability_degree(),
-// fast_metelitsyn(), slow_metelitsyn() on build_model() — computed by the same operations in
-// the same order (the tests compare them to 1e-10, in practice they agree bit for bit). Of the
+// The physics is not repeated here: the workspaces call the library's own non-allocating
+// kernels — leg_stance_into() and detail::assemble_stance() (physical_model.hpp; build_model()
+// calls them too), detail::model_aggregates(), mass/damping/stiffness_blocks(),
+// require_foot_inertia_rank(), require_mass_positive_definite() (small_motion_model.hpp;
+// SmallMotionModel calls them too) and BasicMetelitsynWorkspace (metelitsyn.hpp; metelitsyn()
+// is its allocating wrapper). The numbers are therefore those of stability_degree(),
+// fast_metelitsyn(), slow_metelitsyn() on build_model() (the tests compare them to 1e-10, in
+// practice they agree bit for bit). Of the
 // per-eigenvector test only the verdict and the smallest margin are kept (not the vectors a,
 // b, p, e, exact_margin of MetelitsynMargins).
 //
@@ -30,14 +35,15 @@
 //     leading matrix > 1e-10: M_s, Λ, S G_q S are kinetic-energy or stiffness matrices, SPD);
 //     the QZ fallback would allocate. The eigenvector path of QuadraticEigenSolver allocates
 //     its vector workspace on first use: MetelitsynWorkspace's constructor runs it once;
-//   * errors are thrown only on failure, and messages are built only then (the library's
-//     `require(cond, arg_context(...))` builds its message eagerly, which allocates; the
-//     checks here are written as `if (!cond) fail(...)`). A stance update that fails re-runs
-//     build_model() to throw the library's own exception and message.
+//   * errors are thrown only on failure, and messages are built only then (arg_context() and
+//     the stance prefixes are streamed lazily, so a passing check does not allocate). A stance
+//     update that fails throws the exception and message build_model() throws, from the same
+//     kernels.
 // Not thread-safe: one workspace per thread.
 #pragma once
 
 #include <walker/error.hpp>
+#include <walker/hexapod/metelitsyn.hpp>
 #include <walker/hexapod/physical_model.hpp>
 #include <walker/hexapod/small_motion_model.hpp>
 #include <walker/instance.hpp>
@@ -105,53 +111,14 @@ class BasicSmallMotionMatrices {
   template <class>
   friend class BasicStanceWorkspace;
 
-  // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's constructor).
-  void aggregate() {
-    Lsum_.setZero();
-    Aq_ = A_;
-    AF_ = A_;
-    Bq_.setZero();
-    Gq_.setZero();
-    for (std::size_t i = 0; i < legs_.size(); ++i) {
-      const Matrix36d& Li = L_[i];
-      const Leg& leg = legs_[i];
-      Lsum_ += Li.transpose() * Li;
-      Aq_ += Li.transpose() * leg.A0 * Li;
-      AF_ += Li.transpose() * leg.A_star;
-      Bq_ += Li.transpose() * leg.B0 * Li;
-      Gq_ += Li.transpose() * leg.G * Li;
-    }
-    symmetrise(Lsum_);
-    symmetrise(Aq_);
-    symmetrise(Bq_);
-    symmetrise(Gq_);
-  }
-  static void symmetrise(Matrix6d& X) {  // X <- sym X = (X + X')/2 (linalg::sym)
-    const Matrix6d S = (X + X.transpose()) / 2.0;
-    X = S;
-  }
+  // The aggregates of hexapod.md §4.2 from A_, legs_, L_ (SmallMotionModel's kernel).
+  void aggregate() { detail::model_aggregates(A_, legs_, L_, Lsum_, Aq_, AF_, Bq_, Gq_); }
 
-  // The nonzero blocks of M_s, D_s, K0, K1 (hexapod.md §3, symmetric-form table).
+  // The nonzero blocks of M_s, D_s, K0, K1 (hexapod.md §3; SmallMotionModel's kernels).
   void assemble_blocks() {
-    M_.topLeftCorner<6, 6>() = Aq_;
-    D_.topLeftCorner<6, 6>() = Bq_;
-    K0_.topLeftCorner<6, 6>() = Gq_;
-    for (Index j = 0; j < N_; ++j) {
-      const Leg& leg = legs_[static_cast<std::size_t>(j)];
-      const Matrix36d& Lj = L_[static_cast<std::size_t>(j)];
-      const Index c = 6 + 3 * j;
-      M_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(leg.A_star.transpose() - Lj.transpose() * leg.A0);
-      M_.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;  // A_i^* - A_i^0 L_i
-      M_.block<3, 3>(c, c) = leg.A + leg.A0;
-      D_.block<6, 3>(0, c) = Eigen::Matrix<double, 6, 3>(-Lj.transpose() * leg.B0);
-      D_.block<3, 6>(c, 0) = -leg.B0 * Lj;  // -B_i^0 L_i
-      D_.block<3, 3>(c, c) = leg.B + leg.B0;
-      K0_.block<6, 3>(0, c) = -Lj.transpose() * leg.G;  // -L_j'(G_j + k C_j)
-      K1_.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
-      K0_.block<3, 6>(c, 0) = -leg.G * Lj;  // -G_i L_i
-      K0_.block<3, 3>(c, c) = leg.C + leg.G;  // (1+k)C_i + G_i
-      K1_.block<3, 3>(c, c) = leg.C;
-    }
+    detail::mass_blocks(Form::Symmetric, Aq_, AF_, legs_, L_, M_);
+    detail::damping_blocks(Form::Symmetric, Bq_, legs_, L_, D_);
+    detail::stiffness_blocks(Form::Symmetric, Gq_, legs_, L_, K0_, K1_);
   }
 
   Index N_ = 0;
@@ -194,7 +161,7 @@ void BasicSmallMotionMatrices<Lazy>::assign(const SmallMotionModel& model) {
     const auto u = static_cast<std::size_t>(j);
     const Leg& leg = model.legs()[u];
     legs_[u] = leg;
-    // (not model.L(j): its range check builds its message eagerly, i.e. allocates)
+    // (the same matrix as model.L(j), without its range check)
     L_[u] = leg.has_L ? leg.L : SmallMotionModel::foot_L(leg.r);
   }
   Lsum_ = model.foot_inertia();
@@ -206,52 +173,6 @@ void BasicSmallMotionMatrices<Lazy>::assign(const SmallMotionModel& model) {
 }
 
 // ---- the physical hexapod at a new stance ---------------------------------------------------
-
-namespace detail {
-/// The numbers of leg_stance() (§6.2) into `st`, by the same operations, without allocating
-/// (leg_stance() builds its error-message prefixes eagerly, i.e. allocates on every call);
-/// false where leg_stance() would throw (the caller then re-runs build_model() for the
-/// exception and its message).
-template <class = void>
-bool leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                     const StanceOptions& opt, LegStance& st) {
-  if (!(std::isfinite(reach) && std::isfinite(depth))) return false;
-  const double sg = leg.side;
-  const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
-  const double ce = std::cos(leg.l0_elevation), se = std::sin(leg.l0_elevation);
-  st.reach = reach;
-  st.depth = depth;
-  st.p1 = leg.suspension;
-  st.foot = leg.suspension + reach * eo - depth * ez;
-  st.p2 = leg.suspension + leg.l0 * (ce * eo + se * ez);
-  const double u = reach - leg.l0 * ce, v = -depth - leg.l0 * se;
-  st.s = std::hypot(u, v);
-  st.d_axis = reach;
-  st.d_out = leg.l1 + leg.l2 - st.s;
-  st.d_in = st.s - std::abs(leg.l1 - leg.l2);
-  const double tol = opt.min_distance * (leg.l1 + leg.l2);
-  for (double d : {st.d_axis, st.d_out, st.d_in})
-    if (d <= 0 || d < tol) return false;
-  const double psi = std::atan2(v, u);
-  const double cb = std::clamp(
-      (leg.l1 * leg.l1 + st.s * st.s - leg.l2 * leg.l2) / (2 * leg.l1 * st.s), -1.0, 1.0);
-  const double beta = std::acos(cb);
-  const double th2abs = knee == KneeBranch::Up ? psi + beta : psi - beta;
-  st.p3 = st.p2 + leg.l1 * (std::cos(th2abs) * eo + std::sin(th2abs) * ez);
-  const double alpha = std::atan2(v - leg.l1 * std::sin(th2abs), u - leg.l1 * std::cos(th2abs));
-  constexpr double pi = 3.141592653589793238462643383279;
-  const double th3 = std::remainder(alpha - th2abs, 2 * pi);
-  st.theta << 0, std::remainder(th2abs - leg.l0_elevation, 2 * pi), th3;
-  st.Jf.col(0) = ez.cross(st.foot - st.p1);
-  st.Jf.col(1) = n.cross(st.foot - st.p2);
-  st.Jf.col(2) = n.cross(st.foot - st.p3);
-  const double det = st.Jf.determinant();
-  const double scale = leg.l0 + leg.l1 + leg.l2;
-  if (!(std::abs(det) / (scale * scale * scale) >= opt.min_jacobian_det)) return false;
-  st.Jf_inv = st.Jf.inverse();
-  return true;
-}
-}  // namespace detail
 
 /// build_model(machine, reach, depth, stance_legs, opt) (hexapod.md §6.2–§6.5) for a fixed
 /// machine and stance set, into preallocated storage: construct once (validates and
@@ -269,7 +190,7 @@ class BasicStanceWorkspace {
 
   /// The model at the stance (reach, depth) [m] (§6.2): the numbers of
   /// build_model(machine, reach, depth, stance_legs, opt).model. No allocation. Errors are
-  /// build_model()'s (it is re-run to throw them): InvalidArgument for a foot outside the
+  /// build_model()'s (the same kernels throw them): InvalidArgument for a foot outside the
   /// workspace or a near-singular stance, NumericalError for a singular foot Jacobian, and the
   /// model's validation (collinear feet, M_s not positive definite). After an error the
   /// matrices are unspecified until the next successful update.
@@ -287,55 +208,23 @@ class BasicStanceWorkspace {
   const PhysicalHexapod& machine() const { return machine_; }
 
  private:
-  bool try_update(double reach, double depth) {
-    const int nl = static_cast<int>(machine_.legs.size());
+  void assemble(double reach, double depth) {
     Matrix6d A = body_A_;
-    for (int i = 0; i < nl; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      const PhysicalLeg& leg = machine_.legs[u];
-      if (!detail::leg_stance_into(leg, reach, depth, machine_.knee, opt_, stances_[u])) return false;
-      const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
-      A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
-      if (!in_stance_[u]) A += leg_mass_matrix(leg, stances_[u]).topLeftCorner<6, 6>();  // swing
-    }
-    double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
-    for (std::size_t t = 0; t < stance_.size(); ++t) {
-      const auto u = static_cast<std::size_t>(stance_[t]);
-      const LegStance& st = stances_[u];
-      const LegMatrices m = stance_leg_matrices(machine_.legs[u], st, machine_.sensor);
-      A += m.A_leg;
-      Leg& leg = matrices_.legs_[t];
-      leg.r = st.foot;
-      leg.has_L = false;
-      leg.A = m.A;
-      leg.A0 = m.A0;
-      leg.A_star = m.A_star;
-      leg.B = m.B;
-      leg.B0 = m.B0;
-      leg.C = m.C;
-      leg.G = m.G;
-      matrices_.L_[t] = SmallMotionModel::foot_L(st.foot);
-      da = std::min(da, st.d_axis);
-      dout = std::min(dout, st.d_out);
-      din = std::min(din, st.d_in);
-    }
-    matrices_.A_ = (0.5 * (A + A.transpose())).eval();  // §9 (build_model)
+    const StanceDistances d = detail::assemble_stance(machine_, reach, depth, stance_, in_stance_,
+                                                      opt_, stances_, A, matrices_.legs_);
+    for (std::size_t t = 0; t < stance_.size(); ++t)
+      matrices_.L_[t] = SmallMotionModel::foot_L(matrices_.legs_[t].r);
+    matrices_.A_ = A;
     matrices_.aggregate();
-    // SmallMotionModel's validation that can fail for a physical machine: rank of Σ L_i'L_i
-    // (collinear feet) and M_s > 0 (the per-leg matrices are SPD / PSD by construction).
-    {
-      const Eigen::SelfAdjointEigenSolver<Matrix6d> es(matrices_.Lsum_, Eigen::EigenvaluesOnly);
-      const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
-      if (!(lmin > ModelTolerances{}.rank * lmax)) return false;
-    }
+    // SmallMotionModel's validation that can fail for a physical machine (its kernels, its
+    // messages): rank of Σ L_i'L_i (collinear feet) and M_s > 0 (the per-leg matrices are
+    // SPD / PSD by construction).
+    detail::require_foot_inertia_rank(matrices_.Lsum_, ModelTolerances{}.rank);
     matrices_.assemble_blocks();
-    ms_llt_.compute(matrices_.M_);  // reads the lower triangle (as is_positive_definite(sym M_s))
-    if (ms_llt_.info() != Eigen::Success || !(ms_llt_.matrixLLT().diagonal().array() > 0).all())
-      return false;
-    d_axis_ = da;
-    d_out_ = dout;
-    d_in_ = din;
-    return true;
+    detail::require_mass_positive_definite(matrices_.M_, ms_llt_);
+    d_axis_ = d.d_axis;
+    d_out_ = d.d_out;
+    d_in_ = d.d_in;
   }
 
   PhysicalHexapod machine_;
@@ -384,182 +273,8 @@ BasicStanceWorkspace<Lazy>::BasicStanceWorkspace(const PhysicalHexapod& machine,
 template <class Lazy>
 const BasicSmallMotionMatrices<Lazy>& BasicStanceWorkspace<Lazy>::update(double reach,
                                                                          double depth) {
-  if (!try_update(reach, depth)) {
-    (void)build_model(machine_, reach, depth, stance_, opt_);  // throws the library's error
-    fail<NumericalError>("StanceWorkspace::update: stance (reach = ", reach, ", depth = ",
-                         depth, ") failed a check that build_model() passes");
-  }
+  assemble(reach, depth);  // throws build_model()'s errors
   return matrices_;
-}
-
-// ---- the Metelitsyn bounds in preallocated storage ------------------------------------------
-
-/// The sufficient part of MetelitsynMargins (metelitsyn.hpp) for det(𝒜 w² + ℬ w + 𝒫) = 0.
-struct MetelitsynBounds {
-  double b0 = 0;          ///< λmin(ℬ)
-  double e0_sq = 0;       ///< σmax(𝒫_a)²
-  double mu = 0;          ///< λmin(b0² 𝒫_s − e0² 𝒜): > 0 is the matrix condition (2.7)/(2.12)
-  double rho = 0;         ///< b0² λmin(𝒫_s, 𝒜) / e0²: > 1 ⇔ μ > 0 (±inf if 𝒫_a = 0)
-  double mu_scalar = 0;   ///< b0² λmin(𝒫_s) − e0² λmax(𝒜): > 0 is the scalar condition
-  double rho_scalar = 0;  ///< b0² λmin(𝒫_s) / (e0² λmax(𝒜)) (±inf if 𝒫_a = 0)
-  bool matrix_condition = false;  ///< μ > 0
-  bool scalar_condition = false;  ///< μ_scalar > 0
-  /// The exact per-eigenvector test (metelitsyn.hpp: u the unit eigenvectors of the QEP,
-  /// a = u*𝒜u, b = u*ℬu, p = u*𝒫_s u, e = 2 u_1'𝒫_a u_2): every eigenvector has a, b, p > 0
-  /// and b²p > e²a. False when not computed (exact_tested = false).
-  bool exact_condition = false;
-  /// min over the eigenvectors of b²p − e²a (MetelitsynMargins::exact_margin.minCoeff()); NaN
-  /// when not computed.
-  double exact_margin_min = std::numeric_limits<double>::quiet_NaN();
-  bool exact_tested = false;  ///< whether the per-eigenvector test ran
-};
-
-/// metelitsyn()'s bounds (μ, ρ, μ_scalar, ρ_scalar) and, when exact_test, its per-eigenvector
-/// verdict for n x n problems, in preallocated storage. 𝒜, ℬ must be symmetric positive
-/// definite (they are, for the fast and slow problems of a validated model; not re-checked for
-/// symmetry here — a failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
-template <class Lazy = void>
-class BasicMetelitsynWorkspace {
- public:
-  using Index = Eigen::Index;
-  using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
-
-  /// Workspace for n x n problems (allocates). exact_test: also run the per-eigenvector test
-  /// (the QEP with eigenvectors: the dearer part).
-  explicit BasicMetelitsynWorkspace(Index n, bool exact_test = true);
-
-  Index size() const { return n_; }
-  bool exact_test() const { return exact_; }
-
-  /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
-  MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal);
-
- private:
-  static linalg::QepOptions vector_options() {
-    linalg::QepOptions o;
-    o.eigenvectors = true;
-    return o;
-  }
-
-  // metelitsyn()'s exact per-eigenvector test, on As_, Bs_, Ps_, Pa_ of evaluate().
-  void exact(const MatrixRef& Pcal, MetelitsynBounds& m) {
-    const linalg::QepResult& q = qep_.compute(As_, Bs_, Pcal, vector_options());
-    m.exact_tested = true;
-    m.exact_condition = true;
-    m.exact_margin_min = std::numeric_limits<double>::infinity();
-    for (Index j = 0; j < q.values.size(); ++j) {
-      u_ = q.right.col(j);
-      const double nu = u_.norm();
-      if (!(nu > 0 && std::isfinite(nu)))
-        fail<NumericalError>("MetelitsynWorkspace: eigenvector ", j, " is zero or not finite");
-      u_ /= nu;
-      u1_ = u_.real();
-      u2_ = u_.imag();
-      // u*Xu = u1'Xu1 + u2'Xu2 for symmetric X
-      const double a = quad(As_, u1_) + quad(As_, u2_);
-      const double b = quad(Bs_, u1_) + quad(Bs_, u2_);
-      const double p = quad(Ps_, u1_) + quad(Ps_, u2_);
-      t_.noalias() = Pa_ * u2_;
-      const double e = 2 * u1_.dot(t_);
-      const double margin = b * b * p - e * e * a;
-      m.exact_margin_min = std::min(m.exact_margin_min, margin);
-      if (!(a > 0 && b > 0 && p > 0 && margin > 0)) m.exact_condition = false;
-    }
-  }
-  double quad(const Eigen::MatrixXd& X, const Eigen::VectorXd& v) {  // v'Xv
-    t_.noalias() = X * v;
-    return v.dot(t_);
-  }
-
-  static Index checked_size(Index n) {
-    if (n < 1) fail<InvalidArgument>(arg_context("MetelitsynWorkspace", "n"), "must be >= 1, got ", n);
-    return n;
-  }
-
-  // λmin / λmax of sym(X) (linalg::lambda_min / lambda_max); X is overwritten by sym(X).
-  double lambda(Eigen::MatrixXd& X, bool largest) {
-    C_ = (X + X.transpose()) / 2.0;
-    X = C_;
-    es_.compute(X, Eigen::EigenvaluesOnly);
-    if (es_.info() != Eigen::Success)
-      fail<NumericalError>("MetelitsynWorkspace: symmetric eigensolver failed");
-    return largest ? es_.eigenvalues()(n_ - 1) : es_.eigenvalues()(0);
-  }
-
-  Index n_;
-  bool exact_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  linalg::QuadraticEigenSolver qep_;
-  Eigen::MatrixXd As_, Bs_, Ps_, Pa_, W_, C_, T_;
-  Eigen::VectorXcd u_;
-  Eigen::VectorXd u1_, u2_, t_;
-};
-
-using MetelitsynWorkspace = BasicMetelitsynWorkspace<>;
-
-template <class Lazy>
-BasicMetelitsynWorkspace<Lazy>::BasicMetelitsynWorkspace(Index n, bool exact_test)
-    : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
-  for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
-  for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
-  u_.setZero(n);
-  if (exact_) {  // first use of the eigenvector path allocates its workspace: do it now
-    Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
-    const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
-    (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
-  }
-}
-
-template <class Lazy>
-MetelitsynBounds BasicMetelitsynWorkspace<Lazy>::evaluate(const MatrixRef& Acal,
-                                                         const MatrixRef& Bcal,
-                                                         const MatrixRef& Pcal) {
-  constexpr const char* where = "MetelitsynWorkspace::evaluate";
-  for (const MatrixRef* X : {&Acal, &Bcal, &Pcal})
-    if (X->rows() != n_ || X->cols() != n_)
-      fail<DimensionError>(arg_context(where, "Acal, Bcal, Pcal"), "must be ", n_, " x ", n_,
-                           " (the workspace size), got ", X->rows(), " x ", X->cols());
-  // the operations of metelitsyn() and linalg::{sym, asym, lambda_min, lambda_max,
-  // sigma_max, generalized_lambda_min}, in their order
-  As_ = (Acal + Acal.transpose()) / 2.0;
-  Bs_ = (Bcal + Bcal.transpose()) / 2.0;
-  Ps_ = (Pcal + Pcal.transpose()) / 2.0;
-  Pa_ = (Pcal - Pcal.transpose()) / 2.0;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  MetelitsynBounds m;
-  m.b0 = lambda(Bs_, false);
-  if (!(m.b0 > 0))
-    fail<NumericalError>(where, ": 'Bcal' is not positive definite (smallest eigenvalue ", m.b0, ")");
-  svd_.compute(Pa_);
-  const double e0 = svd_.singularValues()(0);
-  m.e0_sq = e0 * e0;
-  const double b0sq = m.b0 * m.b0;
-  W_ = b0sq * Ps_ - m.e0_sq * As_;
-  m.mu = lambda(W_, false);  // (2.7) / (2.12), matrix form
-  // λmin(𝒫_s, 𝒜) = λmin(L^{-1} 𝒫_s L^{-T}), 𝒜 = L L'
-  llt_.compute(As_);
-  if (llt_.info() != Eigen::Success || !(llt_.matrixLLT().diagonal().array() > 0).all())
-    fail<NumericalError>(where, ": 'Acal' is not positive definite (Cholesky failed)");
-  C_ = Ps_;
-  llt_.matrixL().solveInPlace(C_);
-  T_ = C_.transpose();
-  llt_.matrixL().solveInPlace(T_);
-  const double gmin = lambda(T_, false);
-  const double ps_min = lambda(Ps_, false), a_max = lambda(As_, true);
-  m.mu_scalar = b0sq * ps_min - m.e0_sq * a_max;  // scalar form
-  if (m.e0_sq > 0) {
-    m.rho = b0sq * gmin / m.e0_sq;
-    m.rho_scalar = b0sq * ps_min / (m.e0_sq * a_max);
-  } else {
-    m.rho = gmin > 0 ? inf : -inf;
-    m.rho_scalar = ps_min > 0 ? inf : -inf;
-  }
-  m.matrix_condition = m.mu > 0;
-  m.scalar_condition = m.mu_scalar > 0;
-  if (exact_) exact(Pcal, m);
-  return m;
 }
 
 // ---- the whole evaluation ---------------------------------------------------------------------
@@ -724,11 +439,7 @@ StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const SmallMotionModel& 
 // ---- compiled instances (walker/instance.hpp) -----------------------------------------------
 
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicSmallMotionMatrices<void>)
-WALKER_INSTANCE(hexapod_stability_workspace,
-                bool detail::leg_stance_into<>(const PhysicalLeg&, double, double, KneeBranch,
-                                               const StanceOptions&, LegStance&))
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStanceWorkspace<void>)
-WALKER_INSTANCE(hexapod_stability_workspace, class BasicMetelitsynWorkspace<void>)
 WALKER_INSTANCE(hexapod_stability_workspace, class BasicStabilityWorkspace<void>)
 
 }  // namespace walker::hexapod
