@@ -421,6 +421,8 @@ class BasicIntegrator {
       });
     }
 
+    // NOLINTNEXTLINE(readability-non-const-parameter): CVRootFn's signature; gout is written
+    // through the Eigen::Map (clang-tidy 14 does not see the write inside the template lambda)
     static int g_tramp(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
       return guarded(user, [&](Run& r) {
         Eigen::Map<Eigen::VectorXd> g(gout, r.o_.m_);
