@@ -421,9 +421,10 @@ class BasicIntegrator {
       });
     }
 
-    // NOLINTNEXTLINE(readability-non-const-parameter): CVRootFn's signature; gout is written
-    // through the Eigen::Map (clang-tidy 14 does not see the write inside the template lambda)
-    static int g_tramp(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
+    // CVRootFn's signature; gout is written through the Eigen::Map (clang-tidy 14 does not see
+    // the write inside the template lambda)
+    static int g_tramp(sunrealtype t, N_Vector y, sunrealtype* gout,  // NOLINT(readability-non-const-parameter)
+                       void* user) {
       return guarded(user, [&](Run& r) {
         Eigen::Map<Eigen::VectorXd> g(gout, r.o_.m_);
         r.o_.g_(t, detail::view(y), g);
