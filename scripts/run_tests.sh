@@ -53,8 +53,10 @@ for stage in "${stages[@]}"; do
   example)
     section "installed package: the examples against find_package(walker), header-only and precompiled"
     prefix=$(mktemp -d /tmp/walker-prefix.XXXXXX)
-    # the compiled instances (walker::compiled) are built here: Release, no tests
-    cmake -S . -B build/install -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=OFF >/dev/null
+    # the compiled instances (walker::compiled) are built here, at -O1 (CI time: the programs
+    # check numbers and allocations, not speed), no tests
+    cmake -S . -B build/install -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
+          -DWALKER_BUILD_TESTS=OFF >/dev/null
     cmake --build build/install -j "$JOBS"
     cmake --install build/install --prefix "$prefix" >/dev/null
     rm -rf build/example build/core_consumer
