@@ -55,6 +55,7 @@ target_include_directories(walker_core INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(walker_core INTERFACE cxx_std_17)
 target_link_libraries(walker_core INTERFACE Eigen3::Eigen Threads::Threads)
+set_target_properties(walker_core PROPERTIES EXPORT_NAME core)  # walker::core when installed
 
 if(WALKER_WITH_SUNDIALS)
   add_library(walker INTERFACE)
@@ -87,10 +88,12 @@ if(WALKER_BUILD_INSTANCES)
   add_library(walker::core_compiled ALIAS walker_core_compiled)
   target_link_libraries(walker_core_compiled PUBLIC walker_core PRIVATE $<BUILD_INTERFACE:walker_warnings>)
   target_compile_definitions(walker_core_compiled PUBLIC WALKER_PRECOMPILED)
+  set_target_properties(walker_core_compiled PROPERTIES EXPORT_NAME core_compiled)
   set(_walker_compiled_targets walker_core_compiled)
   if(WALKER_WITH_SUNDIALS)
     add_library(walker_compiled STATIC ${_walker_ode_instances})
     add_library(walker::compiled ALIAS walker_compiled)
+    set_target_properties(walker_compiled PROPERTIES EXPORT_NAME compiled)
     target_link_libraries(walker_compiled PUBLIC walker walker_core_compiled
                           PRIVATE $<BUILD_INTERFACE:walker_warnings>)
     list(APPEND _walker_compiled_targets walker_compiled)
