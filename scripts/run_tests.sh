@@ -65,11 +65,18 @@ for stage in "${stages[@]}"; do
     # exits non-zero if its online loop allocated or disagrees with the allocating path.
     cmake -S examples/controller -B build/example -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
           -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
-    cmake --build build/example -j "$JOBS"
-    echo "-- controller (header-only: walker::walker)"
-    ./build/example/controller
+    # CI builds the precompiled controller only (the header-only one compiles every analysis it
+    # calls: +3 min on 2 cores; EXAMPLE_HEADER_ONLY=1 builds and runs it too). The header-only
+    # style is built and run below (core_header_only) and by the sundials7, tsan and valgrind
+    # stages (WALKER_BUILD_INSTANCES=OFF).
+    cmake --build build/example -j "$JOBS" --target controller_compiled
     echo "-- controller_compiled (walker::compiled)"
     ./build/example/controller_compiled
+    if [ "${EXAMPLE_HEADER_ONLY:-0}" = 1 ]; then
+      cmake --build build/example -j "$JOBS" --target controller
+      echo "-- controller (header-only: walker::walker)"
+      ./build/example/controller
+    fi
     # the analyses without SUNDIALS: find_package(walker COMPONENTS core) with SUNDIALS
     # unfindable and its headers shadowed by #error stand-ins
     cmake -S examples/core_consumer -B build/core_consumer -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
