@@ -119,9 +119,19 @@ if(WALKER_BUILD_BENCHMARKS)
 endif()
 
 # ---------------------------------------------------------------- install
-if(WALKER_IS_TOP_LEVEL AND NOT SKBUILD)
+# The C++ package: headers, the compiled instances, the CMake package (find_package(walker)).
+# In the Python package build (scikit-build-core) the same rules exist as the component
+# walker_cxx, excluded from the default install, so the wheel holds only the Python package and
+# `cmake --install <wheel build tree> --component walker_cxx --prefix P` installs the C++ package
+# compiled there (the test stages install it once and build the examples and the valgrind tests
+# against it instead of compiling the instances again).
+if(WALKER_IS_TOP_LEVEL)
   include(CMakePackageConfigHelpers)
-  install(DIRECTORY include/walker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(_walker_install_opts)
+  if(SKBUILD)
+    set(_walker_install_opts COMPONENT walker_cxx EXCLUDE_FROM_ALL)
+  endif()
+  install(DIRECTORY include/walker DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${_walker_install_opts})
   # two export sets: the config loads the SUNDIALS one only when the ode component is wanted
   set(_walker_core_export walker_core)
   set(_walker_ode_export)
@@ -135,14 +145,14 @@ if(WALKER_IS_TOP_LEVEL AND NOT SKBUILD)
     endif()
   endif()
   install(TARGETS ${_walker_core_export} EXPORT walkerCoreTargets
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} ${_walker_install_opts})
   install(EXPORT walkerCoreTargets NAMESPACE walker:: FILE walkerCoreTargets.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker ${_walker_install_opts})
   if(WALKER_WITH_SUNDIALS)
     install(TARGETS ${_walker_ode_export} EXPORT walkerOdeTargets
-            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} ${_walker_install_opts})
     install(EXPORT walkerOdeTargets NAMESPACE walker:: FILE walkerOdeTargets.cmake
-            DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+            DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker ${_walker_install_opts})
   endif()
   configure_package_config_file(cmake/walkerConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/walkerConfig.cmake
@@ -152,5 +162,5 @@ if(WALKER_IS_TOP_LEVEL AND NOT SKBUILD)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/walkerConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/walkerConfigVersion.cmake
                 cmake/WalkerDependencies.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker ${_walker_install_opts})
 endif()

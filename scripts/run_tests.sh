@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Every test of walker, in stages (all by default, or the ones named):
 #   cpp       Release build of the Catch2 tests, run by ctest
-#   example   build and install walker (with its compiled instances) into a temporary prefix;
-#             build and run examples/controller against it with find_package(walker), header-only
-#             (walker::walker) and precompiled (walker::compiled), and examples/core_consumer
-#             (find_package(walker COMPONENTS core), no SUNDIALS anywhere)
+#   example   walker's C++ package installed into build/prefix (scripts/prefix.sh: the build
+#             tree of the wheel, or a library-only build); examples/controller built and run
+#             against it with find_package(walker), precompiled (walker::compiled; header-only
+#             walker::walker too with EXAMPLE_HEADER_ONLY=1), and examples/core_consumer
+#             (find_package(walker COMPONENTS core), no SUNDIALS anywhere), both styles
 #   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer (in the
 #             default run this is the C++ test run: the Release build (`cpp`) is left to
 #             `make test-cpp`, so CI compiles the C++ tests once and stays under 25 minutes;
@@ -18,7 +19,8 @@
 #             sanitize stage's build tree): the error/edge/fuzz-corpus/property tests
 #             (PYSAN_TESTS; `make test-sanitize` runs all of tests/python)
 #   tsan      ThreadSanitizer over the thread pools (scripts/tsan.sh)
-#   valgrind  memcheck over one C++ test binary (scripts/valgrind.sh)
+#   valgrind  memcheck over the C++ tests of poly, the QEP, ode and the hexapod model, built
+#             against the installed package (scripts/valgrind.sh)
 #   static    cppcheck on include/ and src/, clang-tidy on every header and every binding file
 #             (scripts/static_analysis.sh)
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
@@ -52,13 +54,11 @@ for stage in "${stages[@]}"; do
     ;;
   example)
     section "installed package: the examples against find_package(walker), header-only and precompiled"
-    prefix=$(mktemp -d /tmp/walker-prefix.XXXXXX)
-    # the compiled instances (walker::compiled) are built here, at -O1 (CI time: the programs
-    # check numbers and allocations, not speed), no tests
-    cmake -S . -B build/install -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
-          -DWALKER_BUILD_TESTS=OFF >/dev/null
-    cmake --build build/install -j "$JOBS"
-    cmake --install build/install --prefix "$prefix" >/dev/null
+    # the C++ package of these sources (scripts/prefix.sh: the one the wheel build compiled, or
+    # a library-only build at -O1)
+    # shellcheck source=scripts/prefix.sh
+    source scripts/prefix.sh
+    prefix=$(walker_prefix)
     rm -rf build/example build/core_consumer
     # warnings are errors; no build type: -O2 with assertions, which Eigen's
     # EIGEN_RUNTIME_NO_MALLOC check needs (examples/controller/CMakeLists.txt). Each program
@@ -67,8 +67,8 @@ for stage in "${stages[@]}"; do
           -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
     # CI builds the precompiled controller only (the header-only one compiles every analysis it
     # calls: +3 min on 2 cores; EXAMPLE_HEADER_ONLY=1 builds and runs it too). The header-only
-    # style is built and run below (core_header_only) and by the sundials7, tsan and valgrind
-    # stages (WALKER_BUILD_INSTANCES=OFF).
+    # style is built and run below (core_header_only) and by the sundials7 and tsan stages
+    # (WALKER_BUILD_INSTANCES=OFF).
     cmake --build build/example -j "$JOBS" --target controller_compiled
     echo "-- controller_compiled (walker::compiled)"
     ./build/example/controller_compiled
@@ -89,7 +89,6 @@ for stage in "${stages[@]}"; do
     ./build/core_consumer/core_header_only
     echo "-- core_compiled (walker::core_compiled)"
     ./build/core_consumer/core_compiled
-    rm -rf "$prefix"
     ;;
   sanitize)
     section "C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
@@ -125,7 +124,9 @@ for stage in "${stages[@]}"; do
     ;;
   python)
     section "Python tests (pytest)"
-    .venv/bin/python -m pytest -q tests/python
+    # two worker processes (pytest-xdist; JOBS): most tests run on one core, so two processes
+    # halve the stage on CI's two cores
+    .venv/bin/python -m pytest -q -n "$JOBS" tests/python
     ;;
   pip)
     section "pip install . from a clean copy into a fresh venv"

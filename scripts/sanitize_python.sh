@@ -31,4 +31,4 @@ LD_PRELOAD="$SAN_PRELOAD" \
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_init_order=1:detect_stack_use_after_return=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 PYTHONPATH="$PWD/$B/pkg" WALKER_SANITIZED=1 \
-  "$PY" -m pytest -q -p no:cacheprovider "$@"
+  "$PY" -m pytest -q -p no:cacheprovider -n "$JOBS" "$@"

@@ -48,7 +48,12 @@ san_configure_asan() {
   pybind11_dir=$("$py" -m pybind11 --cmakedir)
   # CMAKE_UNITY_BUILD: the 13 binding TUs compile as 2 (batches of 8): each TU instantiates the
   # same hexapod/locus stack, so fewer TUs is less work (the Release wheel keeps one TU per file)
+  # CMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF: no LTO link of the instrumented module (pybind11
+  # adds -flto otherwise: 46 s of link time on 2 cores). (The test TUs stay at -O1: at -O0 they
+  # compile in a third of the time, but the linker then keeps their -O0 copies of the inline
+  # Eigen and walker code that the compiled instances share, and the tests ran 10-20x slower.)
   cmake -S . -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DCMAKE_UNITY_BUILD=ON \
+        -DCMAKE_INTERPROCEDURAL_OPTIMIZATION=OFF \
         -DCMAKE_CXX_COMPILER="$SAN_CXX" -DCMAKE_MODULE_LINKER_FLAGS="$SAN_MODULE_LDFLAGS" \
         -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_PYTHON=ON -DWALKER_BUILD_BENCHMARKS=OFF \
         -DWALKER_SANITIZE=ON -DPython_EXECUTABLE="$PWD/$py" -Dpybind11_DIR="$pybind11_dir" >/dev/null

@@ -63,7 +63,7 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
 # Tools the project installs from PyPI into .venv (build backend for the incremental
 # developer build; test, plot and benchmark extras).
-REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
 req_stamp="$VENV/.walker-reqs"
 if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
   log "installing Python packages into $VENV: $REQS"
@@ -90,15 +90,17 @@ if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
     # isolation (pybind11 and scikit-build-core from PyPI) — install it here, and keep it with
     # its source hash for the `pip` test stage (which then installs this same wheel into a
     # fresh venv instead of compiling the extension a second time).
+    # The copy and its CMake build tree are kept (build/wheel/{src,tree}): the test stages
+    # install the C++ package compiled there (`cmake --install ... --component walker_cxx`,
+    # scripts/prefix.sh) instead of compiling the instances once more.
     log "first install: building the walker wheel from a clean copy (build isolation)"
     wh=build/wheelhouse
-    rm -rf "$wh" && mkdir -p "$wh"
-    tmp=$(mktemp -d /tmp/walker-wheel.XXXXXX)
-    git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/
-    "${PIP[@]}" wheel --no-deps -w "$wh" "$tmp"
-    rm -rf "$tmp"
+    rm -rf "$wh" build/wheel && mkdir -p "$wh" build/wheel/src
+    git ls-files -z | xargs -0 -I{} cp --parents {} build/wheel/src/
+    "${PIP[@]}" wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "$PWD/build/wheel/src"
     "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker-*.whl
     echo "$src_hash" > "$wh/.walker-src"
+    echo "$src_hash" > build/wheel/.walker-src
   else
     # Later builds: incremental, in the persistent build directory (build/py/...).
     log "building and installing walker into $VENV"

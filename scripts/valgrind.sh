@@ -1,17 +1,14 @@
 #!/usr/bin/env bash
-# valgrind memcheck over one representative C++ test binary: no leaks (definite or
-# indirect), no invalid reads or writes, no uses of uninitialised values. Built in
-# build/valgrind-clang at -O1 -g1 (line tables: file:line in the reports, at a fraction of -g's
-# compile time) from the test files of three domains, header-only (WALKER_BUILD_INSTANCES=OFF:
-# each test TU compiles the analyses it calls, the consumer style without the library). The
-# hexapod model, physical and workspace tests pass under memcheck too (64 cases, 0 errors, run
-# 77 s) but their header-only build takes 210 s on 2 cores, over CI's budget: not in the default
-# set (VALGRIND_HEXAPOD=1 adds them):
+# valgrind memcheck over C++ test binaries: no leaks (definite or indirect), no invalid reads
+# or writes, no uses of uninitialised values. The tests (tests/cpp as a standalone project) are
+# built in build/valgrind-clang at -O1 -g1 (line tables: file:line in the reports, at a fraction
+# of -g's compile time) against the installed C++ package (scripts/prefix.sh: the compiled
+# instances of the wheel build, walker::compiled), so the test TUs compile only the tests:
 #   test_poly_roots.cpp, test_poly_batch.cpp   Aberth roots, closed forms, the batch pools
 #   test_linalg_qep.cpp                        the QEP: companion / QZ paths, eigenvectors
 #   test_ode_smoke.cpp, test_ode_integrator.cpp CVODE (SUNContext, N_Vector, SUNMatrix,
 #                                              events, errors thrown through CVODE callbacks)
-#   (VALGRIND_HEXAPOD=1) test_hexapod_model.cpp, test_hexapod_physical.cpp,
+#   test_hexapod_model.cpp, test_hexapod_physical.cpp,
 #   test_hexapod_workspace.cpp                 the small-motion model, its roots, the physical
 #                                              hexapod builder and the preallocated workspaces
 # Excluded by Catch2 filter, each for a reason of valgrind's, not of the code:
@@ -38,12 +35,14 @@ t0=$SECONDS
 # ("debuginfo reader: Possibly corrupted debuginfo file ... Giving up")
 # shellcheck source=scripts/sanitizer_env.sh
 source scripts/sanitizer_env.sh
-B=build/valgrind-$SAN_KIND
+B=build/valgrind  # tests/cpp as its own project
+# shellcheck source=scripts/prefix.sh
+source scripts/prefix.sh
+prefix=$(walker_prefix)
 GLOB="test_poly_roots.cpp;test_poly_batch.cpp;test_linalg_qep.cpp;test_ode_smoke.cpp;test_ode_integrator.cpp"
-[ "${VALGRIND_HEXAPOD:-0}" = 1 ] && GLOB="$GLOB;test_hexapod_model.cpp;test_hexapod_physical.cpp;test_hexapod_workspace.cpp"
-cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1 -gdwarf-4" -DCMAKE_CXX_COMPILER="$SAN_CXX" \
-      -DWALKER_BUILD_TESTS=ON -DWALKER_BUILD_BENCHMARKS=OFF -DWALKER_BUILD_PYTHON=OFF -DWALKER_BUILD_INSTANCES=OFF \
-      -DWALKER_TEST_GLOB="$GLOB" \
+GLOB="$GLOB;test_hexapod_model.cpp;test_hexapod_physical.cpp;test_hexapod_workspace.cpp"
+cmake -S tests/cpp -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1 -gdwarf-4" \
+      -DCMAKE_CXX_COMPILER="$SAN_CXX" -DCMAKE_PREFIX_PATH="$prefix" -DWALKER_TEST_GLOB="$GLOB" \
       >/dev/null
 cmake --build "$B" -j "$JOBS" --target walker_tests
 t1=$SECONDS

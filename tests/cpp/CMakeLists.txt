@@ -1,3 +1,20 @@
+# Standalone (the source directory of a CMake run): the tests of an installed walker,
+# found with find_package(walker) (CMAKE_PREFIX_PATH); scripts/valgrind.sh builds them so
+# against the compiled instances that the Python package build installs.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.18...3.31)
+  project(walker_installed_tests LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  find_package(walker 0.1 CONFIG REQUIRED)
+  enable_testing()
+  add_library(walker_warnings INTERFACE)
+  target_compile_options(walker_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Wshadow>)
+  get_target_property(_walker_cfg walker::core INTERFACE_INCLUDE_DIRECTORIES)
+  message(STATUS "walker tests against the installed walker: ${_walker_cfg}")
+endif()
 find_package(Catch2 REQUIRED)
 include(Catch)
 
@@ -48,5 +65,5 @@ catch_discover_tests(walker_tests EXTRA_ARGS --warn NoTests)
 # SUNDIALS 7 compatibility stage only: see tests/compat/sundials4py_shim.cpp.
 option(WALKER_TEST_SUNDIALS4PY_SHIM "Link the sundials4py destroy-hook shim (SUNDIALS 7 stage)" OFF)
 if(WALKER_TEST_SUNDIALS4PY_SHIM)
-  target_sources(walker_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/compat/sundials4py_shim.cpp)
+  target_sources(walker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../compat/sundials4py_shim.cpp)
 endif()
