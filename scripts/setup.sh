@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-log() { printf '[setup] %s\n' "$*"; }
+log() { printf '[setup %3ds] %s\n' "$SECONDS" "$*"; }
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then
@@ -63,13 +63,15 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
 # Tools the project installs from PyPI into .venv (build backend for the incremental
 # developer build; test, plot and benchmark extras).
-REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist pyyaml matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
 req_stamp="$VENV/.walker-reqs"
 if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
   log "installing Python packages into $VENV: $REQS"
   "${PIP[@]}" install --upgrade pip
   # shellcheck disable=SC2086
-  "${PIP[@]}" install $REQS
+  # --no-compile: no byte-compilation of every installed module (CPU time in CI); Python
+  # compiles what is imported, once
+  "${PIP[@]}" install --no-compile $REQS
   echo "$REQS" > "$req_stamp"
 else
   log "Python packages present"
@@ -110,3 +112,4 @@ if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
 else
   log "walker package up to date"
 fi
+log "ready"

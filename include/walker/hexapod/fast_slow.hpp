@@ -27,6 +27,7 @@
 #include <complex>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace walker::hexapod {
@@ -51,6 +52,64 @@ struct SlowReduced {
   double det_Ps;                   ///< det P_s (sign change = a root through infinity, §4.2)
 };
 
+namespace detail {
+
+/// Λ, 𝓜, 𝓝 (3N x 3N) of the fast reduced problem and the scratch that computes them
+/// (U, V, X: 6 x 3N; prod: 3N x 3N), sized once for N legs.
+struct FastReducedWork {
+  Eigen::MatrixXd U, V, X, Lambda, Mcal, Ncal, prod;
+  explicit FastReducedWork(Eigen::Index num_legs)
+      : U(6, 3 * num_legs), V(6, 3 * num_legs), X(6, 3 * num_legs),
+        Lambda(3 * num_legs, 3 * num_legs), Mcal(3 * num_legs, 3 * num_legs),
+        Ncal(3 * num_legs, 3 * num_legs), prod(3 * num_legs, 3 * num_legs) {}
+};
+
+/// (2.5) at gain k into w (sized for s.num_legs() legs), without allocation: the one
+/// computation of fast_reduced() and StabilityWorkspace. `s` is a SmallMotionModel or a
+/// workspace's SmallMotionMatrices (num_legs(), leg(j), L(j), A_q()); aq_llt receives the
+/// Cholesky factor of A_q (failure: NumericalError naming `where`).
+template <class Model>
+void fast_reduced_into(const Model& s, double k, Eigen::LLT<Eigen::Matrix<double, 6, 6>>& aq_llt,
+                       FastReducedWork& w, const char* where) {
+  w.Lambda.setZero();
+  w.Mcal.setZero();
+  w.Ncal.setZero();
+  for (Eigen::Index j = 0; j < s.num_legs(); ++j) {
+    const Leg& leg = s.leg(j);
+    const Eigen::Matrix<double, 3, 6>& Lj = s.L(j);
+    w.U.template middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
+    w.V.template middleCols<3>(3 * j) = Lj.transpose() * leg.C;
+    w.Lambda.template block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;  // Λ0
+    w.Mcal.template block<3, 3>(3 * j, 3 * j) = leg.B;             // 𝓜
+    w.Ncal.template block<3, 3>(3 * j, 3 * j) = (1 + k) * leg.C;   // 𝓝0
+  }
+  aq_llt.compute(s.A_q());
+  require<NumericalError>(aq_llt.info() == Eigen::Success, where,
+                          ": Cholesky factorisation of A_q failed");
+  w.X = w.U;
+  aq_llt.solveInPlace(w.X);  // A_q^{-1} U
+  w.prod.noalias() = w.U.transpose() * w.X;
+  w.Lambda -= w.prod;  // Λ1 (2.5)
+  w.prod.noalias() = 0.5 * w.Lambda + 0.5 * w.Lambda.transpose();  // linalg::sym
+  w.Lambda.swap(w.prod);
+  w.Ncal.noalias() -= k * (w.X.transpose() * w.V);  // 𝓝1 (2.5)
+}
+
+/// The scaled slow problem of condition (2.12), S = diag(E3, E3/ℓ) (2.11):
+/// G = S G_q S, B = S B_q S, P = S (A_q + k A_F) S. `s` as for fast_reduced_into.
+template <class Model, class Out>
+void slow_scaled_into(const Model& s, double k, double ell, Out& G, Out& B, Out& P) {
+  using M6 = Eigen::Matrix<double, 6, 6>;
+  Eigen::Matrix<double, 6, 1> sd;
+  sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
+  const auto S = sd.asDiagonal();
+  G = S * s.G_q() * S;
+  B = S * s.B_q() * S;
+  P = S * M6(s.A_q() + k * s.A_F()) * S;
+}
+
+}  // namespace detail
+
 /// Fast reduced problem (2.4)–(2.5) at gain k, with C^1 = C, B^1 = B:
 ///   U_i = L_i'A_i^0 - A_i^{*'} (6x3), A_q = A + Σ L_i'A_i^0 L_i,
 ///   Λ = diag(A_j^0 + A_j) - [U_i' A_q^{-1} U_j],  𝓜 = diag(B_j),
@@ -60,28 +119,13 @@ struct SlowReduced {
 template <class = void>
 FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_roots = true) {
   require(std::isfinite(k), arg_context("fast_reduced", "k"), "is not finite (", k, ")");
-  const Eigen::Index N = model.num_legs(), m = 3 * N;
-  Eigen::MatrixXd U(6, m), V(6, m);  // U = [U_1 .. U_N], V = [L_1'C_1 .. L_N'C_N]
+  detail::FastReducedWork w(model.num_legs());
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt;
+  detail::fast_reduced_into(model, k, llt, w, "fast_reduced");
   FastReduced f;
-  f.Lambda = Eigen::MatrixXd::Zero(m, m);
-  f.Mcal = Eigen::MatrixXd::Zero(m, m);
-  f.Ncal = Eigen::MatrixXd::Zero(m, m);
-  for (Eigen::Index j = 0; j < N; ++j) {
-    const Leg& leg = model.legs()[static_cast<std::size_t>(j)];
-    const Eigen::Matrix<double, 3, 6> Lj = model.L(j);
-    U.middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
-    V.middleCols<3>(3 * j) = Lj.transpose() * leg.C;
-    f.Lambda.block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;      // Λ0
-    f.Mcal.block<3, 3>(3 * j, 3 * j) = leg.B;                 // 𝓜
-    f.Ncal.block<3, 3>(3 * j, 3 * j) = (1 + k) * leg.C;       // 𝓝0
-  }
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(model.A_q());
-  require<NumericalError>(llt.info() == Eigen::Success,
-                          "fast_reduced: Cholesky factorisation of A_q failed");
-  const Eigen::MatrixXd X = llt.solve(U);  // A_q^{-1} U
-  f.Lambda -= U.transpose() * X;                             // Λ1 (2.5)
-  f.Lambda = linalg::sym(f.Lambda);
-  f.Ncal.noalias() -= k * (X.transpose() * V);               // 𝓝1 (2.5)
+  f.Lambda = std::move(w.Lambda);
+  f.Mcal = std::move(w.Mcal);
+  f.Ncal = std::move(w.Ncal);
   // finite k can still overflow 𝓝 (k = 1e300, the hypothesis fuzz profile, issue 9)
   require(f.Ncal.allFinite(), arg_context("fast_reduced", "k"),
           "the stiffness term (1+k) C - k U'A_q^{-1}L'C (2.5) overflows the floating-point range at k = ", k);

@@ -324,13 +324,8 @@ MetelitsynMargins slow_metelitsyn(const SmallMotionModel& model, double k, doubl
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   require(std::isfinite(ell) && ell > 0, arg_context(where, "ell"),
           "length unit must be positive and finite, got ", ell);
-  Eigen::Matrix<double, 6, 1> sd;
-  sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
-  const auto S = sd.asDiagonal();
-  using M6 = Eigen::Matrix<double, 6, 6>;
-  const M6 G = S * model.G_q() * S;
-  const M6 B = S * model.B_q() * S;
-  const M6 P = S * M6(model.A_q() + k * model.A_F()) * S;
+  Eigen::Matrix<double, 6, 6> G, B, P;
+  detail::slow_scaled_into(model, k, ell, G, B, P);
   MetelitsynMargins m = metelitsyn(G, B, P);
   m.ell = ell;
   return m;

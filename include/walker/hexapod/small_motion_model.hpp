@@ -96,6 +96,12 @@ class SmallMotionModel {
   const Matrix6d& A() const { return A_; }
   /// The stance legs (symmetric matrices symmetrised).
   const std::vector<Leg>& legs() const { return legs_; }
+  /// Stance leg i.
+  const Leg& leg(Eigen::Index i) const {
+    require(i >= 0 && i < num_legs(), arg_context("SmallMotionModel::leg", "i"),
+            "leg index out of range [0, ", num_legs(), "), got ", i);
+    return legs_[static_cast<std::size_t>(i)];
+  }
   /// Number of stance legs N.
   Eigen::Index num_legs() const { return static_cast<Eigen::Index>(legs_.size()); }
   /// State dimension n = 6 + 3N.

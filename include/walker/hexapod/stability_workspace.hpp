@@ -317,9 +317,9 @@ class BasicStabilityWorkspace {
   StabilityReport evaluate(const SmallMotionModel& model, double k, double ell);
 
   /// The fast problem (2.4)–(2.5) of the last evaluate(): Λ, 𝓜, 𝓝 (3N x 3N).
-  const Eigen::MatrixXd& Lambda() const { return Lambda_; }
-  const Eigen::MatrixXd& Mcal() const { return Mcal_; }
-  const Eigen::MatrixXd& Ncal() const { return Ncal_; }
+  const Eigen::MatrixXd& Lambda() const { return fw_.Lambda; }
+  const Eigen::MatrixXd& Mcal() const { return fw_.Mcal; }
+  const Eigen::MatrixXd& Ncal() const { return fw_.Ncal; }
   /// The roots of the last evaluate() (QEP order, linalg::QuadraticEigenSolver).
   const Eigen::VectorXcd& roots() const { return qep_.result().values; }
 
@@ -331,51 +331,13 @@ class BasicStabilityWorkspace {
     return num_legs;
   }
 
-  // fast_reduced(model, k, false) (2.5) into Lambda_, Mcal_, Ncal_.
-  void fast_problem(const BasicSmallMotionMatrices<Lazy>& s, double k) {
-    Lambda_.setZero();
-    Mcal_.setZero();
-    Ncal_.setZero();
-    for (Index j = 0; j < N_; ++j) {
-      const Leg& leg = s.leg(j);
-      const Eigen::Matrix<double, 3, 6>& Lj = s.L(j);
-      U_.middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
-      V_.middleCols<3>(3 * j) = Lj.transpose() * leg.C;
-      Lambda_.block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;  // Λ0
-      Mcal_.block<3, 3>(3 * j, 3 * j) = leg.B;             // 𝓜
-      Ncal_.block<3, 3>(3 * j, 3 * j) = (1 + k) * leg.C;   // 𝓝0
-    }
-    aq_llt_.compute(s.A_q());
-    if (aq_llt_.info() != Eigen::Success)
-      fail<NumericalError>("StabilityWorkspace: Cholesky factorisation of A_q failed");
-    X_ = U_;
-    aq_llt_.solveInPlace(X_);  // A_q^{-1} U
-    prod_.noalias() = U_.transpose() * X_;
-    Lambda_ -= prod_;  // Λ1 (2.5)
-    prod_ = (Lambda_ + Lambda_.transpose()) / 2.0;
-    Lambda_ = prod_;
-    Ncal_.noalias() -= k * (X_.transpose() * V_);  // 𝓝1 (2.5)
-  }
-
-  // slow_metelitsyn(model, k, ell)'s (𝒜, ℬ, 𝒫) = S (G_q, B_q, A_q + k A_F) S (2.11).
-  void slow_problem(const BasicSmallMotionMatrices<Lazy>& s, double k, double ell) {
-    Eigen::Matrix<double, 6, 1> sd;
-    sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
-    const auto S = sd.asDiagonal();
-    const Matrix6d G = S * s.G_q() * S;
-    const Matrix6d B = S * s.B_q() * S;
-    const Matrix6d P = S * Matrix6d(s.A_q() + k * s.A_F()) * S;
-    G6_ = G;
-    B6_ = B;
-    P6_ = P;
-  }
-
   Index N_;
   BasicSmallMotionMatrices<Lazy> own_;
   linalg::QuadraticEigenSolver qep_;
   BasicMetelitsynWorkspace<Lazy> fast_, slow_;
   Eigen::LLT<Matrix6d> aq_llt_;
-  Eigen::MatrixXd U_, V_, X_, Lambda_, Mcal_, Ncal_, prod_, G6_, B6_, P6_;
+  detail::FastReducedWork fw_;  // the fast problem (2.5)
+  Eigen::MatrixXd G6_, B6_, P6_;  // the scaled slow problem (2.11)
 };
 
 using StabilityWorkspace = BasicStabilityWorkspace<>;
@@ -386,15 +348,8 @@ BasicStabilityWorkspace<Lazy>::BasicStabilityWorkspace(Index num_legs, bool exac
       own_(num_legs),
       qep_(6 + 3 * num_legs),
       fast_(3 * num_legs, exact_test),
-      slow_(6, exact_test) {
-  const Index m = 3 * N_;
-  U_.setZero(6, m);
-  V_.setZero(6, m);
-  X_.setZero(6, m);
-  Lambda_.setZero(m, m);
-  Mcal_.setZero(m, m);
-  Ncal_.setZero(m, m);
-  prod_.setZero(m, m);
+      slow_(6, exact_test),
+      fw_(num_legs) {
   G6_.setZero(6, 6);
   B6_.setZero(6, 6);
   P6_.setZero(6, 6);
@@ -422,9 +377,9 @@ StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const BasicSmallMotionMa
   }
   r.stability_degree = -mx;
   r.stable = r.stability_degree > 0;
-  fast_problem(s, k);
-  r.fast = fast_.evaluate(Lambda_, Mcal_, Ncal_);  // (2.7)
-  slow_problem(s, k, ell);
+  detail::fast_reduced_into(s, k, aq_llt_, fw_, "StabilityWorkspace");
+  r.fast = fast_.evaluate(fw_.Lambda, fw_.Mcal, fw_.Ncal);  // (2.7)
+  detail::slow_scaled_into(s, k, ell, G6_, B6_, P6_);
   r.slow = slow_.evaluate(G6_, B6_, P6_);  // (2.12)
   return r;
 }

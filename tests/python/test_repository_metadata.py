@@ -1,0 +1,48 @@
+"""The repository's licence and citation data agree with the package metadata (invariants of
+the repository, no network): LICENSE is the BSD 3-Clause text that pyproject.toml declares,
+CITATION.cff parses, names that licence and version, and cites both implemented papers."""
+from __future__ import annotations
+
+import pathlib
+import re
+
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def _pyproject_field(name: str) -> str:
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    m = re.search(rf'^{name}\s*=\s*(.+)$', text, flags=re.M)
+    assert m, name
+    return m.group(1)
+
+
+def test_license_file_is_the_declared_bsd_3_clause() -> None:
+    text = (ROOT / "LICENSE").read_text(encoding="utf-8")
+    assert "BSD-3-Clause" in _pyproject_field("license")
+    assert text.startswith("BSD 3-Clause License")
+    # the three clauses and the disclaimer of the SPDX BSD-3-Clause text
+    for clause in ("Redistributions of source code must retain",
+                   "Redistributions in binary form must reproduce",
+                   "Neither the name of the copyright holder",
+                   'THIS SOFTWARE IS PROVIDED BY THE COPYRIGHT HOLDERS AND CONTRIBUTORS "AS IS"'):
+        assert clause in text, clause
+
+
+def test_citation_cff_names_the_package_licence_version_and_both_papers() -> None:
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text(encoding="utf-8"))
+    assert cff["cff-version"] == "1.2.0"
+    assert cff["license"] == "BSD-3-Clause"
+    assert str(cff["version"]) == _pyproject_field("version").strip('"')
+    for key in ("message", "title", "authors"):
+        assert cff[key], key
+    refs = cff["references"]
+    titles = " ".join(r["title"] for r in refs)
+    assert "Динамика двуногой ходьбы" in titles
+    assert "шагающего аппарата" in titles
+    families = {a["family-names"].split()[0] for r in refs for a in r["authors"]}
+    assert families == {"Белецкий", "Гориневский", "Шнейдер"}
+    for r in refs:
+        # only what the papers print: no journal, volume or pages that no source establishes
+        assert not {"journal", "volume", "start", "end", "pages", "year"} & set(r), r
