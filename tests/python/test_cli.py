@@ -75,3 +75,24 @@ def test_plot_transient_writes_the_figure_and_the_tikhonov_slope_is_about_minus_
     assert -1.3 < res["slope"] < -0.7
     # the heave of the full model settles on the slow model's
     assert abs(res["q_full"][-1, 2] - res["q_slow"][-1, 2]) < 1e-3 * abs(res["q_slow"][-1, 2])
+
+
+def test_cli_missing_dependency_exits_2_naming_what_to_install(monkeypatch, capsys):
+    # an ImportError inside a command (a dependency missing from the environment) is bad
+    # input with the install hint, never "internal error"
+    from walker.cli import reproduce
+
+    def needs_pinocchio(args):
+        raise ImportError("walker.urdf needs Pinocchio: pip install walker[urdf]")
+
+    def needs_scipy(args):
+        raise ModuleNotFoundError("No module named 'scipy'")
+
+    for fake, hint in ((needs_pinocchio, "pip install walker[urdf]"),
+                       (needs_scipy, "reinstall walker")):
+        monkeypatch.setattr(reproduce, "cmd_reproduce", fake)
+        code = cli.main(["reproduce"])
+        err = capsys.readouterr().err
+        assert code == 2, err
+        assert "missing dependency" in err and hint in err, err
+        assert "internal error" not in err
