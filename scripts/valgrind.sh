@@ -48,7 +48,7 @@ cmake --build "$B" -j "$JOBS" --target walker_tests
 t1=$SECONDS
 valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite,indirect \
          --show-leak-kinds=definite,indirect --error-exitcode=1 --num-callers=30 \
-         "$B"/tests/cpp/walker_tests --warn NoTests \
+         "$B"/walker_tests --warn NoTests \
          '~"qep invariant: stiff-leg case*"~"qep: the eigenvalues-only companion path does not allocate*"~"batch: RootSolver::solve performs no heap allocation*"~"stability workspace: update and evaluate perform no heap allocation*"~"roots: Wilkinson-20*"~"roots: all coefficients scaled by 1e+200*"~"roots: coefficients spanning 1e-150*"' \
          "$@"
 printf '[valgrind: build %ds, run %ds]\n' $((t1 - t0)) $((SECONDS - t1))
