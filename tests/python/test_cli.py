@@ -80,7 +80,7 @@ def test_plot_transient_writes_the_figure_and_the_tikhonov_slope_is_about_minus_
 def test_cli_missing_dependency_exits_2_naming_what_to_install(monkeypatch, capsys):
     # an ImportError inside a command (a dependency missing from the environment) is bad
     # input with the install hint, never "internal error"
-    from walker.cli import reproduce
+    from walker.cli import report  # `walker reproduce` runs report.cmd_reproduce
 
     def needs_pinocchio(args):
         raise ImportError("walker.urdf needs Pinocchio: pip install walker[urdf]")
@@ -90,7 +90,7 @@ def test_cli_missing_dependency_exits_2_naming_what_to_install(monkeypatch, caps
 
     for fake, hint in ((needs_pinocchio, "pip install walker[urdf]"),
                        (needs_scipy, "reinstall walker")):
-        monkeypatch.setattr(reproduce, "cmd_reproduce", fake)
+        monkeypatch.setattr(report, "cmd_reproduce", fake)
         code = cli.main(["reproduce"])
         err = capsys.readouterr().err
         assert code == 2, err
