@@ -83,6 +83,8 @@ struct PhysicalHexapod {
 };
 
 namespace detail {
+using walker::detail::lazy_t;
+
 // `who` is a message prefix streamed only when a check fails (ArgContext, LegWho, a string).
 template <class Who>
 void require_finite_scalar(double x, const Who& who, const char* name) {
@@ -143,13 +145,14 @@ inline void validate(const PhysicalLeg& leg, const char* where = "validate", int
 /// finite, symmetric (relative 1e-12) and positive definite; every leg (validate(PhysicalLeg));
 /// at least 3 legs; sensor constants of the chosen model > 0, τ > 0; length_unit > 0;
 /// tripod indices in range and distinct.
-template <class = void>
-void validate(const PhysicalHexapod& h) {
+template <class Lazy = void>
+void validate(const detail::lazy_t<PhysicalHexapod, Lazy>& h) {
+  using Matrix3 = detail::lazy_t<Eigen::Matrix3d, Lazy>;
   constexpr const char* where = "PhysicalHexapod";
   const ArgContext body = arg_context(where, "body");
   detail::require_positive_scalar(h.body.mass, body, "mass");
   detail::require_finite_vec(h.body.com, body, "com");
-  const Eigen::Matrix3d& I = h.body.inertia;
+  const Matrix3& I = h.body.inertia;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
       require(std::isfinite(I(r, c)), body, "'inertia' entry (", r, ", ", c,
@@ -157,7 +160,7 @@ void validate(const PhysicalHexapod& h) {
   require((I - I.transpose()).norm() <= 1e-12 * I.norm(), body,
           "'inertia' is not symmetric (||I - I'|| = ", (I - I.transpose()).norm(), ")");
   {
-    const Eigen::LLT<Eigen::Matrix3d> llt(I);
+    const Eigen::LLT<Matrix3> llt(I);
     require(I.norm() > 0 && llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 0,
             body, "'inertia' is not positive definite");
   }
@@ -247,9 +250,10 @@ inline std::ostream& operator<<(std::ostream& os, const StanceWho& w) {
 ///   NumericalError  — J_f numerically singular (|det J_f| / (l0 + l1 + l2)³ below opt.min_jacobian_det).
 /// leg_stance_into() writes the stance into `st` and allocates nothing unless it throws (the
 /// per-tick kernel of StanceWorkspace); leg_stance() returns it.
-template <class = void>
+template <class Lazy = void>
 void leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBranch knee,
-                     const StanceOptions& opt, int index, LegStance& st) {
+                     const StanceOptions& opt, int index, detail::lazy_t<LegStance, Lazy>& st) {
+  using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;
   constexpr const char* where = "leg_stance";
   require(std::isfinite(opt.min_distance) && opt.min_distance >= 0 &&
               std::isfinite(opt.min_jacobian_det) && opt.min_jacobian_det >= 0,
@@ -258,7 +262,7 @@ void leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBra
   require(std::isfinite(reach) && std::isfinite(depth), detail::StanceWho{where, index, reach, depth},
           "reach and depth must be finite");
   const double sg = leg.side;
-  const Eigen::Vector3d eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
+  const Vector3 eo(0, sg, 0), ez(0, 0, 1), n(sg, 0, 0);
   const double ce = std::cos(leg.l0_elevation), se = std::sin(leg.l0_elevation);
   st.reach = reach;
   st.depth = depth;
@@ -333,14 +337,16 @@ inline Eigen::Matrix3d neg_cross(const Eigen::Vector3d& p) { return -linalg::ske
 
 /// Adds one rigid body of mass m, CoM pc, central inertia I driven by joints 1..nj to M_leg:
 /// v = Ṙ − [pc]× φ̇ + Σ θ̇_j a_j × (pc − o_j), ω = φ̇ + Σ θ̇_j a_j (§6.3).
-template <class = void>
-void add_body(Matrix9d& M, double m, const Eigen::Vector3d& pc, const Eigen::Matrix3d& I, int nj,
-              const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
-  Eigen::Matrix<double, 3, 9> Jv = Eigen::Matrix<double, 3, 9>::Zero();
-  Eigen::Matrix<double, 3, 9> Jw = Eigen::Matrix<double, 3, 9>::Zero();
-  Jv.leftCols<3>().setIdentity();
-  Jv.middleCols<3>(3) = neg_cross(pc);
-  Jw.middleCols<3>(3).setIdentity();
+template <class Lazy = void>
+void add_body(lazy_t<Matrix9d, Lazy>& M, double m, const lazy_t<Eigen::Vector3d, Lazy>& pc,
+              const Eigen::Matrix3d& I, int nj, const Eigen::Vector3d* axes,
+              const Eigen::Vector3d* origins) {
+  using Matrix39 = lazy_t<Eigen::Matrix<double, 3, 9>, Lazy>;
+  Matrix39 Jv = Matrix39::Zero();
+  Matrix39 Jw = Matrix39::Zero();
+  Jv.template leftCols<3>().setIdentity();
+  Jv.template middleCols<3>(3) = neg_cross(pc);
+  Jw.template middleCols<3>(3).setIdentity();
   for (int j = 0; j < nj; ++j) {
     Jv.col(6 + j) = axes[j].cross(pc - origins[j]);
     Jw.col(6 + j) = axes[j];
@@ -350,14 +356,17 @@ void add_body(Matrix9d& M, double m, const Eigen::Vector3d& pc, const Eigen::Mat
 }
 
 /// Uniform rod of mass m from a to b: CoM at the midpoint, central inertia (m l²/12)(E − e e').
-template <class = void>
-void add_rod(Matrix9d& M, double m, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int nj,
-             const Eigen::Vector3d* axes, const Eigen::Vector3d* origins) {
+template <class Lazy = void>
+void add_rod(Matrix9d& M, double m, const lazy_t<Eigen::Vector3d, Lazy>& a,
+             const Eigen::Vector3d& b, int nj, const Eigen::Vector3d* axes,
+             const Eigen::Vector3d* origins) {
+  using Vector3 = lazy_t<Eigen::Vector3d, Lazy>;
+  using Matrix3 = lazy_t<Eigen::Matrix3d, Lazy>;
   if (m == 0) return;
-  const Eigen::Vector3d d = b - a;
+  const Vector3 d = b - a;
   const double l2 = d.squaredNorm();
-  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-  if (l2 > 0) I = (m / 12) * (l2 * Eigen::Matrix3d::Identity() - d * d.transpose());
+  Matrix3 I = Matrix3::Zero();
+  if (l2 > 0) I = (m / 12) * (l2 * Matrix3::Identity() - d * d.transpose());
   add_body(M, m, 0.5 * (a + b), I, nj, axes, origins);
 }
 }  // namespace detail
@@ -365,13 +374,15 @@ void add_rod(Matrix9d& M, double m, const Eigen::Vector3d& a, const Eigen::Vecto
 /// Leg mass matrix M_leg (9×9) in ν = (Ṙ, φ̇, θ̇1, θ̇2, θ̇3) at the stance (§6.3): rod m1
 /// (joint 1), point M2 at p2 (joint 1), rod m2 and point M3 at p3 (joints 1, 2), rod m3 (joints
 /// 1, 2, 3). The point mass M1 at s_i moves with the body and is NOT included (it is in A).
-template <class = void>
+template <class Lazy = void>
 Matrix9d leg_mass_matrix(const PhysicalLeg& leg, const LegStance& st) {
-  const Eigen::Vector3d ez(0, 0, 1), n(leg.side, 0, 0);
-  const Eigen::Vector3d axes[3] = {ez, n, n};
-  const Eigen::Vector3d origins[3] = {st.p1, st.p2, st.p3};
-  Matrix9d M = Matrix9d::Zero();
-  const Eigen::Matrix3d Z = Eigen::Matrix3d::Zero();
+  using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Matrix3 = detail::lazy_t<Eigen::Matrix3d, Lazy>;
+  const Vector3 ez(0, 0, 1), n(leg.side, 0, 0);
+  const Vector3 axes[3] = {ez, n, n};
+  const Vector3 origins[3] = {st.p1, st.p2, st.p3};
+  detail::lazy_t<Matrix9d, Lazy> M = Matrix9d::Zero();
+  const Matrix3 Z = Matrix3::Zero();
   detail::add_rod(M, leg.m1, st.p1, st.p2, 1, axes, origins);
   if (leg.M2 != 0) detail::add_body(M, leg.M2, st.p2, Z, 1, axes, origins);
   detail::add_rod(M, leg.m2, st.p2, st.p3, 2, axes, origins);
@@ -394,39 +405,42 @@ struct LegMatrices {
 
 /// §6.3–§6.4 for one stance leg: coordinate change θ̇ = J_f^{-1}(ẏ − L_i q̇),
 /// 𝐓_i = [[E6, 0], [−J_f^{-1}L_i, J_f^{-1}]], M_(q,y) = 𝐓_i' M_leg 𝐓_i.
-template <class = void>
-LegMatrices stance_leg_matrices(const PhysicalLeg& leg, const LegStance& st,
+template <class Lazy = void>
+LegMatrices stance_leg_matrices(const PhysicalLeg& leg, const detail::lazy_t<LegStance, Lazy>& st,
                                 const SensorSpec& sensor) {
-  const Matrix9d Mleg = leg_mass_matrix(leg, st);
-  const Eigen::Matrix<double, 3, 6> L = SmallMotionModel::foot_L(st.foot);
-  Matrix9d T = Matrix9d::Zero();
-  T.topLeftCorner<6, 6>().setIdentity();
-  T.bottomLeftCorner<3, 6>().noalias() = -st.Jf_inv * L;
-  T.bottomRightCorner<3, 3>() = st.Jf_inv;
-  Matrix9d Mqy;
+  using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Matrix3 = detail::lazy_t<Eigen::Matrix3d, Lazy>;
+  using Matrix6 = detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>;
+  using Matrix9 = detail::lazy_t<Matrix9d, Lazy>;
+  const Matrix9 Mleg = leg_mass_matrix(leg, st);
+  const detail::lazy_t<Eigen::Matrix<double, 3, 6>, Lazy> L = SmallMotionModel::foot_L(st.foot);
+  Matrix9 T = Matrix9::Zero();
+  T.template topLeftCorner<6, 6>().setIdentity();
+  T.template bottomLeftCorner<3, 6>().noalias() = -st.Jf_inv * L;
+  T.template bottomRightCorner<3, 3>() = st.Jf_inv;
+  Matrix9 Mqy;
   Mqy.noalias() = T.transpose() * Mleg * T;
   LegMatrices r;
-  auto sym6 = [](const Eigen::Matrix<double, 6, 6>& X) -> Eigen::Matrix<double, 6, 6> {
-    return 0.5 * (X + X.transpose());
-  };
-  auto sym3 = [](const Eigen::Matrix3d& X) -> Eigen::Matrix3d { return 0.5 * (X + X.transpose()); };
-  r.A_leg = sym6(Mqy.topLeftCorner<6, 6>());
-  r.A_star = Mqy.bottomLeftCorner<3, 6>();
-  r.A = sym3(Mqy.bottomRightCorner<3, 3>());
+  auto sym6 = [](const Matrix6& X) -> Matrix6 { return 0.5 * (X + X.transpose()); };
+  auto sym3 = [](const Matrix3& X) -> Matrix3 { return 0.5 * (X + X.transpose()); };
+  r.A_leg = sym6(Mqy.template topLeftCorner<6, 6>());
+  r.A_star = Mqy.template bottomLeftCorner<3, 6>();
+  r.A = sym3(Mqy.template bottomRightCorner<3, 3>());
   // Joint-space diagonal forms reduced to the foot: J_f^{-T} diag(d) J_f^{-1}.
-  auto reduce = [&st, &sym3](const Eigen::Vector3d& d) -> Eigen::Matrix3d {
+  auto reduce = [&st, &sym3](const Vector3& d) -> Matrix3 {
     return sym3(st.Jf_inv.transpose() * d.asDiagonal() * st.Jf_inv);
   };
-  const Eigen::Vector3d n2 = leg.gear.cwiseProduct(leg.gear);
+  const Vector3& gear = leg.gear;
+  const Vector3 n2 = gear.cwiseProduct(gear);
   r.A0 = reduce(leg.rotor_inertia * n2);
-  r.G = reduce(leg.gamma0 * leg.gear);
+  r.G = reduce(leg.gamma0 * gear);
   r.B0 = reduce(leg.b0 * n2);
   if (sensor.model == SensorModel::ShankDiagonal) {
-    const Eigen::Vector3d et = (st.foot - st.p3).normalized();
-    const Eigen::Matrix3d P = et * et.transpose();
-    r.C = sym3(sensor.c_axial * P + sensor.c_lateral * (Eigen::Matrix3d::Identity() - P));
+    const Vector3 et = (st.foot - st.p3).normalized();
+    const Matrix3 P = et * et.transpose();
+    r.C = sym3(sensor.c_axial * P + sensor.c_lateral * (Matrix3::Identity() - P));
   } else {
-    r.C = reduce(Eigen::Vector3d::Constant(sensor.joint_stiffness));
+    r.C = reduce(Vector3::Constant(sensor.joint_stiffness));
   }
   r.B = sensor.tau * r.C;
   return r;
@@ -444,12 +458,12 @@ struct BuiltModel {
 };
 
 /// A_body = M_c L_c'L_c + [0 E]' I [0 E] (§6.3).
-template <class = void>
+template <class Lazy = void>
 Eigen::Matrix<double, 6, 6> body_inertia(const PhysicalBody& b) {
-  const Eigen::Matrix<double, 3, 6> Lc = SmallMotionModel::foot_L(b.com);
-  Eigen::Matrix<double, 6, 6> A;
+  const detail::lazy_t<Eigen::Matrix<double, 3, 6>, Lazy> Lc = SmallMotionModel::foot_L(b.com);
+  detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy> A;
   A.noalias() = b.mass * Lc.transpose() * Lc;
-  A.bottomRightCorner<3, 3>() += b.inertia;
+  A.template bottomRightCorner<3, 3>() += b.inertia;
   return A;
 }
 
@@ -465,26 +479,27 @@ namespace detail {
 /// M_leg[q,q] + Σ_stance A^(i), symmetrised §9), stance leg t into legs[t] (r = foot, no
 /// explicit L). in_stance[i]: whether machine leg i is in stance_legs. Sizes: stances =
 /// h.legs, legs = stance_legs. Allocates nothing unless it throws.
-template <class = void>
+template <class Lazy = void>
 StanceDistances assemble_stance(const PhysicalHexapod& h, double reach, double depth,
                                 const std::vector<int>& stance_legs,
                                 const std::vector<char>& in_stance, const StanceOptions& opt,
-                                std::vector<LegStance>& stances, Eigen::Matrix<double, 6, 6>& A,
+                                lazy_t<std::vector<LegStance>, Lazy>& stances,
+                                lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>& A,
                                 std::vector<Leg>& legs) {
   const int nl = static_cast<int>(h.legs.size());
   for (int i = 0; i < nl; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const PhysicalLeg& leg = h.legs[u];
     leg_stance_into(leg, reach, depth, h.knee, opt, i, stances[u]);
-    const Eigen::Matrix<double, 3, 6> Ls = SmallMotionModel::foot_L(leg.suspension);
+    const lazy_t<Eigen::Matrix<double, 3, 6>, Lazy> Ls = SmallMotionModel::foot_L(leg.suspension);
     A.noalias() += leg.M1 * Ls.transpose() * Ls;  // M1 moves with the body (all legs)
     if (!in_stance[u])
-      A += leg_mass_matrix(leg, stances[u]).topLeftCorner<6, 6>();  // swing leg, rigid
+      A += leg_mass_matrix(leg, stances[u]).template topLeftCorner<6, 6>();  // swing leg, rigid
   }
   double da = std::numeric_limits<double>::infinity(), dout = da, din = da;
   for (std::size_t t = 0; t < stance_legs.size(); ++t) {
     const auto u = static_cast<std::size_t>(stance_legs[t]);
-    const LegStance& st = stances[u];
+    const auto& st = stances[u];
     const LegMatrices m = stance_leg_matrices(h.legs[u], st, h.sensor);
     A += m.A_leg;
     Leg& leg = legs[t];

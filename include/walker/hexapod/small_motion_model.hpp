@@ -173,6 +173,7 @@ class SmallMotionModel {
 };
 
 namespace detail {
+using walker::detail::lazy_t;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Matrix36d = Eigen::Matrix<double, 3, 6>;
 
@@ -184,17 +185,18 @@ using Matrix36d = Eigen::Matrix<double, 3, 6>;
 
 /// The aggregates of hexapod.md §4.2 / (2.10) from A, the legs and their L_i:
 /// Σ L_i'L_i, A_q, A_F, B_q, G_q (symmetric ones symmetrised, linalg::sym).
-template <class = void>
+template <class Lazy = void>
 void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
-                      const std::vector<Matrix36d>& L, Matrix6d& Lsum, Matrix6d& Aq,
-                      Matrix6d& AF, Matrix6d& Bq, Matrix6d& Gq) {
+                      const std::vector<Matrix36d>& L, lazy_t<Matrix6d, Lazy>& Lsum,
+                      Matrix6d& Aq, Matrix6d& AF, Matrix6d& Bq, Matrix6d& Gq) {
+  using M36 = lazy_t<Matrix36d, Lazy>;
   Lsum.setZero();
   Aq = A;
   AF = A;
   Bq.setZero();
   Gq.setZero();
   for (std::size_t i = 0; i < legs.size(); ++i) {
-    const Matrix36d& Li = L[i];
+    const M36& Li = L[i];
     const Leg& leg = legs[i];
     Lsum += Li.transpose() * Li;
     Aq += Li.transpose() * leg.A0 * Li;
@@ -210,69 +212,74 @@ void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
 
 /// The nonzero blocks of the mass matrix M of the given form (hexapod.md §3) into M
 /// (n x n; the structurally zero blocks are not written).
-template <class = void>
+template <class Lazy = void>
 void mass_blocks(Form form, const Matrix6d& Aq, const Matrix6d& AF, const std::vector<Leg>& legs,
-                 const std::vector<Matrix36d>& L, Eigen::MatrixXd& M) {
-  using Matrix63d = Eigen::Matrix<double, 6, 3>;
+                 const std::vector<Matrix36d>& L, lazy_t<Eigen::MatrixXd, Lazy>& M) {
+  using Matrix63d = lazy_t<Eigen::Matrix<double, 6, 3>, Lazy>;
+  using M36 = lazy_t<Matrix36d, Lazy>;
   const bool paper = form == Form::Paper;
-  M.topLeftCorner<6, 6>() = paper ? AF : Aq;              // A_F | A_q
+  M.template topLeftCorner<6, 6>() = paper ? AF : Aq;              // A_F | A_q
   for (std::size_t j = 0; j < legs.size(); ++j) {
     const Leg& leg = legs[j];
-    const Matrix36d& Lj = L[j];
+    const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
-    M.block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.A + leg.A_star.transpose())
+    M.template block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.A + leg.A_star.transpose())
                                 : Matrix63d(leg.A_star.transpose() - Lj.transpose() * leg.A0);
-    M.block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
-    M.block<3, 3>(c, c) = leg.A + leg.A0;
+    M.template block<3, 6>(c, 0) = leg.A_star - leg.A0 * Lj;         // A_i^* - A_i^0 L_i
+    M.template block<3, 3>(c, c) = leg.A + leg.A0;
   }
 }
 
 /// The nonzero blocks of the damping matrix D of the given form (hexapod.md §3) into D.
-template <class = void>
+template <class Lazy = void>
 void damping_blocks(Form form, const Matrix6d& Bq, const std::vector<Leg>& legs,
-                    const std::vector<Matrix36d>& L, Eigen::MatrixXd& D) {
-  using Matrix63d = Eigen::Matrix<double, 6, 3>;
+                    const std::vector<Matrix36d>& L,
+                    lazy_t<Eigen::MatrixXd, Lazy>& D) {
+  using Matrix63d = lazy_t<Eigen::Matrix<double, 6, 3>, Lazy>;
+  using M36 = lazy_t<Matrix36d, Lazy>;
   const bool paper = form == Form::Paper;
-  if (!paper) D.topLeftCorner<6, 6>() = Bq;
+  if (!paper) D.template topLeftCorner<6, 6>() = Bq;
   for (std::size_t j = 0; j < legs.size(); ++j) {
     const Leg& leg = legs[j];
-    const Matrix36d& Lj = L[j];
+    const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
-    D.block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.B)
+    D.template block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.B)
                                 : Matrix63d(-Lj.transpose() * leg.B0);
-    D.block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
-    D.block<3, 3>(c, c) = leg.B + leg.B0;
+    D.template block<3, 6>(c, 0) = -leg.B0 * Lj;                     // -B_i^0 L_i
+    D.template block<3, 3>(c, c) = leg.B + leg.B0;
   }
 }
 
 /// The nonzero blocks of K(k) = K0 + k K1 of the given form (hexapod.md §3) into K0, K1.
-template <class = void>
+template <class Lazy = void>
 void stiffness_blocks(Form form, const Matrix6d& Gq, const std::vector<Leg>& legs,
-                      const std::vector<Matrix36d>& L, Eigen::MatrixXd& K0,
-                      Eigen::MatrixXd& K1) {
+                      const std::vector<Matrix36d>& L,
+                      lazy_t<Eigen::MatrixXd, Lazy>& K0,
+                      lazy_t<Eigen::MatrixXd, Lazy>& K1) {
+  using M36 = lazy_t<Matrix36d, Lazy>;
   const bool paper = form == Form::Paper;
-  if (!paper) K0.topLeftCorner<6, 6>() = Gq;
+  if (!paper) K0.template topLeftCorner<6, 6>() = Gq;
   for (std::size_t j = 0; j < legs.size(); ++j) {
     const Leg& leg = legs[j];
-    const Matrix36d& Lj = L[j];
+    const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
     if (paper) {
-      K0.block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
+      K0.template block<6, 3>(0, c) = Lj.transpose() * leg.C;    // row q: L_j'C_j (k-independent)
     } else {
-      K0.block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
-      K1.block<6, 3>(0, c) = -Lj.transpose() * leg.C;
+      K0.template block<6, 3>(0, c) = -Lj.transpose() * leg.G;   // -L_j'(G_j + k C_j)
+      K1.template block<6, 3>(0, c) = -Lj.transpose() * leg.C;
     }
-    K0.block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
-    K0.block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
-    K1.block<3, 3>(c, c) = leg.C;
+    K0.template block<3, 6>(c, 0) = -leg.G * Lj;                  // -G_i L_i (both forms)
+    K0.template block<3, 3>(c, c) = leg.C + leg.G;                // (1+k)C_i + G_i
+    K1.template block<3, 3>(c, c) = leg.C;
   }
 }
 
 /// SmallMotionModel's rank check of the foot-point inertia Σ L_i'L_i (InvalidArgument
 /// "SmallMotionModel: argument 'legs': ..." when λmin <= rank λmax: collinear feet).
-template <class = void>
+template <class Lazy = void>
 void require_foot_inertia_rank(const Matrix6d& Lsum, double rank) {
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> es(Lsum, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<lazy_t<Matrix6d, Lazy>> es(Lsum, Eigen::EigenvaluesOnly);
   const double lmin = es.eigenvalues()(0), lmax = es.eigenvalues()(5);
   require(lmin > rank * lmax, arg_context("SmallMotionModel", "legs"),
           "the foot-point inertia L = sum L_i'L_i is singular (eigenvalues ", lmin, " .. ",
@@ -283,9 +290,9 @@ void require_foot_inertia_rank(const Matrix6d& Lsum, double rank) {
 /// SmallMotionModel's check that M_s is positive definite (linalg::is_positive_definite: the
 /// Cholesky factorisation of sym(M_s), computed into `llt`, succeeds with a positive
 /// diagonal); InvalidArgument "SmallMotionModel: argument 'legs': ..." otherwise.
-template <class = void>
-void require_mass_positive_definite(const Eigen::MatrixXd& Ms,
-                                    Eigen::LLT<Eigen::MatrixXd>& llt) {
+template <class Lazy = void>
+void require_mass_positive_definite(const lazy_t<Eigen::MatrixXd, Lazy>& Ms,
+                                    lazy_t<Eigen::LLT<Eigen::MatrixXd>, Lazy>& llt) {
   llt.compute(0.5 * Ms + 0.5 * Ms.transpose());  // sym(M_s) (linalg::sym), into llt's storage
   if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().array() > 0).all())
     fail<InvalidArgument>(arg_context("SmallMotionModel", "legs"),
@@ -295,7 +302,7 @@ void require_mass_positive_definite(const Eigen::MatrixXd& Ms,
 }
 }  // namespace detail
 
-template <class>
+template <class Lazy>
 SmallMotionModel::SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs,
                                    ModelTolerances tol)
     : A_(A), legs_(std::move(legs)), tol_(tol) {
@@ -350,67 +357,76 @@ SmallMotionModel::SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs,
   detail::model_aggregates(A_, legs_, L_, Lsum_, Aq_, AF_, Bq_, Gq_);
   detail::require_foot_inertia_rank(Lsum_, tol_.rank);
   {
-    const Eigen::MatrixXd Ms = mass_matrix(Form::Symmetric);
-    Eigen::LLT<Eigen::MatrixXd> llt(Ms.rows());
+    const detail::lazy_t<Eigen::MatrixXd, Lazy> Ms = mass_matrix(Form::Symmetric);
+    detail::lazy_t<Eigen::LLT<Eigen::MatrixXd>, Lazy> llt(Ms.rows());
     detail::require_mass_positive_definite(Ms, llt);
   }
 }
 
-template <class>
+template <class Lazy>
 SecondOrderSystem SmallMotionModel::matrices(double k, Form form) const {
   require(std::isfinite(k), arg_context("SmallMotionModel::matrices", "k"), "is not finite (",
           k, ")");
   SecondOrderSystem s;
   s.M = mass_matrix(form);
   s.D = damping_matrix(form);
-  const AffineStiffness ks = stiffness(form);
+  const detail::lazy_t<AffineStiffness, Lazy> ks = stiffness(form);
   s.K = ks.K0 + k * ks.K1;
   return s;
 }
 
-template <class>
+template <class Lazy>
 AffineStiffness SmallMotionModel::stiffness(Form form) const {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = dimension();
   AffineStiffness s;
-  s.K0 = Eigen::MatrixXd::Zero(n, n);
-  s.K1 = Eigen::MatrixXd::Zero(n, n);
+  s.K0 = Mat::Zero(n, n);
+  s.K1 = Mat::Zero(n, n);
   detail::stiffness_blocks(form, Gq_, legs_, L_, s.K0, s.K1);
   return s;
 }
 
-template <class>
+template <class Lazy>
 Eigen::MatrixXd SmallMotionModel::mass_matrix(Form form) const {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = dimension();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  Mat M = Mat::Zero(n, n);
   detail::mass_blocks(form, Aq_, AF_, legs_, L_, M);
   return M;
 }
 
-template <class>
+template <class Lazy>
 Eigen::MatrixXd SmallMotionModel::damping_matrix(Form form) const {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = dimension();
-  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+  Mat D = Mat::Zero(n, n);
   detail::damping_blocks(form, Bq_, legs_, L_, D);
   return D;
 }
 
-template <class>
+template <class Lazy>
 Eigen::MatrixXd SmallMotionModel::paper_from_symmetric_transform() const {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = dimension();
-  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
-  for (Eigen::Index j = 0; j < num_legs(); ++j)
-    T.block<6, 3>(0, 6 + 3 * j) = L_[static_cast<std::size_t>(j)].transpose();
+  Mat T = Mat::Identity(n, n);
+  for (Eigen::Index j = 0; j < num_legs(); ++j) {
+    const detail::lazy_t<Matrix36d, Lazy>& Lj = L_[static_cast<std::size_t>(j)];
+    T.template block<6, 3>(0, 6 + 3 * j) = Lj.transpose();
+  }
   return T;
 }
 
-template <class>
+template <class Lazy>
 Eigen::MatrixXd SmallMotionModel::input_matrix(Form form) const {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = dimension(), m = 3 * num_legs();
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, m);
+  Mat F = Mat::Zero(n, m);
   F.bottomRows(m).setIdentity();
   if (form == Form::Symmetric)
-    for (Eigen::Index j = 0; j < num_legs(); ++j)
-      F.block<6, 3>(0, 3 * j) = -L_[static_cast<std::size_t>(j)].transpose();
+    for (Eigen::Index j = 0; j < num_legs(); ++j) {
+      const detail::lazy_t<Matrix36d, Lazy>& Lj = L_[static_cast<std::size_t>(j)];
+      F.template block<6, 3>(0, 3 * j) = -Lj.transpose();
+    }
   return F;
 }
 
