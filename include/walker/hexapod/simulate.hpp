@@ -134,26 +134,30 @@ struct Forcing {
   }
 
   /// f(t) (right-continuous at the breakpoints). No allocation.
-  template <class = void>
+  template <class Lazy = void>
   Eigen::Vector3d at(double t) const {
+    using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+    const Vector3& a = amplitude;
     switch (kind) {
       case Kind::Step:
-        return t >= t0 ? amplitude : Eigen::Vector3d::Zero();
+        return t >= t0 ? a : Vector3::Zero();
       case Kind::Pulse:
-        return (t >= t0 && t < t0 + duration) ? Eigen::Vector3d(amplitude / duration)
-                                              : Eigen::Vector3d::Zero();
-      case Kind::Harmonic:
-        return std::cos(omega * t) * amplitude + std::sin(omega * t) * sin_amplitude;
+        return (t >= t0 && t < t0 + duration) ? Vector3(a / duration) : Vector3::Zero();
+      case Kind::Harmonic: {
+        const Vector3& b = sin_amplitude;
+        return std::cos(omega * t) * a + std::sin(omega * t) * b;
+      }
       case Kind::Sampled: {
         const Eigen::Index n = times.size();
-        if (n < 2 || !(t >= times[0] && t < times[n - 1])) return Eigen::Vector3d::Zero();
+        if (n < 2 || !(t >= times[0] && t < times[n - 1])) return Vector3::Zero();
         const double* b = times.data();
         const Eigen::Index j = std::upper_bound(b, b + n, t) - b - 1;  // times[j] <= t < times[j+1]
         const double s = (t - times[j]) / (times[j + 1] - times[j]);
-        return ((1 - s) * values.row(j) + s * values.row(j + 1)).transpose();
+        const walker::detail::lazy_t<Eigen::MatrixX3d, Lazy>& v = values;
+        return ((1 - s) * v.row(j) + s * v.row(j + 1)).transpose();
       }
     }
-    return Eigen::Vector3d::Zero();
+    return Vector3::Zero();
   }
 
   /// The discontinuities of f or of its derivative (where CVODE must restart).
@@ -288,25 +292,27 @@ struct FirstOrderSystem {
 };
 
 namespace detail {
+using walker::detail::lazy_t;
 
 /// X = M⁻¹ [K D P] by partial-pivoting LU, with a conditioning check; returns the
 /// FirstOrderSystem of M z̈ + D ż + K z = P f.
-template <class = void>
-FirstOrderSystem companion(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
+template <class Lazy = void>
+FirstOrderSystem companion(const lazy_t<Eigen::MatrixXd, Lazy>& M, const Eigen::MatrixXd& D,
                            const Eigen::MatrixXd& K, const Eigen::MatrixXd& P, const char* where,
                            const char* what, double k) {
+  using Mat = lazy_t<Eigen::MatrixXd, Lazy>;
   const Eigen::Index n = M.rows(), m = P.cols();
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  const Eigen::PartialPivLU<Mat> lu(M);
   const double rc = lu.rcond();
   require<NumericalError>(rc > static_cast<double>(n) * std::numeric_limits<double>::epsilon(),
                           where, ": the inertia matrix ", what, " is singular to working "
                           "precision at k = ", k, " (reciprocal condition ", rc, ")");
-  FirstOrderSystem s;
-  s.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  lazy_t<FirstOrderSystem, Lazy> s;
+  s.A = Mat::Zero(2 * n, 2 * n);
   s.A.topRightCorner(n, n).setIdentity();
   s.A.bottomLeftCorner(n, n) = -lu.solve(K);
   s.A.bottomRightCorner(n, n) = -lu.solve(D);
-  s.B = Eigen::MatrixXd::Zero(2 * n, m);
+  s.B = Mat::Zero(2 * n, m);
   s.B.bottomRows(n) = lu.solve(P);
   require<NumericalError>(s.A.allFinite() && s.B.allFinite(), where,
                           ": the first-order system is not finite at k = ", k);
@@ -319,22 +325,23 @@ struct LinearForcedRhs {
   const FirstOrderSystem* sys = nullptr;
   const std::vector<Forcing>* forces = nullptr;
 
-  template <class = void>
-  void operator()(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
-                  Eigen::Ref<Eigen::VectorXd> xdot) const {
+  template <class Lazy = void>
+  void operator()(double t, const lazy_t<Eigen::Ref<const Eigen::VectorXd>, Lazy>& x,
+                  lazy_t<Eigen::Ref<Eigen::VectorXd>, Lazy> xdot) const {
+    const lazy_t<FirstOrderSystem, Lazy>& s = *sys;
     const Eigen::Index n = x.size() / 2;
     xdot.head(n) = x.tail(n);
-    xdot.tail(n).noalias() = sys->A.bottomRows(n) * x;
+    xdot.tail(n).noalias() = s.A.bottomRows(n) * x;
     for (const Forcing& f : *forces) {
       const Eigen::Vector3d v = f.at(t);
       const Eigen::Index col = 3 * static_cast<Eigen::Index>(f.leg);
-      xdot.tail(n).noalias() += sys->B.block<Eigen::Dynamic, 3>(n, col, n, 3) * v;
+      xdot.tail(n).noalias() += s.B.template block<Eigen::Dynamic, 3>(n, col, n, 3) * v;
     }
   }
 };
 
 /// Validate the options and return the IntegratorOptions with the per-component atol.
-template <class = void>
+template <class Lazy = void>
 walker::ode::IntegratorOptions integrator_options(const SimulationOptions& o, Eigen::Index n,
                                                   double omega_c, const char* where) {
   require(o.method == walker::ode::Method::BDF || o.method == walker::ode::Method::Adams,
@@ -351,7 +358,7 @@ walker::ode::IntegratorOptions integrator_options(const SimulationOptions& o, Ei
   const int top = o.method == walker::ode::Method::BDF ? 5 : 12;
   require(o.max_order >= 0 && o.max_order <= top, arg_context(where, "options.max_order"),
           "must be in [0, ", top, "] for this method (0: the maximum), got ", o.max_order);
-  walker::ode::IntegratorOptions io;
+  lazy_t<walker::ode::IntegratorOptions, Lazy> io;
   io.method = o.method;
   io.rtol = o.rtol;
   io.atol = o.atol;
@@ -367,9 +374,10 @@ walker::ode::IntegratorOptions integrator_options(const SimulationOptions& o, Ei
 }
 
 /// sqrt(λmin(K, M)) for symmetric K, M (M > 0): the slowest undamped frequency [rad/s].
-template <class = void>
+template <class Lazy = void>
 double slowest_frequency(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<lazy_t<Eigen::MatrixXd, Lazy>> es(
+      K, M, Eigen::EigenvaluesOnly);
   if (es.info() != Eigen::Success) return 1.0;
   return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
 }
@@ -412,8 +420,9 @@ inline void check_k(double k, const char* where) {
 }  // namespace detail
 
 /// (1.6) in the symmetric form as the first-order system of dimension 2n (file header).
-template <class = void>
-FirstOrderSystem first_order_system(const SmallMotionModel& model, double k) {
+template <class Lazy = void>
+FirstOrderSystem first_order_system(const detail::lazy_t<SmallMotionModel, Lazy>& model,
+                                    double k) {
   detail::check_k(k, "first_order_system");
   const SecondOrderSystem s = model.matrices(k, Form::Symmetric);
   return detail::companion(s.M, s.D, s.K, model.input_matrix(Form::Symmetric),
@@ -423,14 +432,16 @@ FirstOrderSystem first_order_system(const SmallMotionModel& model, double k) {
 /// The forced slow model (§4.2) as a first-order system of dimension 12:
 /// x = (q, q̇), A = [[0, E], [−P⁻¹G_q, −P⁻¹B_q]], B = [0; −P⁻¹[L_1', ..., L_N']], P = A_q + k A_F.
 /// NumericalError if P is singular (a slow root at infinity, §4.2 caveat).
-template <class = void>
-FirstOrderSystem slow_first_order_system(const SmallMotionModel& model, double k) {
+template <class Lazy = void>
+FirstOrderSystem slow_first_order_system(const detail::lazy_t<SmallMotionModel, Lazy>& model,
+                                         double k) {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   detail::check_k(k, "slow_first_order_system");
   const Eigen::Index N = model.num_legs();
-  Eigen::MatrixXd P = model.A_q() + k * model.A_F();
-  Eigen::MatrixXd Lt(6, 3 * N);
-  for (Eigen::Index i = 0; i < N; ++i) Lt.middleCols<3>(3 * i) = -model.L(i).transpose();
-  return detail::companion(P, Eigen::MatrixXd(model.B_q()), Eigen::MatrixXd(model.G_q()), Lt,
+  Mat P = model.A_q() + k * model.A_F();
+  Mat Lt(6, 3 * N);
+  for (Eigen::Index i = 0; i < N; ++i) Lt.template middleCols<3>(3 * i) = -model.L(i).transpose();
+  return detail::companion(P, Mat(model.B_q()), Mat(model.G_q()), Lt,
                            "slow_first_order_system", "A_q + k A_F", k);
 }
 
@@ -438,8 +449,8 @@ FirstOrderSystem slow_first_order_system(const SmallMotionModel& model, double k
 /// (finite, non-decreasing). Throws InvalidArgument / DimensionError on bad input (messages
 /// name the argument), SolverError when CVODE fails (e.g. options.max_steps exceeded),
 /// NumericalError on a non-finite state.
-template <class = void>
-Transient simulate(const SmallMotionModel& model, double k,
+template <class Lazy = void>
+Transient simulate(const detail::lazy_t<SmallMotionModel, Lazy>& model, double k,
                    const Eigen::Ref<const Eigen::VectorXd>& times, const InitialState& x0 = {},
                    const std::vector<Forcing>& forces = {},
                    const SimulationOptions& options = {}) {
@@ -458,26 +469,28 @@ Transient simulate(const SmallMotionModel& model, double k,
   require_finite(x0.ydot, where, "x0.ydot");
   std::vector<double> breakpoints = detail::check_forces(forces, N, where);
 
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const FirstOrderSystem sys = first_order_system(model, k);            // (1.6), §3
-  const Eigen::MatrixXd Ms = model.mass_matrix(Form::Symmetric);
-  const Eigen::MatrixXd K0 = model.stiffness(Form::Symmetric).K0;
+  const Mat Ms = model.mass_matrix(Form::Symmetric);
+  const Mat K0 = model.stiffness(Form::Symmetric).K0;
   const walker::ode::IntegratorOptions io = detail::integrator_options(
       options, n, detail::slowest_frequency(K0, Ms), where);
 
-  Eigen::VectorXd x(2 * n);
-  x.head<6>() = x0.q;
+  detail::lazy_t<Eigen::VectorXd, Lazy> x(2 * n);
+  x.template head<6>() = x0.q;
   x.segment(n, 6) = x0.qdot;
   if (x0.y.size() == m) x.segment(6, m) = x0.y; else x.segment(6, m).setZero();
   if (x0.ydot.size() == m) x.tail(m) = x0.ydot; else x.tail(m).setZero();
 
-  walker::ode::Integrator integrator(2 * n, detail::LinearForcedRhs{&sys, &forces}, io);
+  walker::ode::BasicIntegrator<Lazy> integrator(2 * n, detail::LinearForcedRhs{&sys, &forces},
+                                                io);
   if (options.analytic_jacobian)
     integrator.set_jacobian([&sys](double, const Eigen::Ref<const Eigen::VectorXd>&,
                                    Eigen::Ref<Eigen::MatrixXd> J) { J = sys.A; });
-  const walker::ode::Solution sol =
+  const detail::lazy_t<walker::ode::Solution, Lazy> sol =
       integrator.solve(times[0], x, times, {}, std::move(breakpoints));
 
-  Transient out;
+  detail::lazy_t<Transient, Lazy> out;
   out.t = sol.t;
   out.q = sol.y.leftCols(6);
   out.y = sol.y.middleCols(6, m);
@@ -485,9 +498,9 @@ Transient simulate(const SmallMotionModel& model, double k,
   out.ydot = sol.y.rightCols(m);
   out.F.resize(sol.y.rows(), m);
   for (Eigen::Index i = 0; i < N; ++i)                                   // F_i = C_i y_i (1.5)
-    out.F.middleCols<3>(3 * i) =
-        out.y.middleCols<3>(3 * i) * model.legs()[static_cast<std::size_t>(i)].C.transpose();
-  const Eigen::MatrixXd Z = sol.y.leftCols(n), V = sol.y.rightCols(n);
+    out.F.template middleCols<3>(3 * i) = out.y.template middleCols<3>(3 * i) *
+                                          model.legs()[static_cast<std::size_t>(i)].C.transpose();
+  const Mat Z = sol.y.leftCols(n), V = sol.y.rightCols(n);
   out.energy = 0.5 * ((V * Ms).cwiseProduct(V).rowwise().sum() +
                       (Z * K0).cwiseProduct(Z).rowwise().sum());
   out.stats = sol.stats;
@@ -496,9 +509,9 @@ Transient simulate(const SmallMotionModel& model, double k,
 
 /// Transient of the forced slow model (§4.2) at gain k from (q0, q̇0) at times[0].
 /// Errors as simulate(); NumericalError if A_q + k A_F is singular.
-template <class = void>
+template <class Lazy = void>
 SlowTransient simulate_slow(
-    const SmallMotionModel& model, double k, const Eigen::Ref<const Eigen::VectorXd>& times,
+    const detail::lazy_t<SmallMotionModel, Lazy>& model, double k, const Eigen::Ref<const Eigen::VectorXd>& times,
     const Eigen::Matrix<double, 6, 1>& q0 = Eigen::Matrix<double, 6, 1>::Zero(),
     const Eigen::Matrix<double, 6, 1>& qdot0 = Eigen::Matrix<double, 6, 1>::Zero(),
     const std::vector<Forcing>& forces = {}, const SimulationOptions& options = {}) {
@@ -512,13 +525,13 @@ SlowTransient simulate_slow(
   const FirstOrderSystem sys = slow_first_order_system(model, k);       // §4.2
   const walker::ode::IntegratorOptions io = detail::integrator_options(
       options, 6, detail::slowest_frequency(model.G_q(), model.A_q()), where);
-  Eigen::VectorXd x(12);
+  detail::lazy_t<Eigen::VectorXd, Lazy> x(12);
   x << q0, qdot0;
-  walker::ode::Integrator integrator(12, detail::LinearForcedRhs{&sys, &forces}, io);
+  walker::ode::BasicIntegrator<Lazy> integrator(12, detail::LinearForcedRhs{&sys, &forces}, io);
   if (options.analytic_jacobian)
     integrator.set_jacobian([&sys](double, const Eigen::Ref<const Eigen::VectorXd>&,
                                    Eigen::Ref<Eigen::MatrixXd> J) { J = sys.A; });
-  const walker::ode::Solution sol =
+  const detail::lazy_t<walker::ode::Solution, Lazy> sol =
       integrator.solve(times[0], x, times, {}, std::move(breakpoints));
   SlowTransient out;
   out.t = sol.t;

@@ -210,6 +210,12 @@ class BasicIntegrator {
                  std::vector<double> breakpoints = {}) const;
 
  private:
+  // Eigen's VectorXd and a map of an N_Vector, spelled through Lazy: the bodies below are then
+  // analysed where the class is instantiated, not in every file that includes this header.
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  using VecMap = walker::detail::lazy_t<Eigen::Map<Eigen::VectorXd>, Lazy>;
+  static VecMap view(N_Vector v) { return detail::view(v); }
+
   /// One CVODE run: the SUNDIALS objects of one solve(); CVODE's user data.
   class Run {
    public:
@@ -220,11 +226,11 @@ class BasicIntegrator {
       tmp_.reset(N_VNew_Serial(n, ctx_));
       atol_.reset(N_VNew_Serial(n, ctx_));
       require<SolverError>(y_ && tmp_ && atol_, "N_VNew_Serial failed");
-      detail::view(y_.get()) = y0;
+      view(y_.get()) = y0;
       if (o_.opt_.atol_vector.size() == o_.n_)
-        detail::view(atol_.get()) = o_.opt_.atol_vector;
+        view(atol_.get()) = o_.opt_.atol_vector;
       else
-        detail::view(atol_.get()).setConstant(o_.opt_.atol);
+        view(atol_.get()).setConstant(o_.opt_.atol);
       J_.reset(SUNDenseMatrix(n, n, ctx_));
       require<SolverError>(J_ != nullptr, "SUNDenseMatrix failed");
       LS_.reset(SUNLinSol_Dense(y_.get(), J_.get(), ctx_));
@@ -279,18 +285,18 @@ class BasicIntegrator {
       return flag;
     }
 
-    Eigen::Map<Eigen::VectorXd> state() { return detail::view(y_.get()); }
+    VecMap state() { return view(y_.get()); }
 
     /// y(t) from CVODE's interpolant (t within the last step).
     template <class Out>
     void interpolate(double t, Out&& out) {
       check(CVodeGetDky(mem_.get(), t, 0, tmp_.get()), "CVodeGetDky");
-      out = detail::view(tmp_.get()).transpose();
+      out = view(tmp_.get()).transpose();
     }
 
     Event root_event(double t) {
       check(CVodeGetRootInfo(mem_.get(), rootsfound_.data()), "CVodeGetRootInfo");
-      Event ev;
+      walker::detail::lazy_t<Event, Lazy> ev;
       ev.t = t;
       ev.y = state();
       for (int i = 0; i < o_.m_; ++i) {
@@ -345,7 +351,7 @@ class BasicIntegrator {
               g_at(mid, gm_);
               if ((gm_[i] < 0) == neg_lo && gm_[i] != 0) lo = mid; else hi = mid;
             }
-            Event ev;
+            walker::detail::lazy_t<Event, Lazy> ev;
             ev.t = hi;
             ev.y.resize(o_.n_);
             interpolate(hi, ev.y.transpose());
@@ -364,7 +370,7 @@ class BasicIntegrator {
     /// CVodeReInit at (t, y); `fired`: functions whose root is at t (not to fire again).
     void restart(double t, const Eigen::Ref<const Eigen::VectorXd>& y, std::vector<int> fired) {
       accumulate();
-      detail::view(y_.get()) = y;
+      view(y_.get()) = y;
       check(CVodeReInit(mem_.get(), t, y_.get()), "CVodeReInit");
       seg_ = Statistics{};  // CVodeReInit zeroes CVODE's counters
       ++restarts_;
@@ -401,8 +407,8 @@ class BasicIntegrator {
 
     static int rhs_tramp(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
       return guarded(user, [&](Run& r) {
-        auto yd = detail::view(ydot);
-        r.o_.f_(t, detail::view(y), yd);
+        auto yd = view(ydot);
+        r.o_.f_(t, view(y), yd);
         const Eigen::Index bad = detail::first_non_finite(yd);
         if (bad >= 0)
           fail<NumericalError>("Integrator: the right-hand side is not finite at t = ", t,
@@ -414,8 +420,9 @@ class BasicIntegrator {
                          N_Vector, N_Vector) {
       return guarded(user, [&](Run& r) {
         const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(J));
-        Eigen::Map<Eigen::MatrixXd> Jm(SUNDenseMatrix_Data(J), n, n);  // column-major, ld n
-        r.o_.jac_(t, detail::view(y), Jm);
+        // column-major, ld n
+        walker::detail::lazy_t<Eigen::Map<Eigen::MatrixXd>, Lazy> Jm(SUNDenseMatrix_Data(J), n, n);
+        r.o_.jac_(t, view(y), Jm);
         require<NumericalError>(Jm.allFinite(), "Integrator: the Jacobian is not finite at t = ",
                                 t);
       });
@@ -426,8 +433,8 @@ class BasicIntegrator {
     static int g_tramp(sunrealtype t, N_Vector y, sunrealtype* gout,  // NOLINT(readability-non-const-parameter)
                        void* user) {
       return guarded(user, [&](Run& r) {
-        Eigen::Map<Eigen::VectorXd> g(gout, r.o_.m_);
-        r.o_.g_(t, detail::view(y), g);
+        VecMap g(gout, r.o_.m_);
+        r.o_.g_(t, view(y), g);
         r.check_g(t, g);
       });
     }
@@ -449,8 +456,9 @@ class BasicIntegrator {
           os.precision(17);
           os << e.what() << " [the tolerances are below what double precision can deliver at "
              << "this state: options 'rtol' = " << o_.opt_.rtol << ", ";
-          if (o_.opt_.atol_vector.size() == o_.n_)
-            os << "'atol_vector' (min " << o_.opt_.atol_vector.minCoeff() << ")";
+          const Vec& atol_vector = o_.opt_.atol_vector;
+          if (atol_vector.size() == o_.n_)
+            os << "'atol_vector' (min " << atol_vector.minCoeff() << ")";
           else
             os << "'atol' = " << o_.opt_.atol;
           os << "; raise rtol or atol]";
@@ -460,13 +468,13 @@ class BasicIntegrator {
       check_cvode(flag, call, &log_);
     }
 
-    void g_at(double t, Eigen::VectorXd& g) {
+    void g_at(double t, Vec& g) {
       interpolate(t, ys_.transpose());
       o_.g_(t, ys_, g);
       check_g(t, g);
     }
 
-    void track_min(double t, const Eigen::VectorXd& g, Solution& out) const {
+    void track_min(double t, const Vec& g, Solution& out) const {
       for (int i = 0; i < o_.m_; ++i)
         if (std::abs(g[i]) < out.event_min_abs[i]) {
           out.event_min_abs[i] = std::abs(g[i]);
@@ -501,12 +509,12 @@ class BasicIntegrator {
     std::exception_ptr error_;  // the first exception a callback threw
     Context ctx_;
     ErrorLog log_;
-    detail::NVectorPtr y_, tmp_, atol_;
-    detail::MatrixPtr J_;
-    detail::LinSolPtr LS_;
-    detail::CvodePtr mem_;  // declared last: freed first
+    walker::detail::lazy_t<detail::NVectorPtr, Lazy> y_, tmp_, atol_;
+    walker::detail::lazy_t<detail::MatrixPtr, Lazy> J_;
+    walker::detail::lazy_t<detail::LinSolPtr, Lazy> LS_;
+    walker::detail::lazy_t<detail::CvodePtr, Lazy> mem_;  // declared last: freed first
     std::vector<int> rootsfound_;
-    Eigen::VectorXd ga_, gb_, gm_, ys_;  // monitor workspace
+    Vec ga_, gb_, gm_, ys_;  // monitor workspace
     Statistics total_, seg_;
     long restarts_ = 0;
     long steps_taken_ = 0;  // CVode calls (each one step) of this solve()
@@ -517,7 +525,7 @@ class BasicIntegrator {
 
   /// Report `ev`, call the handler, act; returns true when the run ends.
   bool handle(Run& run, const Event& ev, const EventHandler& handler, Solution& out) const {
-    Eigen::VectorXd y = ev.y;
+    Vec y = ev.y;
     const EventAction action = handler ? handler(ev, y) : EventAction::Continue;
     out.events.push_back(ev);
     if (action == EventAction::Stop) {
@@ -626,19 +634,20 @@ Solution BasicIntegrator<Lazy>::solve(double t0, const Eigen::Ref<const Eigen::V
   breakpoints.erase(std::unique(breakpoints.begin(), breakpoints.end()), breakpoints.end());
 
   Run run(*this, t0, y0);
-  Solution out;
+  walker::detail::lazy_t<Solution, Lazy> out;
+  const walker::detail::lazy_t<Eigen::Ref<const Eigen::VectorXd>, Lazy>& y_0 = y0;
   out.t = times;
   out.y.resize(times.size(), n_);
   const bool monitor = m_ > 0 && opt_.event_samples > 0;
   if (monitor) {
-    out.event_min_abs = Eigen::VectorXd::Constant(m_, std::numeric_limits<double>::infinity());
-    out.event_min_time = Eigen::VectorXd::Constant(m_, t0);
+    out.event_min_abs = Vec::Constant(m_, std::numeric_limits<double>::infinity());
+    out.event_min_time = Vec::Constant(m_, t0);
   }
   Eigen::Index next = 0;  // the next output to fill
   auto fill_to = [&](double upto) {
     for (; next < times.size() && times[next] <= upto; ++next) run.interpolate(times[next], out.y.row(next));
   };
-  while (next < times.size() && times[next] == t0) out.y.row(next++) = y0.transpose();
+  while (next < times.size() && times[next] == t0) out.y.row(next++) = y_0.transpose();
 
   std::size_t bp = 0;
   double t = t0;
@@ -669,7 +678,7 @@ Solution BasicIntegrator<Lazy>::solve(double t0, const Eigen::Ref<const Eigen::V
     t = t_reached;
     if (flag == CV_TSTOP_RETURN && bp < breakpoints.size() && t_reached >= breakpoints[bp]) {
       ++bp;
-      run.restart(t_reached, Eigen::VectorXd(run.state()), {});  // the discontinuity
+      run.restart(t_reached, Vec(run.state()), {});  // the discontinuity
     } else if (flag == CV_TSTOP_RETURN || t_reached >= t_end) {
       done = true;
     }
