@@ -224,18 +224,23 @@ inline void emit_sorted(RootLeader* l, int n, std::complex<double>* out) {
 /// B_i^0 = β0 E, G_i = γE for every stance leg. Validated once at construction.
 template <class Lazy = void>
 class BasicIsotropicModel {
+  // Eigen's 6×6 and 6×1 matrices, spelled through Lazy (the same types): the member bodies
+  // are analysed where the class is instantiated, not in every file that includes this header.
+  using Matrix6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>;
+  using Vector6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Lazy>;
+
  public:
   /// Simultaneous diagonalisation of §5.2: R'LR = E, R'AR = diag(Mn), Mn ascending.
   struct NormalModes {
-    Eigen::Matrix<double, 6, 6> R;   ///< columns r_n (A r_n = M_n L r_n), L-orthonormal
-    Eigen::Matrix<double, 6, 1> Mn;  ///< modal masses M_n, ascending
-    Eigen::Matrix<double, 6, 6> L;   ///< L = Σ L_i'L_i
+    Matrix6 R;   ///< columns r_n (A r_n = M_n L r_n), L-orthonormal
+    Vector6 Mn;  ///< modal masses M_n, ascending
+    Matrix6 L;   ///< L = Σ L_i'L_i
   };
 
   /// A: 6×6 body inertia with fixed feet (symmetric to `symmetry_tol` relative, positive
   /// definite; stored symmetrised); feet: N ≥ 3 foot positions r_i (body frame), not all on
   /// one line (so that L = Σ L_i'L_i is positive definite); leg: validated by leg.validate().
-  BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>& A, std::vector<Eigen::Vector3d> feet,
+  BasicIsotropicModel(const Matrix6& A, std::vector<Eigen::Vector3d> feet,
                       const IsotropicLeg& leg, double symmetry_tol = 1e-10);
 
   const Eigen::Matrix<double, 6, 6>& A() const { return A_; }
@@ -299,7 +304,7 @@ class BasicIsotropicModel {
   }
 
  private:
-  Eigen::Matrix<double, 6, 6> A_;
+  Matrix6 A_;
   std::vector<Eigen::Vector3d> feet_;
   IsotropicLeg leg_;
   NormalModes modes_;
@@ -310,10 +315,13 @@ class BasicIsotropicModel {
 using IsotropicModel = BasicIsotropicModel<>;
 
 template <class Lazy>
-BasicIsotropicModel<Lazy>::BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>& A,
+BasicIsotropicModel<Lazy>::BasicIsotropicModel(const Matrix6& A,
                                                std::vector<Eigen::Vector3d> feet,
                                                const IsotropicLeg& leg, double symmetry_tol)
     : feet_(std::move(feet)), leg_(leg) {
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Matrix3X = walker::detail::lazy_t<Eigen::Matrix<double, 3, Eigen::Dynamic>, Lazy>;
+  using Matrix36 = walker::detail::lazy_t<Eigen::Matrix<double, 3, 6>, Lazy>;
   constexpr const char* where = "IsotropicModel";
   leg_.validate(where);
   require_finite(A, where, "A");
@@ -324,14 +332,14 @@ BasicIsotropicModel<Lazy>::BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>
           "is not symmetric: ||A - A'|| = ", asym, " > ", symmetry_tol, " * ||A|| = ",
           symmetry_tol * an);
   A_ = (A + A.transpose()) / 2;
-  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_a(A_);
+  Eigen::LLT<Matrix6> llt_a(A_);
   require(llt_a.info() == Eigen::Success && an > 0, arg_context(where, "A"),
           "is not positive definite (Cholesky failed)");
 
   const auto N = static_cast<Eigen::Index>(feet_.size());
   require<DimensionError>(N >= 3, arg_context(where, "feet"),
                           "needs at least 3 feet, got ", N);
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Vector3 centroid = Vector3::Zero();
   for (Eigen::Index i = 0; i < N; ++i) {
     const auto& r = feet_[static_cast<std::size_t>(i)];
     for (int j = 0; j < 3; ++j)
@@ -343,22 +351,21 @@ BasicIsotropicModel<Lazy>::BasicIsotropicModel(const Eigen::Matrix<double, 6, 6>
   // L = Σ L_i'L_i is singular iff the feet lie on one line (a rotation about that line moves
   // no foot): rank of the centred foot cloud, scale-free (singular values are accurate to
   // ~eps σ1 absolute, so σ2 <= 1e-8 σ1 is numerically collinear; L then has cond >~ 1e16).
-  Eigen::Matrix<double, 3, Eigen::Dynamic> P(3, N);
+  Matrix3X P(3, N);
   for (Eigen::Index i = 0; i < N; ++i)
     P.col(i) = feet_[static_cast<std::size_t>(i)] - centroid;
-  const Eigen::Vector3d sv =
-      Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic>>(P).singularValues();
+  const Vector3 sv = Eigen::JacobiSVD<Matrix3X>(P).singularValues();
   require(sv[0] > 0 && sv[1] > 1e-8 * sv[0], arg_context(where, "feet"), "the ", N,
           " feet are collinear (or coincident): L = sum L_i'L_i is singular (singular values "
           "of the centred foot positions ", sv[0], ", ", sv[1], ", ", sv[2], ")");
 
   // §5.2: generalized symmetric eigenproblem A r = M_n L r (Cholesky of L, then L^-1 A L^-T).
-  Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
+  Matrix6 L = Matrix6::Zero();
   for (const auto& r : feet_) {
-    const auto Li = detail::isotropic_foot_L(r);
+    const Matrix36 Li = detail::isotropic_foot_L(r);
     L.noalias() += Li.transpose() * Li;
   }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ges(
+  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix6> ges(
       A_, L, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
   require<NumericalError>(ges.info() == Eigen::Success, where,
                           ": the generalized eigenproblem A r = M_n L r failed");
@@ -378,7 +385,8 @@ template <class Lazy>
 SmallMotionModel BasicIsotropicModel<Lazy>::to_small_motion_model() const {
   std::vector<Leg> legs;
   legs.reserve(feet_.size());
-  const Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
+  using Matrix3 = walker::detail::lazy_t<Eigen::Matrix3d, Lazy>;
+  const Matrix3 E = Matrix3::Identity();
   for (const auto& r : feet_) {
     Leg g;
     g.r = r;

@@ -84,9 +84,15 @@ struct MetelitsynBounds {
 /// symmetry here — a failed Cholesky of 𝒜 or λmin(ℬ) <= 0 throws NumericalError).
 template <class Lazy = void>
 class BasicMetelitsynWorkspace {
+  // Eigen's types spelled through Lazy (the same types): the member bodies are analysed where
+  // the class is instantiated, not in every file that includes this header.
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  using CVec = walker::detail::lazy_t<Eigen::VectorXcd, Lazy>;
+
  public:
   using Index = Eigen::Index;
-  using MatrixRef = Eigen::Ref<const Eigen::MatrixXd>;
+  using MatrixRef = walker::detail::lazy_t<Eigen::Ref<const Eigen::MatrixXd>, Lazy>;
 
   /// Workspace for n x n problems (allocates). exact_test: also run the per-eigenvector test
   /// (the QEP with eigenvectors: the dearer part). preallocate: run the eigenvector path once
@@ -115,7 +121,8 @@ class BasicMetelitsynWorkspace {
   // The exact per-eigenvector test on As_, Bs_, Ps_, Pa_ of compute(); with `full`, also its
   // per-eigenvector quantities and the roots.
   void exact(const MatrixRef& Pcal, MetelitsynBounds& m, MetelitsynMargins* full) {
-    const linalg::QepResult& q = qep_.compute(As_, Bs_, Pcal, vector_options());
+    const walker::detail::lazy_t<linalg::QepResult, Lazy>& q =
+        qep_.compute(As_, Bs_, Pcal, vector_options());
     m.exact_tested = true;
     m.exact_condition = true;
     m.exact_margin_min = std::numeric_limits<double>::infinity();
@@ -159,7 +166,7 @@ class BasicMetelitsynWorkspace {
   void compute(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal,
                MetelitsynBounds& m, MetelitsynMargins* full);
 
-  double quad(const Eigen::MatrixXd& X, const Eigen::VectorXd& v) {  // v'Xv
+  double quad(const Mat& X, const Vec& v) {  // v'Xv
     t_.noalias() = X * v;
     return v.dot(t_);
   }
@@ -170,7 +177,7 @@ class BasicMetelitsynWorkspace {
   }
 
   // λmin / λmax of sym(X) (linalg::lambda_min / lambda_max); X is overwritten by sym(X).
-  double lambda(Eigen::MatrixXd& X, bool largest) {
+  double lambda(Mat& X, bool largest) {
     C_ = 0.5 * X + 0.5 * X.transpose();  // linalg::sym
     X = C_;
     es_.compute(X, Eigen::EigenvaluesOnly);
@@ -181,13 +188,13 @@ class BasicMetelitsynWorkspace {
 
   Index n_;
   bool exact_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  linalg::QuadraticEigenSolver qep_;
-  Eigen::MatrixXd As_, Bs_, Ps_, Pa_, W_, C_, T_;
-  Eigen::VectorXcd u_;
-  Eigen::VectorXd u1_, u2_, t_;
+  Eigen::SelfAdjointEigenSolver<Mat> es_;
+  Eigen::JacobiSVD<Mat> svd_;
+  Eigen::LLT<Mat> llt_;
+  linalg::BasicQuadraticEigenSolver<Lazy> qep_;
+  Mat As_, Bs_, Ps_, Pa_, W_, C_, T_;
+  CVec u_;
+  Vec u1_, u2_, t_;
 };
 
 using MetelitsynWorkspace = BasicMetelitsynWorkspace<>;
@@ -196,13 +203,13 @@ template <class Lazy>
 BasicMetelitsynWorkspace<Lazy>::BasicMetelitsynWorkspace(Index n, bool exact_test,
                                                          bool preallocate)
     : n_(checked_size(n)), exact_(exact_test), es_(n_), svd_(n_, n_), llt_(n_), qep_(n_) {
-  for (Eigen::MatrixXd* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
-  for (Eigen::VectorXd* v : {&u1_, &u2_, &t_}) v->setZero(n);
+  for (Mat* X : {&As_, &Bs_, &Ps_, &Pa_, &W_, &C_, &T_}) X->setZero(n, n);
+  for (Vec* v : {&u1_, &u2_, &t_}) v->setZero(n);
   u_.setZero(n);
   if (exact_ && preallocate) {  // first use of the eigenvector path allocates its workspace: do it now
-    Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
-    const Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);
-    (void)qep_.compute(E, Eigen::MatrixXd(d.asDiagonal()), E, vector_options());
+    Vec d = Vec::LinSpaced(n, 3.0, 3.0 + static_cast<double>(n));
+    const Mat E = Mat::Identity(n, n);
+    (void)qep_.compute(E, Mat(d.asDiagonal()), E, vector_options());
   }
 }
 
@@ -318,13 +325,14 @@ MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k) {
 /// Slow condition (2.12): metelitsyn(S G_q S, S B_q S, S (A_q + k A_F) S), S = diag(E3, E3/ℓ),
 /// for the slow problem in the w = 1/z form (2.11). ell: the length unit [m] (> 0); the spec's
 /// choice is l_d = l_0 + l_1 + a/2 of the section-5 model. The result records ell.
-template <class = void>
-MetelitsynMargins slow_metelitsyn(const SmallMotionModel& model, double k, double ell) {
+template <class Lazy = void>
+MetelitsynMargins slow_metelitsyn(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model,
+                                  double k, double ell) {
   constexpr const char* where = "slow_metelitsyn";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   require(std::isfinite(ell) && ell > 0, arg_context(where, "ell"),
           "length unit must be positive and finite, got ", ell);
-  Eigen::Matrix<double, 6, 6> G, B, P;
+  walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy> G, B, P;
   detail::slow_scaled_into(model, k, ell, G, B, P);
   MetelitsynMargins m = metelitsyn(G, B, P);
   m.ell = ell;
