@@ -116,13 +116,14 @@ void slow_scaled_into(const Model& s, double k, double ell, Out& G, Out& B, Out&
 ///   𝓝 = diag((1+k) C_j) - k [U_i' A_q^{-1} L_j' C_j].
 /// compute_roots = false skips the 6N roots (for callers that solve (2.4) themselves, e.g. the
 /// Metelitsyn test with eigenvectors); `roots` is then empty.
-template <class = void>
-FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_roots = true) {
+template <class Lazy = void>
+FastReduced fast_reduced(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model, double k,
+                         bool compute_roots = true) {
   require(std::isfinite(k), arg_context("fast_reduced", "k"), "is not finite (", k, ")");
   detail::FastReducedWork w(model.num_legs());
-  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt;
+  Eigen::LLT<walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>> llt;
   detail::fast_reduced_into(model, k, llt, w, "fast_reduced");
-  FastReduced f;
+  walker::detail::lazy_t<FastReduced, Lazy> f;
   f.Lambda = std::move(w.Lambda);
   f.Mcal = std::move(w.Mcal);
   f.Ncal = std::move(w.Ncal);
@@ -134,10 +135,10 @@ FastReduced fast_reduced(const SmallMotionModel& model, double k, bool compute_r
 }
 
 /// Slow reduced problem (2.10) at gain k.
-template <class = void>
-SlowReduced slow_reduced(const SmallMotionModel& model, double k) {
+template <class Lazy = void>
+SlowReduced slow_reduced(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model, double k) {
   require(std::isfinite(k), arg_context("slow_reduced", "k"), "is not finite (", k, ")");
-  SlowReduced s;
+  walker::detail::lazy_t<SlowReduced, Lazy> s;
   s.Aq = model.A_q();
   s.AF = model.A_F();
   s.Bq = model.B_q();
@@ -174,9 +175,10 @@ struct RootSplit {
 /// Split `full_roots` (the 6N + 12 roots of the model at gain k) by modulus — the 6N largest
 /// are fast — and match each group to the fast (2.4) / slow (2.10) reduced roots by optimal
 /// assignment (minimal sum of squared distances).
-template <class = void>
-RootSplit split_roots(const SmallMotionModel& model, double k,
+template <class Lazy = void>
+RootSplit split_roots(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model, double k,
                       const Eigen::Ref<const Eigen::VectorXcd>& full_roots) {
+  using CVec = walker::detail::lazy_t<Eigen::VectorXcd, Lazy>;
   constexpr const char* where = "split_roots";
   const Eigen::Index N = model.num_legs(), nf = 6 * N, n = nf + 12;
   require<DimensionError>(full_roots.size() == n, arg_context(where, "full_roots"),
@@ -197,9 +199,9 @@ RootSplit split_roots(const SmallMotionModel& model, double k,
   const FastReduced f = fast_reduced(model, k);
   const SlowReduced s = slow_reduced(model, k);
   r.Ps_positive_definite = s.Ps_positive_definite;
-  auto match = [&full_roots](const std::vector<Eigen::Index>& group, const Eigen::VectorXcd& ref,
+  auto match = [&full_roots](const std::vector<Eigen::Index>& group, const CVec& ref,
                              Eigen::VectorXd& err, Eigen::VectorXcd& matched) {
-    Eigen::VectorXcd z(static_cast<Eigen::Index>(group.size()));
+    CVec z(static_cast<Eigen::Index>(group.size()));
     for (std::size_t i = 0; i < group.size(); ++i)
       z[static_cast<Eigen::Index>(i)] = full_roots[group[i]];
     const linalg::RootMatch mr = linalg::match_roots(z, ref);
@@ -214,8 +216,8 @@ RootSplit split_roots(const SmallMotionModel& model, double k,
 }
 
 /// split_roots() on the model's own roots at gain k (characteristic_roots()).
-template <class = void>
-RootSplit split_roots(const SmallMotionModel& model, double k) {
+template <class Lazy = void>
+RootSplit split_roots(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model, double k) {
   return split_roots(model, k, characteristic_roots(model, k).qep.values);
 }
 

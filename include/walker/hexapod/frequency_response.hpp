@@ -36,6 +36,8 @@ struct FrequencyResponse {
 };
 
 namespace detail {
+using walker::detail::lazy_t;
+
 inline void check_omegas(const Eigen::Ref<const Eigen::VectorXd>& omega, const char* where) {
   for (Eigen::Index j = 0; j < omega.size(); ++j) {
     const double w = omega[j];
@@ -51,10 +53,12 @@ inline void check_omegas(const Eigen::Ref<const Eigen::VectorXd>& omega, const c
 
 /// H(iω) = (−ω²M + iωD + K)⁻¹ · input for every ω of a generic second-order system
 /// (complex partial-pivoting LU per ω, workspace reused across ω).
-template <class = void>
-FrequencyResponse frequency_response(const SecondOrderSystem& sys,
-                                     const Eigen::Ref<const Eigen::MatrixXd>& input,
-                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class Lazy = void>
+FrequencyResponse frequency_response(
+    const detail::lazy_t<SecondOrderSystem, Lazy>& sys,
+    const detail::lazy_t<Eigen::Ref<const Eigen::MatrixXd>, Lazy>& input,
+    const Eigen::Ref<const Eigen::VectorXd>& omega) {
+  using CMat = detail::lazy_t<Eigen::MatrixXcd, Lazy>;
   constexpr const char* where = "frequency_response";
   const Eigen::Index n = sys.M.rows();
   require<DimensionError>(n > 0 && sys.M.cols() == n, arg_context(where, "sys.M"),
@@ -71,12 +75,12 @@ FrequencyResponse frequency_response(const SecondOrderSystem& sys,
   require_finite(input, where, "input");
   detail::check_omegas(omega, where);
 
-  FrequencyResponse out;
+  detail::lazy_t<FrequencyResponse, Lazy> out;
   out.omega = omega;
   out.H.reserve(static_cast<std::size_t>(omega.size()));
-  const Eigen::MatrixXcd B = input.cast<std::complex<double>>();
-  Eigen::MatrixXcd Z(n, n);
-  Eigen::PartialPivLU<Eigen::MatrixXcd> lu(n);
+  const CMat B = input.template cast<std::complex<double>>();
+  CMat Z(n, n);
+  Eigen::PartialPivLU<CMat> lu(n);
   const double tiny = static_cast<double>(n) * std::numeric_limits<double>::epsilon();
   for (Eigen::Index j = 0; j < omega.size(); ++j) {
     const double w = omega[j];
@@ -99,21 +103,22 @@ FrequencyResponse frequency_response(const SecondOrderSystem& sys,
 
 /// Response to the leg forces (paper form, forcing (0, f_1, ..., f_N)): H(iω) is the n × 3N
 /// block of columns 6.. of (−ω²𝐌 + iω𝐃 + 𝐊(k))⁻¹, all n = 6 + 3N rows (q first, then y_i).
-template <class = void>
-FrequencyResponse frequency_response(const SmallMotionModel& model, double k,
-                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
+template <class Lazy = void>
+FrequencyResponse frequency_response(const detail::lazy_t<SmallMotionModel, Lazy>& model,
+                                     double k, const Eigen::Ref<const Eigen::VectorXd>& omega) {
+  using Mat = detail::lazy_t<Eigen::MatrixXd, Lazy>;
   require(std::isfinite(k), arg_context("frequency_response", "k"), "is not finite (", k, ")");
   detail::check_omegas(omega, "frequency_response");
   const SecondOrderSystem sys = model.matrices(k, Form::Paper);
   const Eigen::Index n = sys.M.rows();
-  Eigen::MatrixXd input = Eigen::MatrixXd::Zero(n, n - 6);
+  Mat input = Mat::Zero(n, n - 6);
   input.bottomRows(n - 6).setIdentity();
   return frequency_response(sys, input, omega);
 }
 
 /// The exact per-mode response ξ_n/Φ_n of (3.8) (R'LR = E): the 2×2 system with the matrix of
 /// (3.4) at z = iω, right-hand side (0, Φ_n); ξ_n = −(mz² + βz + c)/S_n(z). Result nω × 6.
-template <class = void>
+template <class Lazy = void>
 Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
                                const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "mode_response";
@@ -121,7 +126,7 @@ Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
   detail::check_omegas(omega, where);
   const IsotropicLeg& g = model.leg();
   const auto& Mn = model.normal_modes().Mn;
-  Eigen::MatrixXcd X(omega.size(), 6);
+  detail::lazy_t<Eigen::MatrixXcd, Lazy> X(omega.size(), 6);
   for (Eigen::Index j = 0; j < omega.size(); ++j) {
     const std::complex<double> z(0.0, omega[j]), z2 = z * z;
     const std::complex<double> b = g.m * z2 + g.beta * z + g.c;                  // (3.4) (1,2)
@@ -142,7 +147,7 @@ Eigen::MatrixXcd mode_response(const IsotropicModel& model, double k,
 
 /// The rigid-leg amplitude (3.10): W_n(ω) = {[γ − ω²(M_n(1+k) + m0)]² + β0²ω²}^{-1/2}.
 /// Result nω × 6.
-template <class = void>
+template <class Lazy = void>
 Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k,
                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
   constexpr const char* where = "rigid_leg_amplitude";
@@ -150,7 +155,7 @@ Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k,
   detail::check_omegas(omega, where);
   const IsotropicLeg& g = model.leg();
   const auto& Mn = model.normal_modes().Mn;
-  Eigen::MatrixXd W(omega.size(), 6);
+  detail::lazy_t<Eigen::MatrixXd, Lazy> W(omega.size(), 6);
   for (Eigen::Index j = 0; j < omega.size(); ++j) {
     const double w = omega[j], w2 = w * w;
     for (int n = 0; n < 6; ++n) {
@@ -165,33 +170,36 @@ Eigen::MatrixXd rigid_leg_amplitude(const IsotropicModel& model, double k,
 /// The full model forced mode by mode (§5.6): for mode n the leg forces f_i = L_i R e_n (paper
 /// form), response ẑ; ξ = R⁻¹ q̂ = R'L q̂. Entry (m, n) of each 6 × 6 matrix is ξ_m for forcing
 /// of mode n: the diagonal reproduces (3.8), the off-diagonal entries measure cross-coupling.
-template <class = void>
+template <class Lazy = void>
 std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> modal_transfer_full(
-    const IsotropicModel& model, double k, const Eigen::Ref<const Eigen::VectorXd>& omega) {
+    const detail::lazy_t<IsotropicModel, Lazy>& model, double k,
+    const Eigen::Ref<const Eigen::VectorXd>& omega) {
+  using CMatrix6 = detail::lazy_t<Eigen::Matrix<std::complex<double>, 6, 6>, Lazy>;
   constexpr const char* where = "modal_transfer_full";
   require(std::isfinite(k), arg_context(where, "k"), "is not finite (", k, ")");
   detail::check_omegas(omega, where);
   const SecondOrderSystem sys = model.to_small_motion_model().matrices(k, Form::Paper);
   const auto& modes = model.normal_modes();
   const Eigen::Index N = model.num_legs(), n = sys.M.rows();
-  Eigen::MatrixXd input = Eigen::MatrixXd::Zero(n, 6);
-  for (Eigen::Index i = 0; i < N; ++i) input.middleRows<3>(6 + 3 * i) = model.L(i) * modes.R;
-  const FrequencyResponse fr = frequency_response(sys, input, omega);
-  const Eigen::Matrix<std::complex<double>, 6, 6> Rinv =
-      (modes.R.transpose() * modes.L).cast<std::complex<double>>();  // R⁻¹ = R'L
+  detail::lazy_t<Eigen::MatrixXd, Lazy> input = Eigen::MatrixXd::Zero(n, 6);
+  for (Eigen::Index i = 0; i < N; ++i)
+    input.template middleRows<3>(6 + 3 * i) = model.L(i) * modes.R;
+  const detail::lazy_t<FrequencyResponse, Lazy> fr = frequency_response(sys, input, omega);
+  const CMatrix6 Rinv =
+      (modes.R.transpose() * modes.L).template cast<std::complex<double>>();  // R⁻¹ = R'L
   std::vector<Eigen::Matrix<std::complex<double>, 6, 6>> out;
   out.reserve(fr.H.size());
-  for (const auto& H : fr.H) out.emplace_back(Rinv * H.topRows<6>());
+  for (const auto& H : fr.H) out.emplace_back(Rinv * H.template topRows<6>());
   return out;
 }
 
 /// ξ_n of the full model under mode-n forcing (diagonal of modal_transfer_full), nω × 6:
 /// the check of (3.8) against the full model.
-template <class = void>
-Eigen::MatrixXcd mode_response_full(const IsotropicModel& model, double k,
+template <class Lazy = void>
+Eigen::MatrixXcd mode_response_full(const detail::lazy_t<IsotropicModel, Lazy>& model, double k,
                                     const Eigen::Ref<const Eigen::VectorXd>& omega) {
   const auto T = modal_transfer_full(model, k, omega);
-  Eigen::MatrixXcd X(omega.size(), 6);
+  detail::lazy_t<Eigen::MatrixXcd, Lazy> X(omega.size(), 6);
   for (Eigen::Index j = 0; j < omega.size(); ++j)
     X.row(j) = T[static_cast<std::size_t>(j)].diagonal().transpose();
   return X;
