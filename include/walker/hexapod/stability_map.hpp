@@ -70,7 +70,7 @@ double max_real_finite(const Eigen::VectorXcd& z) {
 }  // namespace detail
 
 /// The stability map of `machine` over reach × depth (see the file header).
-template <class = void>
+template <class Lazy = void>
 StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<const Eigen::VectorXd>& reach,
                            const Eigen::Ref<const Eigen::VectorXd>& depth,
                            const StabilityMapOptions& o = {}) {
@@ -98,7 +98,8 @@ StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<cons
   const Eigen::Index nr = reach.size(), nd = depth.size();
   const std::size_t G = o.gains.size();
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  StabilityMap m;
+  using Matrix6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>;
+  walker::detail::lazy_t<StabilityMap, Lazy> m;
   m.reach = reach;
   m.depth = depth;
   m.gains = o.gains;
@@ -143,10 +144,10 @@ StabilityMap stability_map(const PhysicalHexapod& machine, const Eigen::Ref<cons
         m.slow_rho_scalar[g](i, j) = sm.rho_scalar;
         m.slow_exact[g](i, j) = sm.exact_condition ? 1.0 : 0.0;
         // λmin of S P_s S with S = diag(E3, E3/ℓ): the definiteness indicator in the units of (2.12)
-        Eigen::Matrix<double, 6, 1> sd;
+        walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Lazy> sd;
         sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
-        const Eigen::Matrix<double, 6, 6> Ps = sd.asDiagonal() * s.Ps * sd.asDiagonal();
-        m.Ps_min_eig[g](i, j) = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(Ps, Eigen::EigenvaluesOnly)
+        const Matrix6 Ps = sd.asDiagonal() * s.Ps * sd.asDiagonal();
+        m.Ps_min_eig[g](i, j) = Eigen::SelfAdjointEigenSolver<Matrix6>(Ps, Eigen::EigenvaluesOnly)
                                     .eigenvalues()
                                     .minCoeff();
       } catch (const NumericalError&) {

@@ -138,11 +138,12 @@ BasicSmallMotionMatrices<Lazy>::BasicSmallMotionMatrices(Index num_legs) {
   N_ = num_legs;
   const Index n = dimension();
   legs_.assign(static_cast<std::size_t>(N_), Leg{});
-  L_.assign(static_cast<std::size_t>(N_), Matrix36d::Zero());
-  M_ = Eigen::MatrixXd::Zero(n, n);
-  D_ = Eigen::MatrixXd::Zero(n, n);
-  K0_ = Eigen::MatrixXd::Zero(n, n);
-  K1_ = Eigen::MatrixXd::Zero(n, n);
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  L_.assign(static_cast<std::size_t>(N_), walker::detail::lazy_t<Matrix36d, Lazy>::Zero());
+  M_ = Mat::Zero(n, n);
+  D_ = Mat::Zero(n, n);
+  K0_ = Mat::Zero(n, n);
+  K1_ = Mat::Zero(n, n);
   A_.setZero();
   Lsum_.setZero();
   Aq_.setZero();
@@ -231,7 +232,7 @@ class BasicStanceWorkspace {
   std::vector<int> stance_;
   StanceOptions opt_;
   BasicSmallMotionMatrices<Lazy> matrices_;
-  Eigen::LLT<Eigen::MatrixXd> ms_llt_;
+  Eigen::LLT<walker::detail::lazy_t<Eigen::MatrixXd, Lazy>> ms_llt_;
   std::vector<char> in_stance_;
   std::vector<LegStance> stances_;
   Matrix6d body_A_;
@@ -296,6 +297,11 @@ struct StabilityReport {
 /// exact_condition and the smallest exact_margin) of the allocating functions.
 template <class Lazy = void>
 class BasicStabilityWorkspace {
+  // Eigen's types spelled through Lazy (the same types): the member bodies are analysed where
+  // the class is instantiated, not in every file that includes this header.
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  using Matrix6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy>;
+
  public:
   using Index = Eigen::Index;
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
@@ -333,11 +339,11 @@ class BasicStabilityWorkspace {
 
   Index N_;
   BasicSmallMotionMatrices<Lazy> own_;
-  linalg::QuadraticEigenSolver qep_;
+  linalg::BasicQuadraticEigenSolver<Lazy> qep_;
   BasicMetelitsynWorkspace<Lazy> fast_, slow_;
-  Eigen::LLT<Matrix6d> aq_llt_;
+  Eigen::LLT<Matrix6> aq_llt_;
   detail::FastReducedWork fw_;  // the fast problem (2.5)
-  Eigen::MatrixXd G6_, B6_, P6_;  // the scaled slow problem (2.11)
+  Mat G6_, B6_, P6_;            // the scaled slow problem (2.11)
 };
 
 using StabilityWorkspace = BasicStabilityWorkspace<>;
@@ -369,7 +375,8 @@ StabilityReport BasicStabilityWorkspace<Lazy>::evaluate(const BasicSmallMotionMa
   r.k = k;
   r.ell = ell;
   // §3: the 6N + 12 roots (M, D are re-factorised only when they changed)
-  const linalg::QepResult& q = qep_.compute_affine(s.M(), s.D(), s.K0(), s.K1(), k);
+  const walker::detail::lazy_t<linalg::QepResult, Lazy>& q =
+      qep_.compute_affine(s.M(), s.D(), s.K0(), s.K1(), k);
   double mx = -std::numeric_limits<double>::infinity();
   for (Index i = 0; i < q.values.size(); ++i) {
     const std::complex<double> z = q.values[i];

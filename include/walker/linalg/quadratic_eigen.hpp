@@ -208,20 +208,29 @@ class BasicQuadraticEigenSolver {
   static constexpr double kEps = std::numeric_limits<double>::epsilon();
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
+  // Eigen's MatrixXd, VectorXd, MatrixXcd, VectorXcd and MatrixRef, spelled through Lazy (the
+  // same types): the member bodies are then analysed where the class is instantiated, not in
+  // every file that includes this header.
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  using CMat = walker::detail::lazy_t<Eigen::MatrixXcd, Lazy>;
+  using CVec = walker::detail::lazy_t<Eigen::VectorXcd, Lazy>;
+  using Ref = walker::detail::lazy_t<MatrixRef, Lazy>;
+
   // ------------------------------------------------------------------ validation
-  static void check_square(const MatrixRef& A, const char* where, const char* name) {
+  static void check_square(const Ref& A, const char* where, const char* name) {
     if (A.rows() != A.cols())
       fail<DimensionError>(arg_context(where, name), "must be square, got ", A.rows(), " x ",
                            A.cols());
     if (A.rows() == 0)
       fail<DimensionError>(arg_context(where, name), "is empty (0 x 0): the QEP needs n >= 1");
   }
-  static void check_same(const MatrixRef& A, Index n, const char* where, const char* name) {
+  static void check_same(const Ref& A, Index n, const char* where, const char* name) {
     if (A.rows() != n || A.cols() != n)
       fail<DimensionError>(arg_context(where, name), "has size ", A.rows(), " x ", A.cols(),
                            ", expected ", n, " x ", n, " (the size of 'M')");
   }
-  void check_stiffness(const MatrixRef& K, const char* where, const char* name) const {
+  void check_stiffness(const Ref& K, const char* where, const char* name) const {
     check_same(K, cap_, where, name);
     require_finite(K, where, name);
   }
@@ -229,13 +238,13 @@ class BasicQuadraticEigenSolver {
     if (!has_md_)
       fail<InvalidArgument>(where, ": no mass and damping matrices: call set_mass_damping(M, D) first");
   }
-  bool same_mass_damping(const MatrixRef& M, const MatrixRef& D) const {
+  bool same_mass_damping(const Ref& M, const Ref& D) const {
     if (!has_md_ || M.rows() != cap_ || M.cols() != cap_ || D.rows() != cap_ || D.cols() != cap_)
       return false;
     return (M.array() == M_.array()).all() && (D.array() == D_.array()).all();
   }
 
-  void set_mass_damping_impl(const MatrixRef& M, const MatrixRef& D, const char* where) {
+  void set_mass_damping_impl(const Ref& M, const Ref& D, const char* where) {
     check_square(M, where, "M");
     const Index n = M.rows();
     check_same(D, n, where, "D");
@@ -253,7 +262,7 @@ class BasicQuadraticEigenSolver {
     has_md_ = true;
   }
 
-  const QepResult& compute_affine_impl(const MatrixRef& K0, const MatrixRef& K1, double k,
+  const QepResult& compute_affine_impl(const Ref& K0, const Ref& K1, double k,
                                        const QepOptions& opts, const char* where) {
     require_md(where);
     check_stiffness(K0, where, "K0");
@@ -266,7 +275,7 @@ class BasicQuadraticEigenSolver {
     return run(opts, where);
   }
 
-  const QepResult& compute_impl(const MatrixRef& M, const MatrixRef& D, const MatrixRef& K,
+  const QepResult& compute_impl(const Ref& M, const Ref& D, const Ref& K,
                                 const QepOptions& opts, const char* where) {
     check_square(M, where, "M");
     check_same(D, M.rows(), where, "D");
@@ -471,8 +480,7 @@ class BasicQuadraticEigenSolver {
   }
 
   // out = A x (transpose: A^T x) for real A and complex x, through the real/imag parts.
-  void apply(const Eigen::MatrixXd& A, const Eigen::VectorXcd& x, bool transpose,
-             Eigen::VectorXcd& out) {
+  void apply(const Mat& A, const CVec& x, bool transpose, CVec& out) {
     xr_ = x.real();
     xi_ = x.imag();
     if (transpose) {
@@ -487,7 +495,7 @@ class BasicQuadraticEigenSolver {
   }
 
   // Normwise backward error of (z, x) for Q (or of y for Q^H: transpose with conj(z)).
-  double backward_error(Complex z, bool infinite, const Eigen::VectorXcd& x, bool left) {
+  double backward_error(Complex z, bool infinite, const CVec& x, bool left) {
     const double nx = x.norm();
     if (!(nx > 0) || !std::isfinite(nx)) return kInf;
     double num, den;
@@ -537,27 +545,27 @@ class BasicQuadraticEigenSolver {
     }
   }
   // x <- Q^{-1} x  (P Q = L U)
-  void solve_right(Eigen::VectorXcd& x) {
+  void solve_right(CVec& x) {
     w_.noalias() = luc_->permutationP() * x;
     LUc_.template triangularView<Eigen::UnitLower>().solveInPlace(w_);
     LUc_.template triangularView<Eigen::Upper>().solveInPlace(w_);
     x = w_;
   }
   // y <- Q^{-H} y  (Q^H = U^H L^H P)
-  void solve_left(Eigen::VectorXcd& y) {
+  void solve_left(CVec& y) {
     w_ = y;
     LUc_.template triangularView<Eigen::Upper>().adjoint().solveInPlace(w_);
     LUc_.template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(w_);
     y.noalias() = luc_->permutationP().transpose() * w_;
   }
-  static bool normalize(Eigen::VectorXcd& x) {
+  static bool normalize(CVec& x) {
     const double nx = x.norm();
     if (!(nx > 0) || !std::isfinite(nx)) return false;
     x /= nx;
     return true;
   }
   // unit norm, largest-modulus entry real positive
-  static void normalize_phase(Eigen::VectorXcd& x) {
+  static void normalize_phase(CVec& x) {
     Index j = 0;
     double best = -1;
     for (Index i = 0; i < x.size(); ++i)
@@ -569,7 +577,7 @@ class BasicQuadraticEigenSolver {
     normalize(x);
     x[j] = Complex(x[j].real(), 0.0);
   }
-  void start_vector(Eigen::VectorXcd& x) const {  // fixed, generic start for inverse iteration
+  void start_vector(CVec& x) const {  // fixed, generic start for inverse iteration
     for (Index i = 0; i < x.size(); ++i)
       x[i] = Complex(1.0 + 0.37 * std::sin(1.0 + 2.0 * static_cast<double>(i)),
                      0.29 * std::cos(3.0 * static_cast<double>(i)));
@@ -578,7 +586,7 @@ class BasicQuadraticEigenSolver {
   // Linearisation eigenvector of raw eigenvalue r (un-balanced), into lin_.
   void linearisation_vector(QepMethod method, int r) {
     if (method == QepMethod::Companion) {
-      const Eigen::MatrixXd& P = es_->pseudoEigenvectors();
+      const Mat& P = es_->pseudoEigenvectors();
       const double im = es_->eigenvalues()[r].imag();
       if (im > 0) {
         lin_.real() = P.col(r);
@@ -709,13 +717,6 @@ class BasicQuadraticEigenSolver {
   }
 
   // ------------------------------------------------------------------ state
-  // Eigen's MatrixXd, VectorXd, MatrixXcd, VectorXcd, spelled through Lazy: the member bodies
-  // that use the workspace are then analysed where the class is instantiated, not in every
-  // file that includes this header.
-  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
-  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
-  using CMat = walker::detail::lazy_t<Eigen::MatrixXcd, Lazy>;
-  using CVec = walker::detail::lazy_t<Eigen::VectorXcd, Lazy>;
   Index cap_ = -1;
   bool has_md_ = false;
   Mat M_, D_, K_, MinvD_;
@@ -731,7 +732,7 @@ class BasicQuadraticEigenSolver {
   CVec raw_;
   std::vector<unsigned char> inf_, conj_out_;
   std::vector<int> partner_, items_, order_;
-  QepResult result_;
+  walker::detail::lazy_t<QepResult, Lazy> result_;
   // eigenvector workspace (allocated on first use)
   Vec xr_, xi_, tr_, ti_;
   CVec ax_, bx_, cx_, res_, x_, xb_, y_, w_, lin_;

@@ -20,8 +20,9 @@ namespace walker::linalg::detail {
 
 /// Balance A in place (A <- D^{-1} A D) and MULTIPLY d by the scaling (pass d = ones).
 /// Returns the number of sweeps used (<= max_sweeps). No allocation.
-template <class = void>
-int balance(Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::VectorXd> d, int max_sweeps = 100) {
+template <class Lazy = void>
+int balance(walker::detail::lazy_t<Eigen::Ref<Eigen::MatrixXd>, Lazy> A,
+            walker::detail::lazy_t<Eigen::Ref<Eigen::VectorXd>, Lazy> d, int max_sweeps = 100) {
   constexpr double radix = 2.0;
   constexpr double factor = 0.95;
   const double sfmin1 = std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon();

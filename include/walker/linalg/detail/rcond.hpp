@@ -33,8 +33,9 @@ struct RcondWork {
 
 /// Estimate of 1 / (||A||_1 ||A^{-1}||_1) from lu = PartialPivLU(A); a_norm1 = ||A||_1.
 /// Returns 0 for an exactly singular factor (zero or non-finite pivot) or a zero matrix.
-template <class = void>
-double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_norm1, RcondWork& w) {
+template <class Lazy = void>
+double rcond1(const Eigen::PartialPivLU<walker::detail::lazy_t<Eigen::MatrixXd, Lazy>>& lu,
+              double a_norm1, walker::detail::lazy_t<RcondWork, Lazy>& w) {
   const Eigen::Index n = lu.matrixLU().rows();
   if (n == 0 || !(a_norm1 > 0)) return 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -46,15 +47,15 @@ double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_norm1, Rc
   double est = 0.0;
   for (int iter = 0; iter < 5; ++iter) {
     w.y.noalias() = lu.solve(w.x);  // y = A^{-1} x
-    const double e = w.y.lpNorm<1>();
+    const double e = w.y.template lpNorm<1>();
     if (!std::isfinite(e)) return 0.0;
     if (iter > 0 && e <= est) break;
     est = e;
     for (Eigen::Index i = 0; i < n; ++i) w.s[i] = w.y[i] >= 0 ? 1.0 : -1.0;  // sign(y)
     // z = A^{-T} sign(y): A = P^T L U, A^{-T} = P^T L^{-T} U^{-T}. (Not lu.transpose().solve():
     // Eigen 3.4's SolverBase::transpose() copies the whole decomposition.)
-    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(w.s);
-    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(w.s);
+    lu.matrixLU().template triangularView<Eigen::Upper>().transpose().solveInPlace(w.s);
+    lu.matrixLU().template triangularView<Eigen::UnitLower>().transpose().solveInPlace(w.s);
     w.z.noalias() = lu.permutationP().transpose() * w.s;
     Eigen::Index j;
     const double zmax = w.z.cwiseAbs().maxCoeff(&j);
@@ -67,7 +68,7 @@ double rcond1(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, double a_norm1, Rc
     w.x[i] = (i % 2 ? -1.0 : 1.0) *
              (1.0 + (n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0));
   w.y.noalias() = lu.solve(w.x);
-  const double alt = 2.0 * w.y.lpNorm<1>() / (3.0 * static_cast<double>(n));
+  const double alt = 2.0 * w.y.template lpNorm<1>() / (3.0 * static_cast<double>(n));
   est = std::max(est, alt);
   if (!std::isfinite(est) || est <= 0) return 0.0;
   return 1.0 / (a_norm1 * est);
