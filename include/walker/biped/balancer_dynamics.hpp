@@ -46,9 +46,11 @@ struct BalancerAcceleration {
 /// NumericalError when the matrix's reciprocal condition number falls below min_rcond (it can
 /// become singular for ρ ≠ 0 when ρ · (ρ + d) is sufficiently negative).
 template <class Lazy = void>
-BalancerAcceleration balancer_acceleration(const Body& body, const Eigen::Matrix3d& Q,
+BalancerAcceleration balancer_acceleration(const Body& body,
+                                           const detail::lazy_t<Eigen::Matrix3d, Lazy>& Q,
                                            const Eigen::Vector3d& omega_body,
-                                           const SuspensionState& r0, const ContactLoads& loads,
+                                           const detail::lazy_t<SuspensionState, Lazy>& r0,
+                                           const detail::lazy_t<ContactLoads, Lazy>& loads,
                                            double min_rcond = 1e-10, double t = 0) {
   using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;  // Eigen::Vector3d, analysed on use
   using Matrix3 = detail::lazy_t<Eigen::Matrix3d, Lazy>;  // Eigen::Matrix3d, analysed on use
@@ -63,12 +65,12 @@ BalancerAcceleration balancer_acceleration(const Body& body, const Eigen::Matrix
   Vector3 rhs = rho.cross(P - M * r0.a) - omega.cross(I_fix * omega);
   const Matrix3 rho_x = cross_matrix(rho);
   for (int j = 0; j < loads.count; ++j) {
-    const LoadedContact& c = loads.contact[static_cast<std::size_t>(j)];
+    const auto& c = loads.contact[static_cast<std::size_t>(j)];
     const Vector3 s = c.point - r0.r;
     A.noalias() += M * cross_matrix(s) * c.weight.asDiagonal() * rho_x;
     rhs += s.cross(c.weight.cwiseProduct(drive));
   }
-  BalancerAcceleration out;
+  detail::lazy_t<BalancerAcceleration, Lazy> out;
   const Matrix3 Ainv = A.inverse();  // 3×3: cofactor formula
   out.rcond = 1.0 / (A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff());
   if (!(out.rcond >= min_rcond))
@@ -86,8 +88,9 @@ BalancerAcceleration balancer_acceleration(const Body& body, const Eigen::Matrix
 
 /// Standing still (biped.md §7, (3.1)): with ρ = 0 and r0, r_ν constant,
 /// L(t) = L(0) + t (r0 − r_ν) × P exactly, for any inertia tensor.
-template <class = void>
-Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Vector3d& r0,
+template <class Lazy = void>
+Eigen::Vector3d standing_still_momentum(const Body& body,
+                                        const detail::lazy_t<Eigen::Vector3d, Lazy>& r0,
                                         const Eigen::Vector3d& r_support,
                                         const Eigen::Vector3d& L0, double t) {
   constexpr const char* where = "standing_still_momentum";
@@ -95,7 +98,8 @@ Eigen::Vector3d standing_still_momentum(const Body& body, const Eigen::Vector3d&
   require_finite(r_support, where, "r_support");
   require_finite(L0, where, "L0");
   require(std::isfinite(t), arg_context(where, "t"), "is not finite (", t, ")");
-  Eigen::Vector3d L = L0 + t * (r0 - r_support).cross(body.gravity_force());  // (3.1)
+  const detail::lazy_t<Eigen::Vector3d, Lazy> L =
+      L0 + t * (r0 - r_support).cross(body.gravity_force());  // (3.1)
   require<NumericalError>(L.allFinite(), where, ": L(t) overflows the floating-point range (t = ", t,
                           ", |r0 - r_support| = ", (r0 - r_support).norm(), ")");
   return L;

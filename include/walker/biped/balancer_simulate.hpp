@@ -40,10 +40,11 @@ BalancerState BalancerState::from_euler(double psi, double theta, double phi,
   return {quaternion_from_rotation(rotation_from_euler(psi, theta, phi)), omega_b};
 }
 
-template <class>
+template <class Lazy>
 BalancerState BalancerState::from_momentum(const Body& body, const Eigen::Matrix3d& Q,
                                            const Eigen::Vector3d& L) {
-  return {quaternion_from_rotation(Q), body.inertia.llt().solve(Q.transpose() * L)};
+  const walker::detail::lazy_t<Eigen::Matrix3d, Lazy>& I = body.inertia;
+  return {quaternion_from_rotation(Q), I.llt().solve(Q.transpose() * L)};
 }
 
 struct BalancerOptions {
@@ -76,27 +77,30 @@ struct BalancerMotion {
   Eigen::Matrix3d rotation(Eigen::Index j) const;
 };
 
-template <class>
+template <class Lazy>
 Eigen::Matrix3d BalancerMotion::rotation(Eigen::Index j) const {
-  return rotation_from_quaternion(q.col(j));
+  const walker::detail::lazy_t<Eigen::Matrix4Xd, Lazy>& quaternions = q;
+  return rotation_from_quaternion(quaternions.col(j));
 }
 
 namespace detail {
 
 /// Loaded contacts of `phase` at time t (§3: single W = E; double W_π = E − Λ, W_ν = Λ).
-template <class = void>
-ContactLoads phase_loads(const FootprintTrack& track, const Phase& phase, double t) {
+template <class Lazy = void>
+ContactLoads phase_loads(const walker::detail::lazy_t<FootprintTrack, Lazy>& track,
+                         const Phase& phase, double t) {
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
   ContactLoads loads;
   if (!phase.double_support()) {
     loads.count = 1;
-    loads.contact[0] = {track.footholds.col(phase.front), Eigen::Vector3d::Ones()};
+    loads.contact[0] = {track.footholds.col(phase.front), Vector3::Ones()};
     return loads;
   }
   const double span = phase.t_end - phase.t_begin;
-  const Eigen::Vector3d lambda = track.transfer.weights(span > 0 ? (t - phase.t_begin) / span : 1.0);
+  const Vector3 lambda = track.transfer.weights(span > 0 ? (t - phase.t_begin) / span : 1.0);
   loads.count = 2;
-  loads.contact[0] = {track.footholds.col(phase.rear), Eigen::Vector3d::Ones() - lambda};  // (1.5) R_π
-  loads.contact[1] = {track.footholds.col(phase.front), lambda};                            // (1.5) R_ν
+  loads.contact[0] = {track.footholds.col(phase.rear), Vector3::Ones() - lambda};  // (1.5) R_π
+  loads.contact[1] = {track.footholds.col(phase.front), lambda};                    // (1.5) R_ν
   return loads;
 }
 
@@ -124,11 +128,20 @@ inline double unwrap(double value, double previous) {
 /// Integrate the balancer from (times(0), initial) over the requested times (non-decreasing,
 /// times(0) ≥ track.start). Timed tracks switch at their schedule; a track with a
 /// DistanceSwitch switches where CVODE locates (r0 − r_k)·u = d.
-template <class = void>
-BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& trajectory,
-                                 const FootprintTrack& track, const BalancerState& initial,
+template <class Lazy = void>
+BalancerMotion simulate_balancer(const walker::detail::lazy_t<Body, Lazy>& body,
+                                 const walker::detail::lazy_t<SuspensionTrajectory, Lazy>& trajectory,
+                                 const walker::detail::lazy_t<FootprintTrack, Lazy>& track,
+                                 const walker::detail::lazy_t<BalancerState, Lazy>& initial,
                                  const Eigen::Ref<const Eigen::VectorXd>& times,
                                  const BalancerOptions& options = {}) {
+  // Eigen's types spelled through Lazy (the same types): the body is analysed on use
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Vector4 = walker::detail::lazy_t<Eigen::Vector4d, Lazy>;
+  using Matrix3 = walker::detail::lazy_t<Eigen::Matrix3d, Lazy>;
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  using ConstRef = walker::detail::lazy_t<Eigen::Ref<const Eigen::VectorXd>, Lazy>;
+  using Ref = walker::detail::lazy_t<Eigen::Ref<Eigen::VectorXd>, Lazy>;
   constexpr const char* where = "simulate_balancer";
   body.validate();
   track.validate();
@@ -149,7 +162,7 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
           "must be finite and >= 0, got ", options.min_rcond);
 
   const Eigen::Index n = times.size();
-  BalancerMotion out;
+  walker::detail::lazy_t<BalancerMotion, Lazy> out;
   out.t = times;
   out.q.resize(4, n);
   out.euler.resize(3, n);
@@ -174,12 +187,12 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
   io.atol = options.atol;
   io.max_step = options.max_step;
   io.max_steps = options.max_steps;
-  ode::Integrator integrator(
+  ode::BasicIntegrator<Lazy> integrator(
       7,
-      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
-        const Eigen::Vector4d qv = y.head<4>();
-        const Eigen::Vector3d w = y.tail<3>();
-        const Eigen::Matrix3d Q = rotation_from_quaternion(qv);
+      [&](double t, const ConstRef& y, Ref ydot) {
+        const Vector4 qv = y.template head<4>();
+        const Vector3 w = y.template tail<3>();
+        const Matrix3 Q = rotation_from_quaternion(qv);
         const BalancerAcceleration acc = balancer_acceleration(
             body, Q, w, trajectory(t), detail::phase_loads(track, current, t), options.min_rcond, t);
         // q' = ½ q ⊗ (0, ω_b) (§2)
@@ -187,15 +200,15 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
         ydot[1] = 0.5 * (qv[0] * w[0] + qv[2] * w[2] - qv[3] * w[1]);
         ydot[2] = 0.5 * (qv[0] * w[1] + qv[3] * w[0] - qv[1] * w[2]);
         ydot[3] = 0.5 * (qv[0] * w[2] + qv[1] * w[1] - qv[2] * w[0]);
-        ydot.tail<3>() = acc.omega_dot_body;
+        ydot.template tail<3>() = acc.omega_dot_body;
       },
       io);
-  Eigen::Vector3d switch_dir = Eigen::Vector3d::UnitX();
+  Vector3 switch_dir = Vector3::UnitX();
   if (track.distance_switch) {
     switch_dir = track.distance_switch->direction.normalized();
     integrator.set_events(
         1,
-        [&](double t, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd> g) {
+        [&](double t, const ConstRef&, Ref g) {
           if (current.double_support() || current.front + 1 >= track.steps()) {
             g[0] = -1;  // no switch pending
             return;
@@ -217,20 +230,20 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
     current = {track.start, t_end, 0, 0};
   }
 
-  Eigen::VectorXd y(7);
-  y.head<4>() = initial.q / qn;
-  y.tail<3>() = initial.omega_body;
+  Vec y(7);
+  y.template head<4>() = initial.q / qn;
+  y.template tail<3>() = initial.omega_body;
   Eigen::Index j = 0;  // next output to fill
   double t = t0;
-  auto record = [&](Eigen::Index col, const Eigen::Ref<const Eigen::VectorXd>& state) {
-    const Eigen::Vector4d qv = state.head<4>().normalized();
-    const Eigen::Vector3d w = state.tail<3>();
-    const Eigen::Matrix3d Q = rotation_from_quaternion(qv);
+  auto record = [&](Eigen::Index col, const ConstRef& state) {
+    const Vector4 qv = state.template head<4>().normalized();
+    const Vector3 w = state.template tail<3>();
+    const Matrix3 Q = rotation_from_quaternion(qv);
     const double tc = out.t[col];
     const SuspensionState s = trajectory(tc);
     const ContactLoads loads = detail::phase_loads(track, current, tc);
     const BalancerAcceleration acc = balancer_acceleration(body, Q, w, s, loads, options.min_rcond, tc);
-    out.q.col(col) = qv[0] < 0 ? Eigen::Vector4d(-qv) : qv;
+    out.q.col(col) = qv[0] < 0 ? Vector4(-qv) : qv;
     const EulerAngles e = euler_from_rotation(Q);
     out.euler.col(col) << e.psi, e.theta, e.phi;
     if (col > 0)
@@ -263,13 +276,13 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
     // outputs of this phase: [t, tb) (the last phase also takes tb)
     Eigen::Index j_end = j;
     while (j_end < n && (out.t[j_end] < tb || (last && out.t[j_end] <= tb))) ++j_end;
-    Eigen::VectorXd phase_times(j_end - j + 1);
+    Vec phase_times(j_end - j + 1);
     phase_times.head(j_end - j) = out.t.segment(j, j_end - j);
     phase_times[j_end - j] = tb;
     double t_stop = tb;
     if (tb > t) {
-      const ode::Solution sol = integrator.solve(
-          t, y, phase_times, [](const ode::Event&, Eigen::Ref<Eigen::VectorXd>) { return ode::EventAction::Stop; });
+      const walker::detail::lazy_t<ode::Solution, Lazy> sol = integrator.solve(
+          t, y, phase_times, [](const ode::Event&, Ref) { return ode::EventAction::Stop; });
       detail::add_stats(out.stats, sol.stats);
       t_stop = sol.t_final;
       for (Eigen::Index k = j; k < j_end; ++k) {
@@ -280,7 +293,7 @@ BalancerMotion simulate_balancer(const Body& body, const SuspensionTrajectory& t
         record(k, sol.y.row(k - j).transpose());
       }
       y = sol.y_final;
-      y.head<4>().normalize();
+      y.template head<4>().normalize();
     } else {
       for (Eigen::Index k = j; k < j_end; ++k) record(k, y);
     }

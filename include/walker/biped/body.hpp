@@ -34,7 +34,8 @@ struct BasicBody {
 
   /// The dynamically symmetric body I = diag(A, A, C) with ρ = 0 (biped.md §8).
   static BasicBody symmetric(double M, double gravity, double A, double C) {
-    return BasicBody(M, gravity, Eigen::Vector3d(A, A, C).asDiagonal().toDenseMatrix());
+    using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+    return BasicBody(M, gravity, Vector3(A, A, C).asDiagonal().toDenseMatrix());
   }
 
   double weight() const { return mass * g; }  ///< P = Mg
@@ -53,15 +54,17 @@ void BasicBody<Lazy>::validate() const {
   require(std::isfinite(mass) && mass > 0, arg_context(where, "mass"),
           "must be finite and positive, got ", mass);
   require(std::isfinite(g) && g >= 0, arg_context(where, "g"), "must be finite and >= 0, got ", g);
-  require_finite(inertia, where, "inertia");
+  using Matrix3 = walker::detail::lazy_t<Eigen::Matrix3d, Lazy>;
+  const Matrix3& I = inertia;
+  require_finite(I, where, "inertia");
   require_finite(rho, where, "rho");
-  const double scale = inertia.cwiseAbs().maxCoeff();
+  const double scale = I.cwiseAbs().maxCoeff();
   require(scale > 0, arg_context(where, "inertia"), "is zero");
-  require((inertia - inertia.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale,
+  require((I - I.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale,
           arg_context(where, "inertia"), "is not symmetric (max |I - I^T| = ",
-          (inertia - inertia.transpose()).cwiseAbs().maxCoeff(), ")");
-  const Eigen::Matrix3d sym = 0.5 * (inertia + inertia.transpose());
-  const Eigen::LLT<Eigen::Matrix3d> llt(sym);
+          (I - I.transpose()).cwiseAbs().maxCoeff(), ")");
+  const Matrix3 sym = 0.5 * (I + I.transpose());
+  const Eigen::LLT<Matrix3> llt(sym);
   require(llt.info() == Eigen::Success && llt.rcond() > 1e-14, arg_context(where, "inertia"),
           "is not positive definite (Cholesky ",
           llt.info() == Eigen::Success ? "reciprocal condition " : "failed", 
@@ -72,21 +75,23 @@ void BasicBody<Lazy>::validate() const {
 inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) { return linalg::skew(a); }
 
 /// Q(q) for q = (w, x, y, z), normalised first (§2: v_fixed = Q v_body).
-template <class = void>
-Eigen::Matrix3d rotation_from_quaternion(const Eigen::Vector4d& q) {
+template <class Lazy = void>
+Eigen::Matrix3d rotation_from_quaternion(const walker::detail::lazy_t<Eigen::Vector4d, Lazy>& q) {
+  using Quaternion = walker::detail::lazy_t<Eigen::Quaterniond, Lazy>;
   const double n = q.norm();
   require(std::isfinite(n) && n > 0, arg_context("rotation_from_quaternion", "q"),
           "must be a finite non-zero quaternion");
-  return Eigen::Quaterniond(q[0] / n, q[1] / n, q[2] / n, q[3] / n).toRotationMatrix();
+  return Quaternion(q[0] / n, q[1] / n, q[2] / n, q[3] / n).toRotationMatrix();
 }
 
 /// Unit quaternion (w ≥ 0) of a rotation matrix.
-template <class = void>
+template <class Lazy = void>
 Eigen::Vector4d quaternion_from_rotation(const Eigen::Matrix3d& Q) {
-  Eigen::Quaterniond q(Q);
+  using Vector4 = walker::detail::lazy_t<Eigen::Vector4d, Lazy>;
+  walker::detail::lazy_t<Eigen::Quaterniond, Lazy> q(Q);
   q.normalize();
-  Eigen::Vector4d v(q.w(), q.x(), q.y(), q.z());
-  return v[0] < 0 ? Eigen::Vector4d(-v) : v;
+  Vector4 v(q.w(), q.x(), q.y(), q.z());
+  return v[0] < 0 ? Vector4(-v) : v;
 }
 
 /// The paper's attitude angles (§2): ψ about fixed x, θ about the new y, φ about body z'.
@@ -97,11 +102,12 @@ struct EulerAngles {
 };
 
 /// Q = R_x(ψ) R_y(θ) R_z(φ) (§2, the corrected direction-cosine table).
-template <class = void>
+template <class Lazy = void>
 Eigen::Matrix3d rotation_from_euler(double psi, double theta, double phi) {
-  return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitX()) *
-          Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()))
+  using AngleAxis = walker::detail::lazy_t<Eigen::AngleAxisd, Lazy>;
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+  return (AngleAxis(psi, Vector3::UnitX()) * AngleAxis(theta, Vector3::UnitY()) *
+          AngleAxis(phi, Vector3::UnitZ()))
       .toRotationMatrix();
 }
 

@@ -195,7 +195,7 @@ struct ComfortableGaitSpec {
 };
 
 /// The footprint track of (4.2) (the (−1)^i alternation of §13), with (4.4) by default.
-template <class = void>
+template <class Lazy = void>
 FootprintTrack comfortable_gait_track(const ComfortableGaitSpec& s) {
   constexpr const char* where = "comfortable_gait_track";
   require(std::isfinite(s.V), arg_context(where, "V"), "is not finite (", s.V, ")");
@@ -206,7 +206,7 @@ FootprintTrack comfortable_gait_track(const ComfortableGaitSpec& s) {
   require(!std::isinf(s.Delta0), arg_context(where, "Delta0"), "is infinite");
   const double Delta0 = std::isnan(s.Delta0) ? -s.V * s.T / 4.0 : s.Delta0;  // (4.4)
   const double xnu0 = s.x0 - Delta0;
-  Eigen::Matrix3Xd points(3, s.steps);
+  walker::detail::lazy_t<Eigen::Matrix3Xd, Lazy> points(3, s.steps);
   Eigen::VectorXi legs(s.steps);
   Eigen::VectorXd switches(s.steps - 1);
   for (int i = 0; i < s.steps; ++i) {

@@ -49,7 +49,7 @@ using SuspensionTrajectory = BasicSuspensionTrajectory<>;
 
 template <class Lazy>
 SuspensionState BasicSuspensionTrajectory<Lazy>::operator()(double t) const {
-  SuspensionState s = f_(t);
+  const walker::detail::lazy_t<SuspensionState, Lazy> s = f_(t);
   if (!(s.r.allFinite() && s.v.allFinite() && s.a.allFinite()))
     fail<NumericalError>("SuspensionTrajectory (", name_, "): non-finite r0, r0' or r0'' at t = ", t);
   return s;
@@ -65,12 +65,16 @@ void require_finite3(const Eigen::Vector3d& v, const char* where, const char* na
 }  // namespace detail
 
 /// (4.1) generalised: r0(t) = start + velocity · t.
-template <class = void>
-SuspensionTrajectory uniform_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity) {
+template <class Lazy = void>
+SuspensionTrajectory uniform_line(const detail::lazy_t<Eigen::Vector3d, Lazy>& start,
+                                  const detail::lazy_t<Eigen::Vector3d, Lazy>& velocity) {
   detail::require_finite3(start, "uniform_line", "start");
   detail::require_finite3(velocity, "uniform_line", "velocity");
   return SuspensionTrajectory(
-      [start, velocity](double t) { return SuspensionState{start + velocity * t, velocity, Eigen::Vector3d::Zero()}; },
+      [start, velocity](double t) {
+        return detail::lazy_t<SuspensionState, Lazy>{start + velocity * t, velocity,
+                                                     Eigen::Vector3d::Zero()};
+      },
       "uniform line");
 }
 
@@ -82,9 +86,11 @@ SuspensionTrajectory comfortable_line(double x0, double z0, double V) {
 
 /// A straight line with a periodic bob: r0 = start + velocity·t + amplitude · sin(ω t + phase)
 /// (amplitude (0, 0, a): vertical bob; (0, a, 0): lateral sway).
-template <class = void>
-SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eigen::Vector3d& velocity,
-                                  const Eigen::Vector3d& amplitude, double omega, double phase = 0) {
+template <class Lazy = void>
+SuspensionTrajectory bobbing_line(const detail::lazy_t<Eigen::Vector3d, Lazy>& start,
+                                  const detail::lazy_t<Eigen::Vector3d, Lazy>& velocity,
+                                  const detail::lazy_t<Eigen::Vector3d, Lazy>& amplitude,
+                                  double omega, double phase = 0) {
   constexpr const char* where = "bobbing_line";
   detail::require_finite3(start, where, "start");
   detail::require_finite3(velocity, where, "velocity");
@@ -95,8 +101,9 @@ SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eigen::Vec
   return SuspensionTrajectory(
       [=](double t) {
         const double s = std::sin(omega * t + phase), c = std::cos(omega * t + phase);
-        return SuspensionState{start + velocity * t + amplitude * s, velocity + amplitude * (omega * c),
-                               amplitude * (-omega * omega * s)};
+        return detail::lazy_t<SuspensionState, Lazy>{start + velocity * t + amplitude * s,
+                                                     velocity + amplitude * (omega * c),
+                                                     amplitude * (-omega * omega * s)};
       },
       "bobbing line");
 }
@@ -106,8 +113,9 @@ SuspensionTrajectory bobbing_line(const Eigen::Vector3d& start, const Eigen::Vec
 /// below. Outside [times(0), times(n−1)] it continues with the end point's value, velocity and
 /// acceleration (constant acceleration), so an integration slightly past the end stays C².
 template <class Lazy = void>
-SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::VectorXd>& times,
-                                       const Eigen::Ref<const Eigen::Matrix3Xd>& points) {
+SuspensionTrajectory spline_trajectory(
+    const detail::lazy_t<Eigen::Ref<const Eigen::VectorXd>, Lazy>& times,
+    const detail::lazy_t<Eigen::Ref<const Eigen::Matrix3Xd>, Lazy>& points) {
   constexpr const char* where = "spline_trajectory";
   const Eigen::Index n = times.size();
   require<DimensionError>(n >= 2, arg_context(where, "times"), "needs at least 2 samples, got ", n);
@@ -122,7 +130,7 @@ SuspensionTrajectory spline_trajectory(const Eigen::Ref<const Eigen::VectorXd>& 
   // runtime degree (the fixed Degree = 3 type broke below 4 points)
   using Spline = detail::lazy_t<Eigen::Spline<double, 3>, Lazy>;
   const double t0 = times[0], span = times[n - 1] - times[0];
-  const Eigen::RowVectorXd u = ((times.array() - t0) / span).transpose();
+  const detail::lazy_t<Eigen::RowVectorXd, Lazy> u = ((times.array() - t0) / span).transpose();
   const Eigen::DenseIndex degree = std::min<Eigen::DenseIndex>(3, n - 1);
   auto spline = std::make_shared<const Spline>(
       Eigen::SplineFitting<Spline>::Interpolate(Eigen::MatrixXd(points), degree, u));
