@@ -54,35 +54,36 @@ struct HalfPeriodResidual {
 };
 
 /// F and J at p.ly0, (θ0, ψ0) (p.lx0 and p.lz as given; the natural solution has them 0).
-template <class = void>
+template <class Lazy = void>
 HalfPeriodResidual half_period_residual(const ReducedParams& p, double theta0, double psi0,
                                         const TaylorOptions& o = {}) {
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
   constexpr const char* where = "half_period_residual";
   constexpr double two_pi = 6.283185307179586476925286766559;
   validate(p, where);
   require(std::isfinite(theta0) && std::abs(theta0) < 1.5707963267948966,
           arg_context(where, "theta0"), "must be finite with |θ0| < π/2, got ", theta0);
   require(std::isfinite(psi0), arg_context(where, "psi0"), "is not finite (", psi0, ")");
-  Eigen::Matrix<double, 3, 2> X, G;
+  walker::detail::lazy_t<Eigen::Matrix<double, 3, 2>, Lazy> X, G;
   X.col(0) = axis_from_angles(theta0, psi0);
   X.col(1) << 0.0, -std::cos(theta0) * std::cos(psi0), -std::cos(theta0) * std::sin(psi0);
   G.setZero();
   propagate_axis_sensitivity<2>(p, 0.0, 2.0, X, G, o);
-  const Eigen::Vector3d e = X.col(0);
+  const Vector3 e = X.col(0);
   const double r2 = e.y() * e.y() + e.z() * e.z(), r = std::sqrt(r2);
   if (!(r > 1e-14))
     fail<NumericalError>(where, ": θ reached ±π/2 at τ = 2 (θ = ", std::atan2(e.x(), r),
                          ", cos θ = ", r, "): the Euler angles of (4.7) are singular");
   const double n2 = e.squaredNorm();
-  auto dtheta = [&](const Eigen::Vector3d& v) {
+  auto dtheta = [&](const Vector3& v) {
     return (r * v.x() - e.x() * (e.y() * v.y() + e.z() * v.z()) / r) / n2;
   };
-  auto dpsi = [&](const Eigen::Vector3d& v) { return (e.y() * v.z() - e.z() * v.y()) / r2; };
-  HalfPeriodResidual out;
+  auto dpsi = [&](const Vector3& v) { return (e.y() * v.z() - e.z() * v.y()) / r2; };
+  walker::detail::lazy_t<HalfPeriodResidual, Lazy> out;
   out.e2 = e;
   out.F[0] = std::atan2(e.x(), r) - theta0;
   out.F[1] = std::remainder(std::atan2(-e.y(), e.z()) + psi0, two_pi);
-  const Eigen::Vector3d g = G.col(0), d = X.col(1);
+  const Vector3 g = G.col(0), d = X.col(1);
   out.J << dtheta(g), dtheta(d),  //
       dpsi(g), dpsi(d) + 1.0;
   return out;
@@ -154,7 +155,7 @@ class BasicAxisWalker {
   template <class Visit>
   void panel(double a, double b, Visit& visit) {
     const double c = 0.5 * (a + b), hw = 0.5 * (b - a);
-    Eigen::Vector3d e = e_;
+    walker::detail::lazy_t<Eigen::Vector3d, Lazy> e = e_;
     double t = a, dphi = 0;
     for (int i = 0; i < GaussLegendre20::n; ++i) {
       const double tn = c + hw * gl_.x[static_cast<std::size_t>(i)];
@@ -189,7 +190,7 @@ class BasicAxisWalker {
     return table;
   }
   const GaussLegendre20& gl_ = gl();
-  Eigen::Vector3d e_;
+  walker::detail::lazy_t<Eigen::Vector3d, Lazy> e_;
   double t_ = 0, psi_ = 0, phi_ = 0, width_ = 1.0;
 };
 
@@ -243,7 +244,7 @@ Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, double ps
 /// returned. NumericalError, with θ and τ in the message, when the axis passes (through or
 /// next to) a pole: ψ jumps by more than π/2 between two quadrature nodes, or cos θ <= 1e-14
 /// at a node (φ' ~ 1/cos²θ, phi_rate); |θ0| >= π/2 is InvalidArgument naming 'theta0'.
-template <class = void>
+template <class Lazy = void>
 ReducedTrajectory integrate_reduced(const ReducedParams& p, double theta0, double psi0,
                                     double phi0, const Eigen::VectorXd& taus,
                                     const TaylorOptions& o = {}) {
@@ -256,7 +257,7 @@ ReducedTrajectory integrate_reduced(const ReducedParams& p, double theta0, doubl
     require(j == 0 || taus[j] >= taus[j - 1], arg_context(where, "taus"),
             "must be non-decreasing (entry ", j, ")");
   }
-  ReducedTrajectory out;
+  walker::detail::lazy_t<ReducedTrajectory, Lazy> out;
   out.tau = taus;
   out.angles.resize(taus.size(), 3);
   detail::AxisWalker walk(p, theta0, psi0, phi0, o);
@@ -283,8 +284,8 @@ struct PeriodicGait {
 };
 
 namespace detail {
-template <class = void>
-void finish(PeriodicGait& g) {
+template <class Lazy = void>
+void finish(walker::detail::lazy_t<PeriodicGait, Lazy>& g) {
   g.residual = half_period_residual(g.params, g.theta0, g.psi0, g.taylor).F.cwiseAbs().maxCoeff();
   AxisWalker walk(g.params, g.theta0, g.psi0, g.phi0, g.taylor);
   walk.advance(2.0);
@@ -298,9 +299,10 @@ void finish(PeriodicGait& g) {
 /// the message names θ and τ — a Newton iterate that meets the pole gives SolverError (a
 /// NumericalError) with that message inside; a converged solution whose axis passes a pole
 /// gives the NumericalError of integrate_reduced). Never a NaN result.
-template <class = void>
+template <class Lazy = void>
 PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 = 0,
                                 const PeriodicOptions& opt = {}) {
+  using Vector2 = walker::detail::lazy_t<Eigen::Vector2d, Lazy>;
   constexpr const char* where = "find_periodic_gait";
   PeriodicGait g;
   g.params.n0 = n0;
@@ -327,13 +329,13 @@ PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 =
 
   if (opt.method == PeriodicMethod::FixedPoint) {
     // start: (4.10) with ψ0 = 0, then (4.8)
-    Eigen::Vector2d x = detail::fixed_point_map(g.params, theta0, 0.0, true, g.taylor);
+    Vector2 x = detail::fixed_point_map(g.params, theta0, 0.0, true, g.taylor);
     int it = 1;
     double change = std::numeric_limits<double>::infinity();
     for (; it <= opt.max_iterations; ++it) {
       ReducedParams q = g.params;
       q.ly0 = x[0];
-      const Eigen::Vector2d xn = detail::fixed_point_map(q, theta0, x[1], false, g.taylor);
+      const Vector2 xn = detail::fixed_point_map(q, theta0, x[1], false, g.taylor);
       require<SolverError>(xn.allFinite(), where, ": fixed-point iteration produced a non-finite ",
                            "iterate after ", it, " iterations");
       change = (xn - x).cwiseAbs().maxCoeff();
@@ -351,15 +353,15 @@ PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 =
   }
 
   // Newton on the half-period residual (§10)
-  Eigen::Vector2d x(std::isnan(opt.ly0_guess) ? ly0_first(n1) : opt.ly0_guess,
-                    std::isnan(opt.psi0_guess) ? 0.0 : opt.psi0_guess);
+  Vector2 x(std::isnan(opt.ly0_guess) ? ly0_first(n1) : opt.ly0_guess,
+            std::isnan(opt.psi0_guess) ? 0.0 : opt.psi0_guess);
   require(x.allFinite(), arg_context(where, "ly0_guess/psi0_guess"), "is not finite");
   double prev_step = std::numeric_limits<double>::infinity(), fn = 0;
   int it = 0;
   for (;; ++it) {
     ReducedParams q = g.params;
     q.ly0 = x[0];
-    HalfPeriodResidual r;
+    walker::detail::lazy_t<HalfPeriodResidual, Lazy> r;
     try {
       r = half_period_residual(q, theta0, x[1], g.taylor);
     } catch (const NumericalError& e) {
@@ -371,7 +373,7 @@ PeriodicGait find_periodic_gait(double n0, double n1, double K0, double theta0 =
     require<SolverError>(std::isfinite(fn) && std::isfinite(det) && det != 0, where,
                          ": Newton iteration failed after ", it, " iterations: residual ", fn,
                          ", Jacobian determinant ", det);
-    const Eigen::Vector2d dx = -r.J.inverse() * r.F;
+    const Vector2 dx = -r.J.inverse() * r.F;
     const double step = dx.cwiseAbs().maxCoeff();
     // converged: residual below tolerance and the next step negligible or at rounding level
     if (fn < opt.tolerance && (step <= 1e-11 * (1 + x.cwiseAbs().maxCoeff()) ||
@@ -399,27 +401,30 @@ ReducedTrajectory sample(const PeriodicGait& g, const Eigen::VectorXd& taus) {
 
 /// Monodromy matrix Φ(4) = (S Φ(2))², S = diag(1, −1, 1), of the axis form (§10); requires
 /// l_x⁰ = l_z = 0 (the symmetry behind the formula).
-template <class = void>
+template <class Lazy = void>
 Eigen::Matrix3d monodromy_matrix(const ReducedParams& p, const TaylorOptions& o = {}) {
+  using Matrix3 = walker::detail::lazy_t<Eigen::Matrix3d, Lazy>;
   constexpr const char* where = "monodromy_matrix";
   validate(p, where);
   require(p.lx0 == 0 && p.lz == 0, where, ": needs l_x⁰ = l_z = 0 (got ", p.lx0, ", ", p.lz, ")");
-  const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, 1).asDiagonal();
-  const Eigen::Matrix3d M = S * axis_fundamental_matrix(p, 0.0, 2.0, o);
+  const Matrix3 S = walker::detail::lazy_t<Eigen::Vector3d, Lazy>(1, -1, 1).asDiagonal();
+  const Matrix3 M = S * axis_fundamental_matrix(p, 0.0, 2.0, o);
   return M * M;
 }
 
 /// Floquet multipliers = eigenvalues of the monodromy matrix (for a rotation: 1, e^{±iα}).
-template <class = void>
+template <class Lazy = void>
 Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
   require_finite(monodromy, "floquet_multipliers", "monodromy");
   // balanced first (D^-1 A D, D powers of 2: the same eigenvalues), as LAPACK's dgeev does:
   // Eigen's EigenSolver does not balance, and entries 1e-38 next to -10 gave real multipliers
   // +-9e-8 for +-3.4e-19 i (the hypothesis fuzz profile, issue 9)
-  Eigen::MatrixXd balanced = monodromy;
-  Eigen::VectorXd scaling = Eigen::VectorXd::Ones(3);
+  Mat balanced = monodromy;
+  Vec scaling = Vec::Ones(3);
   linalg::detail::balance(balanced, scaling);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(balanced, false);
+  Eigen::EigenSolver<Mat> es(balanced, false);
   require<NumericalError>(es.info() == Eigen::Success,
                           "floquet_multipliers: the eigenvalue iteration did not converge");
   return es.eigenvalues();

@@ -40,6 +40,11 @@ namespace detail {
 
 template <class Lazy = void>
 struct BasicPeriodicProblem {
+  // Eigen's types spelled through Lazy (the same types): the bodies are analysed on use
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Vector6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Lazy>;
+  using Matrix3 = walker::detail::lazy_t<Eigen::Matrix3d, Lazy>;
+
   const Body& body;
   const SuspensionTrajectory& trajectory;
   const FootprintTrack& track;
@@ -48,37 +53,37 @@ struct BasicPeriodicProblem {
 
   double span() const { return o.mirror ? 0.5 * period : period; }
 
-  BalancerState state(const Eigen::Matrix3d& Qref, const Eigen::Matrix<double, 6, 1>& x) const;
+  BalancerState state(const Matrix3& Qref, const Vector6& x) const;
 
   /// F = (log(Q0ᵀ Q1'), (ω_b1' − ω_b0) · span/(2π)), primes: mirrored when o.mirror.
   Eigen::Matrix<double, 6, 1> residual(const BalancerState& s0) const;
 };
 
 template <class Lazy>
-BalancerState BasicPeriodicProblem<Lazy>::state(const Eigen::Matrix3d& Qref,
-                                                const Eigen::Matrix<double, 6, 1>& x) const {
-  const Eigen::Vector3d d = x.head<3>();
+BalancerState BasicPeriodicProblem<Lazy>::state(const Matrix3& Qref, const Vector6& x) const {
+  using AngleAxis = walker::detail::lazy_t<Eigen::AngleAxisd, Lazy>;
+  const Vector3 d = x.template head<3>();
   const double a = d.norm();
-  const Eigen::Matrix3d dQ = a > 0 ? Eigen::AngleAxisd(a, d / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
-  return {quaternion_from_rotation(Qref * dQ), x.tail<3>()};
+  const Matrix3 dQ = a > 0 ? AngleAxis(a, d / a).toRotationMatrix() : Matrix3::Identity();
+  return {quaternion_from_rotation(Qref * dQ), x.template tail<3>()};
 }
 
 template <class Lazy>
 Eigen::Matrix<double, 6, 1> BasicPeriodicProblem<Lazy>::residual(const BalancerState& s0) const {
-  const BalancerMotion m =
-      simulate_balancer(body, trajectory, track, s0, Eigen::Vector2d(t0, t0 + span()), o.integration);
-  const Eigen::Matrix3d Q0 = rotation_from_quaternion(s0.q);
-  Eigen::Matrix3d Q1 = m.rotation(1);
-  Eigen::Vector3d w1 = m.omega_body.col(1);
+  const walker::detail::lazy_t<BalancerMotion, Lazy> m = simulate_balancer(
+      body, trajectory, track, s0, Eigen::Vector2d(t0, t0 + span()), o.integration);
+  const Matrix3 Q0 = rotation_from_quaternion(s0.q);
+  Matrix3 Q1 = m.rotation(1);
+  Vector3 w1 = m.omega_body.col(1);
   if (o.mirror) {
-    const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    const Matrix3 S = Vector3(1, -1, 1).asDiagonal();
     Q1 = S * Q1 * S;
     w1 = -(S * w1);
   }
-  const Eigen::AngleAxisd aa(Q0.transpose() * Q1);
-  Eigen::Matrix<double, 6, 1> F;
-  F.head<3>() = aa.angle() * aa.axis();
-  F.tail<3>() = (w1 - s0.omega_body) * (span() / (2 * 3.14159265358979323846));
+  const walker::detail::lazy_t<Eigen::AngleAxisd, Lazy> aa(Q0.transpose() * Q1);
+  Vector6 F;
+  F.template head<3>() = aa.angle() * aa.axis();
+  F.template tail<3>() = (w1 - s0.omega_body) * (span() / (2 * 3.14159265358979323846));
   return F;
 }
 
@@ -101,27 +106,28 @@ PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory
   require(std::isfinite(o.fd_step) && o.fd_step > 0, arg_context(where, "fd_step"), "must be positive");
   require_finite(guess.q, where, "guess.q");
   require_finite(guess.omega_body, where, "guess.omega_body");
+  using Vector6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Lazy>;
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;
   const detail::BasicPeriodicProblem<Lazy> prob{body, trajectory, track, t0, period, o};
-  Eigen::Matrix3d Qref = rotation_from_quaternion(guess.q);
-  Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
-  x.tail<3>() = guess.omega_body;
+  walker::detail::lazy_t<Eigen::Matrix3d, Lazy> Qref = rotation_from_quaternion(guess.q);
+  Vector6 x = Vector6::Zero();
+  x.template tail<3>() = guess.omega_body;
   const double w_scale = 2 * 3.14159265358979323846 / prob.span();  // ω per unit of the residual
-  PeriodicMotion out;
-  Eigen::Matrix<double, 6, 1> F = prob.residual(prob.state(Qref, x));
+  walker::detail::lazy_t<PeriodicMotion, Lazy> out;
+  Vector6 F = prob.residual(prob.state(Qref, x));
   for (int it = 0;; ++it) {
     out.residual = F.cwiseAbs().maxCoeff();
-    Eigen::Matrix<double, 6, 6> J;
+    walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Lazy> J;
     for (int k = 0; k < 6; ++k) {
       const double h = o.fd_step * (k < 3 ? 1.0 : w_scale);
-      Eigen::Matrix<double, 6, 1> xp = x, xm = x;
+      Vector6 xp = x, xm = x;
       xp[k] += h;
       xm[k] -= h;
       J.col(k) = (prob.residual(prob.state(Qref, xp)) - prob.residual(prob.state(Qref, xm))) / (2 * h);
       if (k >= 3) J.col(k) *= w_scale;  // columns in the residual's units
     }
     // dynamic size: GCC 12 warns (maybe-uninitialized) inside the fixed-size 6×6 JacobiSVD
-    const Eigen::JacobiSVD<detail::lazy_t<Eigen::MatrixXd, Lazy>> svd(
-        Eigen::MatrixXd(J), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::JacobiSVD<Mat> svd(Mat(J), Eigen::ComputeFullU | Eigen::ComputeFullV);
     out.singular_values = svd.singularValues();
     out.rank = 0;
     for (int k = 0; k < 6; ++k)
@@ -130,13 +136,13 @@ PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory
     if (it >= o.max_iterations || !std::isfinite(out.residual))
       fail<SolverError>(where, ": Newton did not converge: residual ", out.residual, " after ", it,
                         " iterations (tolerance ", o.tolerance, ")");
-    Eigen::Matrix<double, 6, 1> step = Eigen::Matrix<double, 6, 1>::Zero();
-    const Eigen::VectorXd b = svd.matrixU().transpose() * F;
+    Vector6 step = Vector6::Zero();
+    const walker::detail::lazy_t<Eigen::VectorXd, Lazy> b = svd.matrixU().transpose() * F;
     for (int k = 0; k < out.rank; ++k) step += svd.matrixV().col(k) * (b[k] / out.singular_values[k]);
-    step.tail<3>() *= w_scale;
+    step.template tail<3>() *= w_scale;
     // damped Newton: halve until the residual decreases
     double lambda = 1;
-    Eigen::Matrix<double, 6, 1> x_new, F_new;
+    Vector6 x_new, F_new;
     for (int half = 0; half < 30; ++half, lambda *= 0.5) {
       x_new = x - lambda * step;
       F_new = prob.residual(prob.state(Qref, x_new));
@@ -145,8 +151,8 @@ PeriodicMotion find_periodic_motion(const Body& body, const SuspensionTrajectory
     // re-centre the attitude parametrisation at the new point
     const BalancerState s = prob.state(Qref, x_new);
     Qref = rotation_from_quaternion(s.q);
-    x.head<3>().setZero();
-    x.tail<3>() = x_new.tail<3>();
+    x.template head<3>().setZero();
+    x.template tail<3>() = x_new.template tail<3>();
     F = F_new;
     out.iterations = it + 1;
   }
