@@ -32,18 +32,19 @@ struct ContactConditions {
 };
 
 namespace detail {
+using walker::detail::lazy_t;  // walker/instance.hpp
 
 /// v/|v| without overflow; the zero vector for v = 0.
-template <class = void>
-Eigen::Vector3d feasibility_unit(const Eigen::Vector3d& v) {
+template <class Lazy = void>
+Eigen::Vector3d feasibility_unit(const detail::lazy_t<Eigen::Vector3d, Lazy>& v) {
   const double m = v.cwiseAbs().maxCoeff();
-  if (m == 0) return Eigen::Vector3d::Zero();
+  if (m == 0) return detail::lazy_t<Eigen::Vector3d, Lazy>::Zero();
   return (v / m).normalized();
 }
 
 /// n validated (finite, |n| = 1 to 1e-12) and renormalised.
-template <class = void>
-Eigen::Vector3d feasibility_normal(const char* where, const Eigen::Vector3d& n) {
+template <class Lazy = void>
+Eigen::Vector3d feasibility_normal(const char* where, const detail::lazy_t<Eigen::Vector3d, Lazy>& n) {
   require_finite(n, where, "n");
   const double nn = n.norm();
   require(std::abs(nn - 1) <= 1e-12, arg_context(where, "n"),
@@ -57,23 +58,24 @@ inline void feasibility_require_K(const char* where, double K) {
 }
 
 /// K (R·n) − |R − n (R·n)| for a unit n, (2.1).
-template <class = void>
-double feasibility_friction(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
+template <class Lazy = void>
+double feasibility_friction(const detail::lazy_t<Eigen::Vector3d, Lazy>& R, const Eigen::Vector3d& n, double K) {
   const double Rn = R.dot(n);
   return K * Rn - (R - n * Rn).norm();  // (2.1)
 }
 
 /// τ̂ and e_ν of (2.2), or an error naming r0dot / r_support when they are undefined.
-template <class = void>
+template <class Lazy = void>
 double feasibility_push(const char* where, const Eigen::Vector3d& R,
-                        const Eigen::Vector3d& r0, const Eigen::Vector3d& r_support,
+                        const detail::lazy_t<Eigen::Vector3d, Lazy>& r0, const Eigen::Vector3d& r_support,
                         const Eigen::Vector3d& r0dot) {
-  const Eigen::Vector3d tau = feasibility_unit(r0dot);
+  using Vector3 = detail::lazy_t<Eigen::Vector3d, Lazy>;
+  const Vector3 tau = feasibility_unit(r0dot);
   require(tau.squaredNorm() > 0, arg_context(where, "r0dot"),
           "is zero: the tangent tau = r0dot/|r0dot| of the path of O is undefined");
-  const Eigen::Vector3d d = r0 - r_support;
+  const Vector3 d = r0 - r_support;
   require(d.allFinite(), arg_context(where, "r_support"), "r0 - r_support overflows");
-  const Eigen::Vector3d e = feasibility_unit(d);
+  const Vector3 e = feasibility_unit(d);
   require(e.squaredNorm() > 0, arg_context(where, "r_support"),
           "coincides with 'r0': e_nu = (r0 - r_nu)/|r0 - r_nu| is undefined");
   return R.dot(tau) * e.dot(tau);  // (2.2)
@@ -82,28 +84,28 @@ double feasibility_push(const char* where, const Eigen::Vector3d& R,
 }  // namespace detail
 
 /// Normal component n·R of the reaction (§5 item 1: no lift-off iff > 0); n unit to 1e-12.
-template <class = void>
-double normal_force(const Eigen::Vector3d& R, const Eigen::Vector3d& n) {
+template <class Lazy = void>
+double normal_force(const detail::lazy_t<Eigen::Vector3d, Lazy>& R, const Eigen::Vector3d& n) {
   constexpr const char* where = "normal_force";
   require_finite(R, where, "R");
-  const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
+  const detail::lazy_t<Eigen::Vector3d, Lazy> nh = detail::feasibility_normal(where, n);
   return R.dot(nh);
 }
 
 /// Friction-cone margin (2.1): K (R·n) − |R − n (R·n)|; the reaction is inside the cone iff
 /// ≥ 0. n unit to 1e-12, K ≥ 0 finite.
-template <class = void>
-double friction_margin(const Eigen::Vector3d& R, const Eigen::Vector3d& n, double K) {
+template <class Lazy = void>
+double friction_margin(const detail::lazy_t<Eigen::Vector3d, Lazy>& R, const Eigen::Vector3d& n, double K) {
   constexpr const char* where = "friction_margin";
   require_finite(R, where, "R");
-  const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
+  const detail::lazy_t<Eigen::Vector3d, Lazy> nh = detail::feasibility_normal(where, n);
   detail::feasibility_require_K(where, K);
   return detail::feasibility_friction(R, nh, K);
 }
 
 /// Push quantity (2.2): (R·τ̂)(e_ν·τ̂) with τ̂ = ṙ0/|ṙ0| and e_ν = (r0 − r_ν)/|r0 − r_ν|; the
 /// surface pushes the leg iff ≥ 0. Throws InvalidArgument for ṙ0 = 0 or r0 = r_ν.
-template <class = void>
+template <class Lazy = void>
 double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
                      const Eigen::Vector3d& r_support, const Eigen::Vector3d& r0dot) {
   constexpr const char* where = "push_quantity";
@@ -118,15 +120,15 @@ double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
 /// item 3) (2.2) is not checked (push_ok = true); push is still reported when defined and is
 /// NaN when ṙ0 = 0 or r0 = r_ν (with require_push = true these raise InvalidArgument).
 /// Lift-off and (2.1) are always checked as stated (the spec gives no relaxed form).
-template <class = void>
+template <class Lazy = void>
 ContactConditions contact_conditions(const Eigen::Vector3d& R, const Eigen::Vector3d& n,
-                                     double K, const Eigen::Vector3d& r0,
+                                     double K, const detail::lazy_t<Eigen::Vector3d, Lazy>& r0,
                                      const Eigen::Vector3d& r_support,
                                      const Eigen::Vector3d& r0dot,
                                      bool require_push = true) {
   constexpr const char* where = "contact_conditions";
   require_finite(R, where, "R");
-  const Eigen::Vector3d nh = detail::feasibility_normal(where, n);
+  const detail::lazy_t<Eigen::Vector3d, Lazy> nh = detail::feasibility_normal(where, n);
   detail::feasibility_require_K(where, K);
   require_finite(r0, where, "r0");
   require_finite(r_support, where, "r_support");

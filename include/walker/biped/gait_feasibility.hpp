@@ -79,17 +79,18 @@ struct GaitFeasibility {
 };
 
 /// Check the §5 conditions on a simulated motion (the track it was simulated with).
-template <class = void>
-GaitFeasibility gait_feasibility(const BalancerMotion& m, const FootprintTrack& track,
+template <class Lazy = void>
+GaitFeasibility gait_feasibility(const walker::detail::lazy_t<BalancerMotion, Lazy>& m, const FootprintTrack& track,
                                  const FeasibilityOptions& o = {}) {
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
   constexpr const char* where = "gait_feasibility";
   require(std::isfinite(o.friction) && o.friction >= 0, arg_context(where, "friction"),
           "must be finite and >= 0, got ", o.friction);
   if (o.check_reach) o.leg.validate(where);
   const Eigen::Index n = m.t.size();
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  GaitFeasibility f;
-  f.normal_force = Eigen::Matrix2Xd::Constant(2, n, nan);
+  walker::detail::lazy_t<GaitFeasibility, Lazy> f;
+  f.normal_force = walker::detail::lazy_t<Eigen::Matrix2Xd, Lazy>::Constant(2, n, nan);
   f.friction_margin = f.normal_force;
   f.push = f.normal_force;
   f.reach_margin = f.normal_force;
@@ -99,7 +100,7 @@ GaitFeasibility gait_feasibility(const BalancerMotion& m, const FootprintTrack& 
       if (k < 0) continue;
       require(k < track.steps(), arg_context(where, "track"), "has no foothold ", k,
               " (not the track of this motion)");
-      const Eigen::Vector3d R = m.R_leg[leg].col(j), foot = track.footholds.col(k);
+      const Vector3 R = m.R_leg[leg].col(j), foot = track.footholds.col(k);
       const bool moving = m.v0.col(j).norm() > 0 && (m.r0.col(j) - foot).norm() > 0;
       const ContactConditions c = contact_conditions(R, o.normal, o.friction, m.r0.col(j), foot,
                                                      m.v0.col(j), o.require_push && moving);
@@ -132,33 +133,35 @@ struct LegMotion {
   Eigen::VectorXi loaded;                   ///< 1 where the leg is on the ground
 };
 
-template <class = void>
-LegMotion leg_motion(const BalancerMotion& m, const FootprintTrack& track, int leg,
+template <class Lazy = void>
+LegMotion leg_motion(const walker::detail::lazy_t<BalancerMotion, Lazy>& m, const FootprintTrack& track, int leg,
                      const LegGeometry& geometry) {
+  using Vector3 = walker::detail::lazy_t<Eigen::Vector3d, Lazy>;
+  using Matrix3X = walker::detail::lazy_t<Eigen::Matrix3Xd, Lazy>;
   constexpr const char* where = "leg_motion";
   require(leg == 0 || leg == 1, arg_context(where, "leg"), "must be 0 or 1, got ", leg);
   geometry.validate(where);
   const Eigen::Index n = m.t.size();
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  LegMotion out;
+  walker::detail::lazy_t<LegMotion, Lazy> out;
   out.hip = m.r0;
-  out.knee = Eigen::Matrix3Xd::Constant(3, n, nan);
+  out.knee = Matrix3X::Constant(3, n, nan);
   out.ankle = out.knee;
   out.foot = out.knee;
-  for (auto& u : out.torque) u = Eigen::Matrix3Xd::Zero(3, n);
-  out.loaded = Eigen::VectorXi::Zero(n);
+  for (auto& u : out.torque) u = Matrix3X::Zero(3, n);
+  out.loaded = walker::detail::lazy_t<Eigen::VectorXi, Lazy>::Zero(n);
   const auto& l = geometry.lengths;
   for (Eigen::Index j = 0; j < n; ++j) {
     const int k = m.foothold(leg, j);
     if (k < 0) continue;
     require(k < track.steps(), arg_context(where, "track"), "has no foothold ", k);
     out.loaded[j] = 1;
-    const Eigen::Vector3d foot = track.footholds.col(k), R = m.R_leg[leg].col(j);
+    const Vector3 foot = track.footholds.col(k), R = m.R_leg[leg].col(j);
     out.foot.col(j) = foot;
     if (l.size() == 2) {
       const TwoLinkJoints J = two_link_ik(m.r0.col(j), foot, l[0], l[1], geometry.knee, geometry.reference);
       out.knee.col(j) = J.knee;
-      const Eigen::Matrix<double, 3, 2> u = joint_torques(J, R);  // (2.3)
+      const walker::detail::lazy_t<Eigen::Matrix<double, 3, 2>, Lazy> u = joint_torques(J, R);  // (2.3)
       out.torque[0].col(j) = u.col(0);
       out.torque[1].col(j) = u.col(1);
     } else {
@@ -166,7 +169,7 @@ LegMotion leg_motion(const BalancerMotion& m, const FootprintTrack& track, int l
                                               geometry.knee, geometry.reference);
       out.knee.col(j) = J.knee;
       out.ankle.col(j) = J.ankle;
-      const Eigen::Matrix3d u = joint_torques(J, R);  // (2.3)
+      const walker::detail::lazy_t<Eigen::Matrix3d, Lazy> u = joint_torques(J, R);  // (2.3)
       for (int i = 0; i < 3; ++i) out.torque[i].col(j) = u.col(i);
     }
   }

@@ -62,6 +62,10 @@ struct ThreeLinkJoints {
 };
 
 namespace detail {
+using walker::detail::lazy_t;  // walker/instance.hpp
+/// Eigen::Vector3d, spelled through Lazy: the bodies below are analysed on use.
+template <class Lazy>
+using Vector3 = lazy_t<Eigen::Vector3d, Lazy>;
 
 inline void legs_require_length(const char* where, const char* name, double l) {
   require(std::isfinite(l) && l > 0, arg_context(where, name), "must be finite and positive, got ",
@@ -76,8 +80,8 @@ inline void legs_require_lengths(const char* where, double l0, double l1) {
 }
 
 /// Rounding allowance of the reachability test on D = |target − hip|.
-template <class = void>
-double legs_reach_tolerance(const Eigen::Vector3d& hip, const Eigen::Vector3d& target,
+template <class Lazy = void>
+double legs_reach_tolerance(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& target,
                             double l0, double l1) {
   return 8 * std::numeric_limits<double>::epsilon() *
          (l0 + l1 + hip.cwiseAbs().maxCoeff() + target.cwiseAbs().maxCoeff());
@@ -89,24 +93,24 @@ inline bool legs_in_reach(double D, double l0, double l1, double tol) {
 }
 
 /// |v| without overflow of the squares (+inf only if |v| itself overflows).
-template <class = void>
-double legs_norm(const Eigen::Vector3d& v) {
+template <class Lazy = void>
+double legs_norm(const detail::Vector3<Lazy>& v) {
   const double m = v.cwiseAbs().maxCoeff();
   if (!(m > 0) || !std::isfinite(m)) return m;
   return m * (v / m).norm();
 }
 
 /// v/|v| without overflow; the zero vector for v = 0.
-template <class = void>
-Eigen::Vector3d legs_unit(const Eigen::Vector3d& v) {
+template <class Lazy = void>
+Eigen::Vector3d legs_unit(const detail::Vector3<Lazy>& v) {
   const double m = v.cwiseAbs().maxCoeff();
-  if (m == 0) return Eigen::Vector3d::Zero();
+  if (m == 0) return detail::Vector3<Lazy>::Zero();
   return (v / m).normalized();
 }
 
 /// ĉ validated (finite, unit to 1e-12) and renormalised.
-template <class = void>
-Eigen::Vector3d legs_ankle_direction(const char* where, const Eigen::Vector3d& c) {
+template <class Lazy = void>
+Eigen::Vector3d legs_ankle_direction(const char* where, const detail::Vector3<Lazy>& c) {
   require_finite(c, where, "ankle_direction");
   const double n = c.norm();
   require(std::abs(n - 1) <= 1e-12, arg_context(where, "ankle_direction"),
@@ -135,12 +139,12 @@ inline std::pair<double, double> legs_triangle(double l0, double l1, double D) {
 
 /// The 2-link IK of §6 on validated input. target_ctx names the target argument(s) in errors,
 /// target_name the target point ("foot", or "ankle" for the 3-link leg).
-template <class = void>
+template <class Lazy = void>
 TwoLinkJoints legs_two_link(const char* where, const std::string& target_ctx,
-                            const char* target_name, const Eigen::Vector3d& hip,
+                            const char* target_name, const detail::Vector3<Lazy>& hip,
                             const Eigen::Vector3d& target, double l0, double l1,
                             KneeConfiguration knee, const Eigen::Vector3d& reference) {
-  const Eigen::Vector3d d = target - hip;
+  const detail::Vector3<Lazy> d = target - hip;
   const double D = legs_norm(d);
   require(std::isfinite(D), target_ctx, "the distance |", target_name,
           " - hip| overflows");
@@ -151,20 +155,20 @@ TwoLinkJoints legs_two_link(const char* where, const std::string& target_ctx,
           "is unreachable: the distance from 'hip' D = ", D,
           " is outside the admissible interval [|l0 - l1|, l0 + l1] = [", lo, ", ", hi, "]");
 
-  TwoLinkJoints j;
+  detail::lazy_t<TwoLinkJoints, Lazy> j;
   j.hip = hip;
   j.foot = target;
   j.D = D;
   j.sigma = knee_sign(knee);
   j.e_hat = d / D;
   // b̂ = (f − (f·ê)ê)/|f − (f·ê)ê| (§6), with a second Gram–Schmidt pass for orthogonality
-  const Eigen::Vector3d f = legs_unit(reference);
-  const Eigen::Vector3d p = f - f.dot(j.e_hat) * j.e_hat;
+  const detail::Vector3<Lazy> f = legs_unit(reference);
+  const detail::Vector3<Lazy> p = f - f.dot(j.e_hat) * j.e_hat;
   const double pn = p.norm();
   require(pn > 1e-12, arg_context(where, "reference"),
           "is parallel to the hip-", target_name, " line (|f - (f.e)e| = ", pn,
           " |f| <= 1e-12 |f|): the leg plane is undefined");
-  Eigen::Vector3d b = p / pn;
+  detail::Vector3<Lazy> b = p / pn;
   b -= b.dot(j.e_hat) * j.e_hat;
   j.b_hat = b.normalized();
   const auto ah = legs_triangle(l0, l1, D);
@@ -174,8 +178,8 @@ TwoLinkJoints legs_two_link(const char* where, const std::string& target_ctx,
   return j;
 }
 
-template <class = void>
-void legs_require_reference(const char* where, const Eigen::Vector3d& reference) {
+template <class Lazy = void>
+void legs_require_reference(const char* where, const detail::Vector3<Lazy>& reference) {
   require_finite(reference, where, "reference");
   require(reference.cwiseAbs().maxCoeff() > 0, arg_context(where, "reference"),
           "has zero length: the leg plane is undefined");
@@ -188,9 +192,9 @@ void legs_require_reference(const char* where, const Eigen::Vector3d& reference)
 /// Throws InvalidArgument for non-finite points, non-positive/non-finite lengths, foot at the
 /// hip or out of reach ([|l0 − l1|, l0 + l1] up to rounding), f = 0 or f ∥ ê
 /// (|f − (f·ê)ê| ≤ 1e-12 |f|).
-template <class = void>
-TwoLinkJoints two_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
-                          double l1,
+template <class Lazy = void>
+TwoLinkJoints two_link_ik(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot,
+                          double l0, double l1,
                           KneeConfiguration knee = KneeConfiguration::Forward,
                           const Eigen::Vector3d& reference = Eigen::Vector3d::UnitX()) {
   constexpr const char* where = "two_link_ik";
@@ -205,8 +209,8 @@ TwoLinkJoints two_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foo
 /// 3-link leg IK (§6): ankle = foot + l2 ĉ (ĉ = ankle_direction, unit to 1e-12, from the
 /// contact to the ankle), then the 2-link IK hip → ankle for the knee. Errors as two_link_ik,
 /// plus a non-finite or non-unit ankle_direction and a non-positive l2.
-template <class = void>
-ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+template <class Lazy = void>
+ThreeLinkJoints three_link_ik(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot,
                               double l0, double l1, double l2,
                               const Eigen::Vector3d& ankle_direction,
                               KneeConfiguration knee = KneeConfiguration::Forward,
@@ -216,9 +220,9 @@ ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d&
   require_finite(foot, where, "foot");
   detail::legs_require_lengths(where, l0, l1);
   detail::legs_require_length(where, "l2", l2);
-  const Eigen::Vector3d c = detail::legs_ankle_direction(where, ankle_direction);
+  const detail::Vector3<Lazy> c = detail::legs_ankle_direction(where, ankle_direction);
   detail::legs_require_reference(where, reference);
-  ThreeLinkJoints j;
+  detail::lazy_t<ThreeLinkJoints, Lazy> j;
   j.hip = hip;
   j.foot = foot;
   j.c_hat = c;
@@ -234,8 +238,8 @@ ThreeLinkJoints three_link_ik(const Eigen::Vector3d& hip, const Eigen::Vector3d&
 
 /// Torque (2.3) in one joint: u^i = (r^i − r_contact) × R, the moment across the joint on the
 /// distal part of the leg (§6 sign convention). The body receives −u^0 at the hip.
-template <class = void>
-Eigen::Vector3d joint_torque(const Eigen::Vector3d& joint, const Eigen::Vector3d& contact,
+template <class Lazy = void>
+Eigen::Vector3d joint_torque(const detail::Vector3<Lazy>& joint, const Eigen::Vector3d& contact,
                              const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torque";
   require_finite(joint, where, "joint");
@@ -246,30 +250,31 @@ Eigen::Vector3d joint_torque(const Eigen::Vector3d& joint, const Eigen::Vector3d
 
 /// Joint torques (2.3) of a 2-link support leg with reaction R at its contact: columns
 /// u^0 (hip), u^1 (knee).
-template <class = void>
-Eigen::Matrix<double, 3, 2> joint_torques(const TwoLinkJoints& leg,
+template <class Lazy = void>
+Eigen::Matrix<double, 3, 2> joint_torques(const detail::lazy_t<TwoLinkJoints, Lazy>& leg,
                                           const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torques";
   require_finite(R, where, "R");
   require_finite(leg.hip, where, "leg.hip");
   require_finite(leg.knee, where, "leg.knee");
   require_finite(leg.foot, where, "leg.foot");
-  Eigen::Matrix<double, 3, 2> u;
+  detail::lazy_t<Eigen::Matrix<double, 3, 2>, Lazy> u;
   u.col(0) = (leg.hip - leg.foot).cross(R);   // (2.3), i = 0
   u.col(1) = (leg.knee - leg.foot).cross(R);  // (2.3), i = 1
   return u;
 }
 
 /// Joint torques (2.3) of a 3-link support leg: columns u^0 (hip), u^1 (knee), u^2 (ankle).
-template <class = void>
-Eigen::Matrix3d joint_torques(const ThreeLinkJoints& leg, const Eigen::Vector3d& R) {
+template <class Lazy = void>
+Eigen::Matrix3d joint_torques(const detail::lazy_t<ThreeLinkJoints, Lazy>& leg,
+                              const Eigen::Vector3d& R) {
   constexpr const char* where = "joint_torques";
   require_finite(R, where, "R");
   require_finite(leg.hip, where, "leg.hip");
   require_finite(leg.knee, where, "leg.knee");
   require_finite(leg.ankle, where, "leg.ankle");
   require_finite(leg.foot, where, "leg.foot");
-  Eigen::Matrix3d u;
+  detail::lazy_t<Eigen::Matrix3d, Lazy> u;
   u.col(0) = (leg.hip - leg.foot).cross(R);    // (2.3), i = 0
   u.col(1) = (leg.knee - leg.foot).cross(R);   // (2.3), i = 1
   u.col(2) = (leg.ankle - leg.foot).cross(R);  // (2.3), i = 2
@@ -278,8 +283,8 @@ Eigen::Matrix3d joint_torques(const ThreeLinkJoints& leg, const Eigen::Vector3d&
 
 /// Signed reachability margin of a 2-link leg (§5 item 4): min(D − |l0 − l1|, l0 + l1 − D),
 /// D = |foot − hip|; ≥ 0 iff |l0 − l1| ≤ D ≤ l0 + l1 (before the rounding allowance).
-template <class = void>
-double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+template <class Lazy = void>
+double reachability_margin(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot,
                            double l0, double l1) {
   constexpr const char* where = "reachability_margin";
   require_finite(hip, where, "hip");
@@ -291,8 +296,8 @@ double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& fo
 
 /// Signed reachability margin of a 3-link leg: that of the 2-link chain hip → ankle,
 /// ankle = foot + l2 ĉ.
-template <class = void>
-double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot,
+template <class Lazy = void>
+double reachability_margin(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot,
                            double l0, double l1, double l2,
                            const Eigen::Vector3d& ankle_direction) {
   constexpr const char* where = "reachability_margin";
@@ -300,7 +305,7 @@ double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& fo
   require_finite(foot, where, "foot");
   detail::legs_require_lengths(where, l0, l1);
   detail::legs_require_length(where, "l2", l2);
-  const Eigen::Vector3d c = detail::legs_ankle_direction(where, ankle_direction);
+  const detail::Vector3<Lazy> c = detail::legs_ankle_direction(where, ankle_direction);
   const double D = detail::legs_norm(foot + l2 * c - hip);
   return std::min(D - std::abs(l0 - l1), l0 + l1 - D);
 }
@@ -308,8 +313,8 @@ double reachability_margin(const Eigen::Vector3d& hip, const Eigen::Vector3d& fo
 /// Whether two_link_ik(hip, foot, l0, l1, ...) finds the foot within reach (§5 item 4):
 /// |l0 − l1| ≤ D ≤ l0 + l1 up to rounding, and D > 0 (a foot at the hip is degenerate and
 /// reported unreachable even for l0 = l1). Throws only for invalid arguments.
-template <class = void>
-bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
+template <class Lazy = void>
+bool is_reachable(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot, double l0,
                   double l1) {
   constexpr const char* where = "is_reachable";
   require_finite(hip, where, "hip");
@@ -322,16 +327,16 @@ bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, doubl
 
 /// Whether three_link_ik(hip, foot, l0, l1, l2, ankle_direction, ...) finds the ankle
 /// foot + l2 ĉ within reach of the hip.
-template <class = void>
-bool is_reachable(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, double l0,
+template <class Lazy = void>
+bool is_reachable(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot, double l0,
                   double l1, double l2, const Eigen::Vector3d& ankle_direction) {
   constexpr const char* where = "is_reachable";
   require_finite(hip, where, "hip");
   require_finite(foot, where, "foot");
   detail::legs_require_lengths(where, l0, l1);
   detail::legs_require_length(where, "l2", l2);
-  const Eigen::Vector3d c = detail::legs_ankle_direction(where, ankle_direction);
-  const Eigen::Vector3d ankle = foot + l2 * c;
+  const detail::Vector3<Lazy> c = detail::legs_ankle_direction(where, ankle_direction);
+  const detail::Vector3<Lazy> ankle = foot + l2 * c;
   if (!ankle.allFinite()) return false;
   const double D = detail::legs_norm(ankle - hip);
   return std::isfinite(D) &&
