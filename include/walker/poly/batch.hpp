@@ -54,9 +54,10 @@ template <class Prefix>
 /// all of degree cols-1, every leading coefficient nonzero). Result row i holds the roots of
 /// row i in the documented order. threads: 0 = hardware_concurrency(), 1 = serial in the
 /// calling thread. Throws InvalidArgument naming the first bad row.
-template <class = void>
-RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
+template <class Lazy = void>
+RowMatrixXcd roots_batch(const walker::detail::lazy_t<Eigen::Ref<const RowMatrixXd>, Lazy>& descending_coeffs,
                          int threads = 0) {
+  using Solver = RootSolver<walker::detail::lazy_t<double, Lazy>>;  // RootSolver<double>, analysed on use
   constexpr const char* where = "roots_batch";
   const Eigen::Index rows = descending_coeffs.rows(), cols = descending_coeffs.cols();
   if (cols < 2)
@@ -68,14 +69,14 @@ RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
   walker::detail::ParallelOptions po;
   po.threads = walker::detail::resolve_threads(threads, static_cast<std::size_t>(rows), where);
   po.chunk = detail::kBatchChunk;
-  RowMatrixXcd out(rows, cols - 1);
+  walker::detail::lazy_t<RowMatrixXcd, Lazy> out(rows, cols - 1);
   if (rows == 0) return out;
-  std::vector<RootSolver<double>> solvers(po.threads, RootSolver<double>(cols - 1));
+  std::vector<Solver> solvers(po.threads, Solver(cols - 1));
   std::vector<std::vector<double>> bounds(po.threads,
                                           std::vector<double>(static_cast<std::size_t>(cols - 1)));
   walker::detail::parallel_for(static_cast<std::size_t>(rows), po, [&](unsigned w, std::size_t b0,
                                                                         std::size_t e0) {
-    RootSolver<double>& solver = solvers[w];
+    Solver& solver = solvers[w];
     std::vector<double>& bound = bounds[w];
     const auto b = static_cast<Eigen::Index>(b0), e = static_cast<Eigen::Index>(e0);
     for (Eigen::Index i = b; i < e; ++i) {
@@ -99,31 +100,33 @@ RowMatrixXcd roots_batch(const Eigen::Ref<const RowMatrixXd>& descending_coeffs,
 /// Roots of p0 + k p1 for each k in ks (row j = roots at ks[j], documented order); degree =
 /// max(trimmed degrees of p0, p1). No branch tracking. Throws InvalidArgument naming the k at
 /// which the leading coefficient vanishes (degree drop) or if ks has a non-finite entry.
-template <class = void>
+template <class Lazy = void>
 RowMatrixXcd roots_sweep(const Polynomial<double>& p0, const Polynomial<double>& p1,
                          const Eigen::Ref<const Eigen::VectorXd>& ks, int threads = 0) {
+  using Solver = RootSolver<walker::detail::lazy_t<double, Lazy>>;  // RootSolver<double>, analysed on use
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
   constexpr const char* where = "roots_sweep";
   require_finite(ks, where, "ks");
-  const Polynomial<double> q0 = p0.trimmed(), q1 = p1.trimmed();
+  const Polynomial<walker::detail::lazy_t<double, Lazy>> q0 = p0.trimmed(), q1 = p1.trimmed();
   const Eigen::Index n = std::max(q0.degree(), q1.degree());
   if (n < 1)
     fail<InvalidArgument>(arg_context(where, "p0"),
                           "p0 and p1 are both constant: p0 + k p1 has no roots");
-  Eigen::VectorXd c0 = Eigen::VectorXd::Zero(n + 1), c1 = Eigen::VectorXd::Zero(n + 1);
+  Vec c0 = Vec::Zero(n + 1), c1 = Vec::Zero(n + 1);
   c0.head(q0.degree() + 1) = q0.coefficients();
   c1.head(q1.degree() + 1) = q1.coefficients();
   const Eigen::Index rows = ks.size();
   walker::detail::ParallelOptions po;
   po.threads = walker::detail::resolve_threads(threads, static_cast<std::size_t>(rows), where);
   po.chunk = detail::kBatchChunk;
-  RowMatrixXcd out(rows, n);
+  walker::detail::lazy_t<RowMatrixXcd, Lazy> out(rows, n);
   if (rows == 0) return out;
-  std::vector<RootSolver<double>> solvers(po.threads, RootSolver<double>(n));
+  std::vector<Solver> solvers(po.threads, Solver(n));
   std::vector<std::vector<double>> bounds(po.threads, std::vector<double>(static_cast<std::size_t>(n)));
   std::vector<std::vector<double>> cs(po.threads, std::vector<double>(static_cast<std::size_t>(n + 1)));
   walker::detail::parallel_for(static_cast<std::size_t>(rows), po, [&](unsigned w, std::size_t b0,
                                                                         std::size_t e0) {
-    RootSolver<double>& solver = solvers[w];
+    Solver& solver = solvers[w];
     std::vector<double>& bound = bounds[w];
     std::vector<double>& c = cs[w];
     const auto b = static_cast<Eigen::Index>(b0), e = static_cast<Eigen::Index>(e0);

@@ -61,11 +61,12 @@ struct StableGainSet {
 namespace detail {
 
 /// U(w) = Re p(iw), V(w) = Im p(iw) as real polynomials in w (ASCENDING).
-template <class = void>
+template <class Lazy = void>
 void imaginary_axis_parts(const Polynomial<double>& p, Eigen::VectorXd& U, Eigen::VectorXd& V) {
-  const Eigen::VectorXd& c = p.coefficients();
-  U = Eigen::VectorXd::Zero(c.size());
-  V = Eigen::VectorXd::Zero(c.size());
+  using Vec = walker::detail::lazy_t<Eigen::VectorXd, Lazy>;
+  const Vec& c = p.coefficients();
+  U = Vec::Zero(c.size());
+  V = Vec::Zero(c.size());
   for (Eigen::Index j = 0; j < c.size(); ++j) {
     switch (j % 4) {  // i^j = 1, i, -1, -i
       case 0: U[j] = c[j]; break;
@@ -77,19 +78,20 @@ void imaginary_axis_parts(const Polynomial<double>& p, Eigen::VectorXd& U, Eigen
 }
 
 /// Positive real roots of w (a real polynomial), polished by Newton in real arithmetic.
-template <class = void>
+template <class Lazy = void>
 std::vector<double> positive_real_roots(const Polynomial<double>& w) {
+  using Poly = walker::detail::lazy_t<Polynomial<double>, Lazy>;
   std::vector<double> out;
   if (w.is_zero()) return out;
-  const Polynomial<double> q = w.trimmed();
+  const Poly q = w.trimmed();
   if (q.degree() < 1) return out;
-  const Eigen::VectorXd& c = q.coefficients();
+  const walker::detail::lazy_t<Eigen::VectorXd, Lazy>& c = q.coefficients();
   Eigen::Index lo = 0;
   while (c[lo] == 0.0) ++lo;  // w = 0 roots: not positive
   if (q.degree() - lo < 1) return out;
-  const Polynomial<double> r(c.tail(c.size() - lo));
-  const Polynomial<double> dr = r.derivative();
-  const Roots<double> rt = roots(r);
+  const Poly r(c.tail(c.size() - lo));
+  const Poly dr = r.derivative();
+  const walker::detail::lazy_t<Roots<double>, Lazy> rt = roots(r);
   for (Eigen::Index i = 0; i < rt.values.size(); ++i) {
     const std::complex<double> z = rt.values[i];
     if (!(std::abs(z.imag()) <= rt.error_bound[i]) || z.real() <= 0) continue;
