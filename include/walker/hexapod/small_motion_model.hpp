@@ -186,7 +186,7 @@ using Matrix36d = Eigen::Matrix<double, 3, 6>;
 /// The aggregates of hexapod.md §4.2 / (2.10) from A, the legs and their L_i:
 /// Σ L_i'L_i, A_q, A_F, B_q, G_q (symmetric ones symmetrised, linalg::sym).
 template <class Lazy = void>
-void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
+void model_aggregates(const Matrix6d& A, const lazy_t<std::vector<Leg>, Lazy>& legs,
                       const std::vector<Matrix36d>& L, lazy_t<Matrix6d, Lazy>& Lsum,
                       Matrix6d& Aq, Matrix6d& AF, Matrix6d& Bq, Matrix6d& Gq) {
   using M36 = lazy_t<Matrix36d, Lazy>;
@@ -197,7 +197,7 @@ void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
   Gq.setZero();
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const M36& Li = L[i];
-    const Leg& leg = legs[i];
+    const auto& leg = legs[i];
     Lsum += Li.transpose() * Li;
     Aq += Li.transpose() * leg.A0 * Li;
     AF += Li.transpose() * leg.A_star;
@@ -213,14 +213,14 @@ void model_aggregates(const Matrix6d& A, const std::vector<Leg>& legs,
 /// The nonzero blocks of the mass matrix M of the given form (hexapod.md §3) into M
 /// (n x n; the structurally zero blocks are not written).
 template <class Lazy = void>
-void mass_blocks(Form form, const Matrix6d& Aq, const Matrix6d& AF, const std::vector<Leg>& legs,
+void mass_blocks(Form form, const Matrix6d& Aq, const Matrix6d& AF, const lazy_t<std::vector<Leg>, Lazy>& legs,
                  const std::vector<Matrix36d>& L, lazy_t<Eigen::MatrixXd, Lazy>& M) {
   using Matrix63d = lazy_t<Eigen::Matrix<double, 6, 3>, Lazy>;
   using M36 = lazy_t<Matrix36d, Lazy>;
   const bool paper = form == Form::Paper;
   M.template topLeftCorner<6, 6>() = paper ? AF : Aq;              // A_F | A_q
   for (std::size_t j = 0; j < legs.size(); ++j) {
-    const Leg& leg = legs[j];
+    const auto& leg = legs[j];
     const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
     M.template block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.A + leg.A_star.transpose())
@@ -232,7 +232,7 @@ void mass_blocks(Form form, const Matrix6d& Aq, const Matrix6d& AF, const std::v
 
 /// The nonzero blocks of the damping matrix D of the given form (hexapod.md §3) into D.
 template <class Lazy = void>
-void damping_blocks(Form form, const Matrix6d& Bq, const std::vector<Leg>& legs,
+void damping_blocks(Form form, const Matrix6d& Bq, const lazy_t<std::vector<Leg>, Lazy>& legs,
                     const std::vector<Matrix36d>& L,
                     lazy_t<Eigen::MatrixXd, Lazy>& D) {
   using Matrix63d = lazy_t<Eigen::Matrix<double, 6, 3>, Lazy>;
@@ -240,7 +240,7 @@ void damping_blocks(Form form, const Matrix6d& Bq, const std::vector<Leg>& legs,
   const bool paper = form == Form::Paper;
   if (!paper) D.template topLeftCorner<6, 6>() = Bq;
   for (std::size_t j = 0; j < legs.size(); ++j) {
-    const Leg& leg = legs[j];
+    const auto& leg = legs[j];
     const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
     D.template block<6, 3>(0, c) = paper ? Matrix63d(Lj.transpose() * leg.B)
@@ -252,7 +252,7 @@ void damping_blocks(Form form, const Matrix6d& Bq, const std::vector<Leg>& legs,
 
 /// The nonzero blocks of K(k) = K0 + k K1 of the given form (hexapod.md §3) into K0, K1.
 template <class Lazy = void>
-void stiffness_blocks(Form form, const Matrix6d& Gq, const std::vector<Leg>& legs,
+void stiffness_blocks(Form form, const Matrix6d& Gq, const lazy_t<std::vector<Leg>, Lazy>& legs,
                       const std::vector<Matrix36d>& L,
                       lazy_t<Eigen::MatrixXd, Lazy>& K0,
                       lazy_t<Eigen::MatrixXd, Lazy>& K1) {
@@ -260,7 +260,7 @@ void stiffness_blocks(Form form, const Matrix6d& Gq, const std::vector<Leg>& leg
   const bool paper = form == Form::Paper;
   if (!paper) K0.template topLeftCorner<6, 6>() = Gq;
   for (std::size_t j = 0; j < legs.size(); ++j) {
-    const Leg& leg = legs[j];
+    const auto& leg = legs[j];
     const M36& Lj = L[j];
     const Eigen::Index c = 6 + 3 * static_cast<Eigen::Index>(j);
     if (paper) {

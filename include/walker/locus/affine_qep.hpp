@@ -26,16 +26,17 @@ struct AffineQep {
 };
 
 /// The family with fixed M, D and K(p) = K0 + p K1 (M1 = D1 = 0).
-template <class = void>
+template <class Lazy = void>
 AffineQep stiffness_family(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D,
                            const Eigen::MatrixXd& K0, const Eigen::MatrixXd& K1) {
+  using Mat = walker::detail::lazy_t<Eigen::MatrixXd, Lazy>;  // Eigen::MatrixXd, analysed on use
   AffineQep q;
   q.M0 = M;
   q.D0 = D;
   q.K0 = K0;
   q.K1 = K1;
-  q.M1 = Eigen::MatrixXd::Zero(M.rows(), M.cols());
-  q.D1 = Eigen::MatrixXd::Zero(D.rows(), D.cols());
+  q.M1 = Mat::Zero(M.rows(), M.cols());
+  q.D1 = Mat::Zero(D.rows(), D.cols());
   return q;
 }
 
@@ -60,8 +61,8 @@ Eigen::Index validate(const AffineQep& q, const char* where) {
 }
 
 /// True when M1 = D1 = 0 exactly (M, D fixed: one factorisation of M serves the whole sweep).
-template <class = void>
-bool has_fixed_mass_damping(const AffineQep& q) {
+template <class Lazy = void>
+bool has_fixed_mass_damping(const walker::detail::lazy_t<AffineQep, Lazy>& q) {
   return (q.M1.array() == 0.0).all() && (q.D1.array() == 0.0).all();
 }
 

@@ -45,10 +45,10 @@ inline Eigen::Index validate(const QepCallback& f, const char* where) {
 
 namespace detail {
 /// Calls f at p and checks its output.
-template <class = void>
+template <class Lazy = void>
 void evaluate(const QepCallback& f, double p, QepPoint& pt) {
   f.at(p, pt);
-  const Eigen::MatrixXd* mats[6] = {&pt.M, &pt.D, &pt.K, &pt.dM, &pt.dD, &pt.dK};
+  const walker::detail::lazy_t<Eigen::MatrixXd, Lazy>* mats[6] = {&pt.M, &pt.D, &pt.K, &pt.dM, &pt.dD, &pt.dK};
   const char* names[6] = {"M", "D", "K", "dM", "dD", "dK"};
   for (int i = 0; i < 6; ++i) {
     require<DimensionError>(mats[i]->rows() == f.n && mats[i]->cols() == f.n,
@@ -63,7 +63,7 @@ void evaluate(const QepCallback& f, double p, QepPoint& pt) {
 
 /// A QepCallback from matrices(p, M, D, K) with the derivatives by central differences of step
 /// h = rel_step (1 + |p|) (error O(h²) for smooth families; rel_step > 0, default 1e-5).
-template <class = void>
+template <class Lazy = void>
 QepCallback with_central_differences(
     Eigen::Index n,
     std::function<void(double, Eigen::MatrixXd&, Eigen::MatrixXd&, Eigen::MatrixXd&)> matrices,
@@ -77,7 +77,7 @@ QepCallback with_central_differences(
   f.n = n;
   f.at = [n, matrices = std::move(matrices), rel_step](double p, QepPoint& pt) {
     const double h = rel_step * (1 + std::abs(p));
-    Eigen::MatrixXd Mp(n, n), Dp(n, n), Kp(n, n), Mm(n, n), Dm(n, n), Km(n, n);
+    walker::detail::lazy_t<Eigen::MatrixXd, Lazy> Mp(n, n), Dp(n, n), Kp(n, n), Mm(n, n), Dm(n, n), Km(n, n);
     pt.M.resize(n, n);
     pt.D.resize(n, n);
     pt.K.resize(n, n);
