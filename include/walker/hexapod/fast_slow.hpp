@@ -69,14 +69,16 @@ struct FastReducedWork {
 /// workspace's SmallMotionMatrices (num_legs(), leg(j), L(j), A_q()); aq_llt receives the
 /// Cholesky factor of A_q (failure: NumericalError naming `where`).
 template <class Model>
-void fast_reduced_into(const Model& s, double k, Eigen::LLT<Eigen::Matrix<double, 6, 6>>& aq_llt,
-                       FastReducedWork& w, const char* where) {
+void fast_reduced_into(
+    const Model& s, double k,
+    Eigen::LLT<walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Model>>& aq_llt,
+    walker::detail::lazy_t<FastReducedWork, Model>& w, const char* where) {
   w.Lambda.setZero();
   w.Mcal.setZero();
   w.Ncal.setZero();
   for (Eigen::Index j = 0; j < s.num_legs(); ++j) {
-    const Leg& leg = s.leg(j);
-    const Eigen::Matrix<double, 3, 6>& Lj = s.L(j);
+    const auto& leg = s.leg(j);  // (auto: dependent on Model, analysed on use)
+    const auto& Lj = s.L(j);
     w.U.template middleCols<3>(3 * j) = Lj.transpose() * leg.A0 - leg.A_star.transpose();
     w.V.template middleCols<3>(3 * j) = Lj.transpose() * leg.C;
     w.Lambda.template block<3, 3>(3 * j, 3 * j) = leg.A0 + leg.A;  // Λ0
@@ -99,8 +101,8 @@ void fast_reduced_into(const Model& s, double k, Eigen::LLT<Eigen::Matrix<double
 /// G = S G_q S, B = S B_q S, P = S (A_q + k A_F) S. `s` as for fast_reduced_into.
 template <class Model, class Out>
 void slow_scaled_into(const Model& s, double k, double ell, Out& G, Out& B, Out& P) {
-  using M6 = Eigen::Matrix<double, 6, 6>;
-  Eigen::Matrix<double, 6, 1> sd;
+  using M6 = walker::detail::lazy_t<Eigen::Matrix<double, 6, 6>, Model>;
+  walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Model> sd;
   sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
   const auto S = sd.asDiagonal();
   G = S * s.G_q() * S;
