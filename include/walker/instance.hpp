@@ -23,9 +23,16 @@
 //
 // Public member functions of class templates that do the heavy work are defined out of the
 // class (not inline), since `extern template` does not suppress inline member functions.
-// Compilers still type-check the non-dependent expressions of a template body where it is
-// defined; the heaviest bodies declare their Eigen locals as detail::lazy_t<T, Lazy> (below),
-// which makes those expressions dependent too.
+// Compilers still analyse the non-dependent expressions of a template body where it is
+// defined — in every file that includes the header, instantiating Eigen's expression classes
+// for them. So the bodies spell the Eigen types they compute with as detail::lazy_t<T, Lazy>
+// (below): locals, members, and a parameter (or a struct parameter such as a model) that an
+// Eigen expression reads. The types are the same; a parameter spelled so is not deduced (Lazy
+// takes its default), so calls and the WALKER_INSTANCE lines read as before. Two rules keep a
+// body dependent: a member template with explicit arguments is called as x.template head<3>(),
+// and a local initialised from a dependent expression is declared lazy_t<T, Lazy> or auto (a
+// plain Eigen type makes what follows non-dependent again). Light inline helpers on 3-vectors
+// (linalg::skew, the foot's L_i) stay as they are.
 #pragma once
 
 #define WALKER_DETAIL_CAT_(a, b) a##b
