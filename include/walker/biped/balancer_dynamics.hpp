@@ -98,7 +98,7 @@ Eigen::Vector3d standing_still_momentum(const Body& body,
   require_finite(r_support, where, "r_support");
   require_finite(L0, where, "L0");
   require(std::isfinite(t), arg_context(where, "t"), "is not finite (", t, ")");
-  const detail::lazy_t<Eigen::Vector3d, Lazy> L =
+  detail::lazy_t<Eigen::Vector3d, Lazy> L =  // not const: returned by move
       L0 + t * (r0 - r_support).cross(body.gravity_force());  // (3.1)
   require<NumericalError>(L.allFinite(), where, ": L(t) overflows the floating-point range (t = ", t,
                           ", |r0 - r_support| = ", (r0 - r_support).norm(), ")");

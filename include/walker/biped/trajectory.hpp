@@ -49,7 +49,7 @@ using SuspensionTrajectory = BasicSuspensionTrajectory<>;
 
 template <class Lazy>
 SuspensionState BasicSuspensionTrajectory<Lazy>::operator()(double t) const {
-  const walker::detail::lazy_t<SuspensionState, Lazy> s = f_(t);
+  walker::detail::lazy_t<SuspensionState, Lazy> s = f_(t);  // not const: returned by move
   if (!(s.r.allFinite() && s.v.allFinite() && s.a.allFinite()))
     fail<NumericalError>("SuspensionTrajectory (", name_, "): non-finite r0, r0' or r0'' at t = ", t);
   return s;
