@@ -339,5 +339,16 @@ def test_a_python_thread_keeps_running_while_another_is_inside_the_cpp_call_gil_
                                                              rtol=1e-12, atol=1e-14),
     }
     # Holding the GIL, the call would leave the count at exactly 0 (the control above); a
-    # released GIL lets this thread count while the call runs, however short it is.
-    assert _counts_inside(calls[name]) >= 1, f"{name}: no Python thread ran while the call was in C++"
+    # released GIL lets this thread count while the call runs. The call is repeated for at least
+    # 0.3 s (a single simulate_balancer takes 3 ms: with the other core busy, the OS may not wake
+    # this thread within one call); between the repetitions the worker holds the GIL (bytecode),
+    # so only the released intervals count.
+    call = calls[name]
+
+    def repeated():
+        deadline = time.perf_counter() + 0.3
+        call()
+        while time.perf_counter() < deadline:
+            call()
+
+    assert _counts_inside(repeated) >= 1, f"{name}: no Python thread ran while the call was in C++"
