@@ -68,10 +68,16 @@ endif()
 add_library(walker_warnings INTERFACE)
 target_compile_options(walker_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra -Wpedantic -Wshadow>)
+# WALKER_SANITIZE: every own target is compiled with ASan; walker_ubsan adds UBSan to the
+# library code (the compiled instances and the bindings link it). The test TUs get ASan only:
+# UBSan's checks in the tests' own code (reference computations, random inputs) cost 40% of the
+# sanitizer build's test compile (hexapod_b group: 110 s with both, 70 s with ASan, clang 14)
+# and guard none of walker's compiled code. Every link has both runtimes.
+add_library(walker_ubsan INTERFACE)
 if(WALKER_SANITIZE)
-  target_compile_options(walker_warnings INTERFACE -fsanitize=address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(walker_warnings INTERFACE -fsanitize=address -fno-omit-frame-pointer)
   target_link_options(walker_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(walker_ubsan INTERFACE -fsanitize=undefined -fno-sanitize-recover=undefined)
 endif()
 
 if(WALKER_BUILD_INSTANCES)
@@ -86,7 +92,7 @@ if(WALKER_BUILD_INSTANCES)
   walker_check_instances(${_walker_core_instances} ${_walker_ode_instances})
   add_library(walker_core_compiled STATIC ${_walker_core_instances})
   add_library(walker::core_compiled ALIAS walker_core_compiled)
-  target_link_libraries(walker_core_compiled PUBLIC walker_core PRIVATE $<BUILD_INTERFACE:walker_warnings>)
+  target_link_libraries(walker_core_compiled PUBLIC walker_core PRIVATE $<BUILD_INTERFACE:walker_warnings> $<BUILD_INTERFACE:walker_ubsan>)
   target_compile_definitions(walker_core_compiled PUBLIC WALKER_PRECOMPILED)
   set_target_properties(walker_core_compiled PROPERTIES EXPORT_NAME core_compiled)
   set(_walker_compiled_targets walker_core_compiled)
@@ -95,7 +101,7 @@ if(WALKER_BUILD_INSTANCES)
     add_library(walker::compiled ALIAS walker_compiled)
     set_target_properties(walker_compiled PROPERTIES EXPORT_NAME compiled)
     target_link_libraries(walker_compiled PUBLIC walker walker_core_compiled
-                          PRIVATE $<BUILD_INTERFACE:walker_warnings>)
+                          PRIVATE $<BUILD_INTERFACE:walker_warnings> $<BUILD_INTERFACE:walker_ubsan>)
     list(APPEND _walker_compiled_targets walker_compiled)
   endif()
   # PIC: the Python extension links them

@@ -35,13 +35,17 @@ stages=("$@")
 # the C++ tests once, under ASan + UBSan. The sanitizer and valgrind builds use clang 14, which
 # compiles them in about half GCC's time (scripts/sanitizer_env.sh); that is what fits all of
 # them in CI's 25 minutes.
-[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan valgrind example sundials7 python pip)
+# A "+" runs stages side by side (a+b): tsan and sundials7, valgrind and example are mostly
+# one-core work (single-TU compiles, a serial valgrind run) that leaves the second core idle;
+# side by side they take 150 s where they took 300 s one after the other. Their output is
+# printed stage by stage when both are done.
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan+sundials7 valgrind+example python pip)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
 
-for stage in "${stages[@]}"; do
-  t0=$SECONDS
+run_stage() {
+  local stage=$1 t0=$SECONDS
   case "$stage" in
   cpp)
     section "C++ tests (Release)"
@@ -179,5 +183,37 @@ print('fresh venv: walker', walker.__version__, 'imports; roots(z^2-3z+2) =', so
   *) echo "unknown stage: $stage" >&2; exit 2 ;;
   esac
   printf '[%s: %ds]\n' "$stage" $((SECONDS - t0))
+}
+
+for item in "${stages[@]}"; do
+  if [[ "$item" != *+* ]]; then
+    run_stage "$item"
+    continue
+  fi
+  # side by side: each stage in a subshell (set -e holds there), its output in build/logs
+  IFS=+ read -r -a group <<< "$item"
+  t0=$SECONDS
+  mkdir -p build/logs
+  # the stages that need the installed C++ package share one installation, made first
+  if [[ "+$item+" == *+valgrind+* || "+$item+" == *+example+* ]]; then
+    # shellcheck source=scripts/prefix.sh
+    source scripts/prefix.sh
+    walker_prefix >/dev/null
+  fi
+  pids=()
+  for stage in "${group[@]}"; do
+    ( set -euo pipefail; run_stage "$stage" ) > "build/logs/$stage.log" 2>&1 &
+    pids+=($!)
+  done
+  failed=()
+  for i in "${!group[@]}"; do
+    wait "${pids[$i]}" || failed+=("${group[$i]}")
+  done
+  for stage in "${group[@]}"; do cat "build/logs/$stage.log"; done
+  printf '[%s side by side: %ds]\n' "$item" $((SECONDS - t0))
+  if [ ${#failed[@]} -gt 0 ]; then
+    echo "stage(s) failed: ${failed[*]}" >&2
+    exit 1
+  fi
 done
 printf '\nall stages passed in %ds\n' $((SECONDS - t_all))

@@ -7,9 +7,9 @@ pybind11_add_module(_core MODULE
   biped.cpp biped_balancer.cpp locus.cpp)
 # the compiled instances: the binding TUs compile none of the analyses' bodies
 if(TARGET walker::compiled)
-  target_link_libraries(_core PRIVATE walker::compiled walker_warnings)
+  target_link_libraries(_core PRIVATE walker::compiled walker_warnings walker_ubsan)
 else()
-  target_link_libraries(_core PRIVATE walker::walker walker_warnings)
+  target_link_libraries(_core PRIVATE walker::walker walker_warnings walker_ubsan)
 endif()
 target_compile_definitions(_core PRIVATE WALKER_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -1,6 +1,7 @@
 // Tests of the Metelitsyn sufficient conditions (2.7), (2.12) (hexapod.md §4.3).
 #include "catch.hpp"
 #include "hexapod_model_util.hpp"
+#include "instrumented.hpp"
 #include "test_util.hpp"
 
 #include <walker/hexapod/fast_slow.hpp>
@@ -180,11 +181,13 @@ TEST_CASE("metelitsyn invariant on 2000 random generic problems: conditions neve
   CHECK(t.exact > t.matrix);
 }
 
-TEST_CASE("fast_metelitsyn (2.7) invariant on 1000 random models: never declares an unstable "
-          "fast problem stable, and scalar ⇒ matrix ⇒ exact ⇒ stable", "[hexapod][metelitsyn]") {
+TEST_CASE("fast_metelitsyn (2.7) invariant on 1000 random models (250 under sanitizers): never "
+          "declares an unstable fast problem stable, and scalar ⇒ matrix ⇒ exact ⇒ stable",
+          "[hexapod][metelitsyn]") {
   std::mt19937 g(4242);
   Tally t;
-  for (int trial = 0; trial < 1000; ++trial) {
+  const int trials = walker_test::instrumented_count(1000, 250);
+  for (int trial = 0; trial < trials; ++trial) {
     RandomModelSpec spec;
     spec.legs = trial % 2 ? 3 : 6;
     spec.a_star_scale = log_uniform(g, 1e-3, 1.0);
@@ -197,18 +200,20 @@ TEST_CASE("fast_metelitsyn (2.7) invariant on 1000 random models: never declares
     check_implications(m, f.roots, t);
   }
   INFO(t.str());
-  CHECK(t.cases > 950);
-  CHECK(t.stable > 100);
-  CHECK(t.cases - t.stable > 50);
-  CHECK(t.matrix > 50);
-  CHECK(t.scalar > 10);
+  CHECK(t.cases > trials * 95 / 100);
+  CHECK(t.stable > trials / 10);
+  CHECK(t.cases - t.stable > trials / 20);
+  CHECK(t.matrix > trials / 20);
+  CHECK(t.scalar > trials / 100);
 }
 
-TEST_CASE("slow_metelitsyn (2.12) invariant on 1000 random models: never declares an unstable "
-          "slow problem stable, and scalar ⇒ matrix ⇒ exact ⇒ stable", "[hexapod][metelitsyn]") {
+TEST_CASE("slow_metelitsyn (2.12) invariant on 1000 random models (250 under sanitizers): never "
+          "declares an unstable slow problem stable, and scalar ⇒ matrix ⇒ exact ⇒ stable",
+          "[hexapod][metelitsyn]") {
   std::mt19937 g(777);
   Tally t;
-  for (int trial = 0; trial < 1000; ++trial) {
+  const int trials = walker_test::instrumented_count(1000, 250);
+  for (int trial = 0; trial < trials; ++trial) {
     RandomModelSpec spec;
     spec.legs = trial % 2 ? 3 : 6;
     spec.a_star_scale = log_uniform(g, 1e-2, 10.0);
@@ -226,11 +231,11 @@ TEST_CASE("slow_metelitsyn (2.12) invariant on 1000 random models: never declare
     CHECK((max_real(m.roots) < 0) == (max_real(s.roots) < 0));
   }
   INFO(t.str());
-  CHECK(t.cases > 950);
-  CHECK(t.stable > 100);
-  CHECK(t.cases - t.stable > 40);
-  CHECK(t.matrix > 50);
-  CHECK(t.scalar > 10);
+  CHECK(t.cases > trials * 95 / 100);
+  CHECK(t.stable > trials / 10);
+  CHECK(t.cases - t.stable > trials / 25);
+  CHECK(t.matrix > trials / 20);
+  CHECK(t.scalar > trials / 100);
 }
 
 TEST_CASE("Metelitsyn invariants: (2.7) unchanged under C, B -> λ²C, λB, and ρ of (2.12) "

@@ -1,6 +1,7 @@
 // Tests of walker::hexapod::SmallMotionModel (1.6) and characteristic_roots (hexapod.md §3).
 #include "catch.hpp"
 #include "hexapod_model_util.hpp"
+#include "instrumented.hpp"
 #include "test_util.hpp"
 
 #include <walker/hexapod/characteristic_roots.hpp>
@@ -155,11 +156,13 @@ TEST_CASE("SmallMotionModel invariant: (M, D, K)_paper = T (M, D, K)_sym and det
   }
 }
 
-TEST_CASE("characteristic_roots invariant: k = 0 is stable on 200 random models (dissipativity)",
+TEST_CASE("characteristic_roots invariant: k = 0 is stable on 200 random models (50 under "
+          "sanitizers) (dissipativity)",
           "[hexapod][model]") {
   std::mt19937 g(31337);
   int count = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  const int trials = walker_test::instrumented_count(200, 50);
+  for (int trial = 0; trial < trials; ++trial) {
     RandomModelSpec spec;
     spec.legs = trial % 2 ? 3 : 6;
     spec.a_star_scale = log_uniform(g, 1e-3, 3.0);
@@ -173,7 +176,7 @@ TEST_CASE("characteristic_roots invariant: k = 0 is stable on 200 random models 
     CHECK(is_stable(model, 0.0));
     count += r.stable;
   }
-  CHECK(count == 200);
+  CHECK(count == trials);
 }
 
 TEST_CASE("characteristic_roots against the isotropic closed forms (3.6) and the redistribution "

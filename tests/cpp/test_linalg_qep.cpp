@@ -4,6 +4,7 @@
 // (Companion vs QZ), condition numbers against first-order perturbation, the documented
 // order, errors, reuse, and the allocation-free eigenvalues-only path.
 #include "alloc_counter.hpp"
+#include "instrumented.hpp"
 #include "test_util.hpp"
 
 #include <walker/linalg.hpp>
@@ -335,9 +336,12 @@ TEST_CASE("qep invariant: backward error <= 1e-13 for random well-conditioned M,
 }
 
 TEST_CASE("qep invariant: stiff-leg case (||K|| ~ 1e8, ||M|| ~ 10, ||D|| ~ 1e3): backward "
-          "error <= 1e-12 with scaling and balancing") {
+          "error <= 1e-12 with scaling and balancing (n = 6..48, 6..24 under sanitizers)") {
   std::mt19937 g(8);
+  // the n = 48 case costs 768 complex 48 x 48 SVDs (the vector-free reference): a minute under
+  // ASan, where n = 24 runs the same code paths (tests/cpp/instrumented.hpp)
   for (int n : {6, 12, 24, 48}) {
+    if (n > walker_test::instrumented_count(48, 24)) continue;
     const Qep q = stiff_leg_qep(g, n);
     double be[2][2][2], bv[2][2][2];  // [method][scale][balance]: eigenvalue, eigenpair
     for (int mi = 0; mi < 2; ++mi)

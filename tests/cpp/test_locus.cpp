@@ -5,6 +5,7 @@
 // crossings against walker::poly's exact gain intervals, against dense bisection and against a
 // crossing built by a spectral shift, thread-count independence (bit for bit), bad input.
 #include "hexapod_model_util.hpp"
+#include "instrumented.hpp"
 
 #include "catch.hpp"
 
@@ -339,7 +340,8 @@ TEST_CASE("root_locus and crossings: results are bit for bit identical for 1, 2,
   std::mt19937 g(7003);
   cd top;  // a crossing at k = 12 (shifted_family), so that crossings are compared too
   const AffineQep q = shifted_family(walker::locus::gain_family(random_model(g)), 12, top);
-  const VectorXd ps = walker::locus::uniform_grid(0, 30, 97);
+  // (33 points under sanitizers: tests/cpp/instrumented.hpp)
+  const VectorXd ps = walker::locus::uniform_grid(0, 30, walker_test::instrumented_count(97, 33));
   LocusOptions o1;
   o1.threads = 1;
   const RootLocus ref = walker::locus::root_locus(q, ps, o1);
@@ -382,7 +384,8 @@ TEST_CASE("root_locus_adaptive: reaches the predictor tolerance and matches a de
   const AffineQep q = walker::locus::gain_family(random_model(g, spec));
   const double tol = 1e-4;
   const RootLocus A = walker::locus::root_locus_adaptive(q, 0, 20, tol);
-  const VectorXd dense = walker::locus::uniform_grid(0, 20, 4001);
+  // (1001 reference points under sanitizers: tests/cpp/instrumented.hpp)
+  const VectorXd dense = walker::locus::uniform_grid(0, 20, walker_test::instrumented_count(4001, 1001));
   const Eigen::MatrixXcd ref = raw_rows(q, dense);
   double worst = 0;
   Eigen::Index seg = 0;
@@ -406,7 +409,7 @@ TEST_CASE("root_locus_adaptive: reaches the predictor tolerance and matches a de
   CHECK(A.forced_steps == 0);
   CHECK(A.max_predictor_error.maxCoeff() <= tol);
   CHECK(worst <= tol);
-  CHECK(A.p.size() * 10 < dense.size());
+  CHECK(A.p.size() * 10 < 4001);
 }
 
 TEST_CASE("imaginary_axis_crossings: isotropic model over negative k, crossings equal "
@@ -536,7 +539,8 @@ TEST_CASE("stable_intervals: random hexapod models, the interval ends equal dens
   std::mt19937 g(7007);
   int boundaries = 0;
   double worst = 0;
-  for (int trial = 0; trial < 4; ++trial) {
+  // (one model of 3 and one of 6 legs under sanitizers: tests/cpp/instrumented.hpp)
+  for (int trial = 0; trial < walker_test::instrumented_count(4, 2); ++trial) {
     RandomModelSpec spec;
     spec.legs = trial % 2 == 0 ? 3 : 6;
     spec.a_star_scale = 0.3;
@@ -692,7 +696,7 @@ TEST_CASE("locus batches: every family result equals its one-by-one call, bit fo
           "[locus][threads]") {
   std::mt19937 g(7010);
   std::vector<AffineQep> qs;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < walker_test::instrumented_count(3, 2); ++i) {
     cd top;
     qs.push_back(shifted_family(walker::locus::gain_family(random_model(g)), 5.0 + 4.0 * i, top));
   }
@@ -702,8 +706,8 @@ TEST_CASE("locus batches: every family result equals its one-by-one call, bit fo
   const auto grid = walker::locus::root_locus_batch(qs, ps, o);
   const auto adaptive = walker::locus::root_locus_adaptive_batch(qs, 0, 20, 1e-2, o);
   const auto cross = walker::locus::imaginary_axis_crossings_batch(qs, 0, 20, o);
-  REQUIRE(grid.size() == 3);
-  REQUIRE(cross.size() == 3);
+  REQUIRE(grid.size() == qs.size());
+  REQUIRE(cross.size() == qs.size());
   for (std::size_t i = 0; i < qs.size(); ++i) {
     CHECK(bitwise_equal(grid[i].roots, walker::locus::root_locus(qs[i], ps).roots));
     CHECK(bitwise_equal(adaptive[i].roots,
