@@ -6,7 +6,9 @@
 #             against it with find_package(walker), precompiled (walker::compiled; header-only
 #             walker::walker too with EXAMPLE_HEADER_ONLY=1), and examples/core_consumer
 #             (find_package(walker COMPONENTS core), no SUNDIALS anywhere), both styles
-#   sanitize  the Catch2 tests built with AddressSanitizer + UndefinedBehaviorSanitizer (in the
+#   sanitize  the Catch2 tests built with AddressSanitizer, the compiled instances they link with
+#             AddressSanitizer + UndefinedBehaviorSanitizer; the long randomised tests draw fewer
+#             inputs there (tests/cpp/instrumented.hpp) (in the
 #             default run this is the C++ test run: the Release build (`cpp`) is left to
 #             `make test-cpp`, so CI compiles the C++ tests once and stays under 25 minutes;
 #             the Release code path is what the python and pip stages test)
