@@ -10,3 +10,4 @@
 #include <walker/locus/gain_family.hpp>
 #include <walker/locus/qep_callback.hpp>
 #include <walker/locus/root_locus.hpp>
+#include <walker/locus/step_rule.hpp>

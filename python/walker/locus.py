@@ -4,10 +4,12 @@ A family Q(z; p) = z²M(p) + zD(p) + K(p) with M, D, K affine in p (:class:`Affi
 :class:`walker.hexapod.SmallMotionModel` is swept in its gain k, :func:`gain_family`).
 
 * :func:`root_locus` — all roots per p as an (n_p × 2n) array whose columns are *branches*,
-  continuous in p: tracked by the first-order predictor dz/dp = −vᴴQ_p u / vᴴ(2zM + D)u from
-  the left/right eigenvectors plus an optimal assignment with an eigenvector-correlation term
-  (never greedy nearest-neighbour sorting, which jumps branches at crossings). On a given grid,
-  or adaptively on (pmin, pmax) with ``tol`` (the points used are returned). The eigenproblems
+  continuous in p: tracked by the predictor dz/dp = −vᴴQ_p u / vᴴ(2zM + D)u from the left/right
+  eigenvectors plus an optimal assignment with an eigenvector-correlation term (never greedy
+  nearest-neighbour sorting, which jumps branches at crossings), every step's assignment
+  certified. On a given grid (its points are output points: the branches are continued between
+  them by as many internal steps as certification needs, ``RootLocus.internal_steps``), or
+  adaptively on (pmin, pmax) with ``tol`` (the points used are returned). The eigenproblems
   run on C++ threads; the result does not depend on the thread count.
 * :func:`imaginary_axis_crossings` — every stability boundary in [pmin, pmax], bracketed on
   the tracked branches and refined by Newton on the critical eigenvalue to 1e-12 relative in

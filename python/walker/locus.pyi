@@ -31,6 +31,7 @@ class RootLocus:
     max_predictor_error: npt.NDArray[np.float64]
     forced_steps: int
     rejected_steps: int
+    internal_steps: int
 
 _Family = Union[AffineQep, SmallMotionModel]
 

@@ -134,20 +134,27 @@ void bind_locus(py::module_& m) {
                              [](const wl::RootLocus& L) { return Eigen::VectorXd(L.max_predictor_error); },
                              "Per branch: max over the steps of predictor_error / (1 + |z|) (2n,).")
       .def_readonly("forced_steps", &wl::RootLocus::forced_steps,
-                    "Adaptive sweep only: steps accepted at the minimum step although above tolerance.")
-      .def_readonly("rejected_steps", &wl::RootLocus::rejected_steps, "Adaptive sweep only: rejected trial steps (tolerance or event refinement).")
+                    "Steps accepted at the minimum step although above tolerance.")
+      .def_readonly("rejected_steps", &wl::RootLocus::rejected_steps,
+                    "Rejected trial steps (tolerance, uncertified assignment, event refinement; on a grid also "
+                    "the values-only steps that were not certified).")
+      .def_readonly("internal_steps", &wl::RootLocus::internal_steps,
+                    "Accepted continuation steps from p[0] to p[-1]: the adaptive sweep len(p) - 1; a grid "
+                    "len(p) - 1 plus the steps taken between its points (as many as the certified tracking "
+                    "needs).")
       .def("__repr__", [](const wl::RootLocus& L) {
         double lo = 0, hi = 0;
         if (L.p.size() > 0) { lo = L.p[0]; hi = L.p[L.p.size() - 1]; }
         return "RootLocus(points=" + std::to_string(L.p.size()) + ", branches=" + std::to_string(L.roots.cols()) +
                ", p=[" + repr_num(lo) + ", " + repr_num(hi) + "], roots=" + repr_array(L.roots) +
+               ", internal_steps=" + std::to_string(L.internal_steps) +
                ", forced_steps=" + std::to_string(L.forced_steps) +
                ", rejected_steps=" + std::to_string(L.rejected_steps) + ")";
       })
       .def(py::pickle(
           [](const wl::RootLocus& L) {
             return py::make_tuple(L.p, L.roots, L.slope, L.predictor_error, L.max_predictor_error, L.forced_steps,
-                                  L.rejected_steps);
+                                  L.rejected_steps, L.internal_steps);
           },
           [](const py::tuple& t) {
             wl::RootLocus L;
@@ -158,6 +165,7 @@ void bind_locus(py::module_& m) {
             L.max_predictor_error = t[4].cast<Eigen::VectorXd>();
             L.forced_steps = t[5].cast<Eigen::Index>();
             L.rejected_steps = t[6].cast<Eigen::Index>();
+            L.internal_steps = t[7].cast<Eigen::Index>();
             return L;
           }));
 
@@ -181,9 +189,13 @@ void bind_locus(py::module_& m) {
       py::arg("max_points") = 200000,
       "Root locus with tracked branches. `ps` a grid of parameter values, or (pmin, pmax) with "
       "tol > 0 for the adaptive sweep (the points it used are in .p; RuntimeError beyond max_points). "
-      "Tracking: first-order predictor from the left/right eigenvectors plus optimal assignment with an "
-      "eigenvector correlation term (never greedy). On a grid, steps that are unambiguous by a 4x distance "
-      "margin to a quadratic extrapolation (then provably the optimal assignment) skip the eigenvectors "
+      "Tracking: predictor from the left/right eigenvectors plus optimal assignment with an eigenvector "
+      "correlation term (never greedy), each step accepted only when its assignment is certified (every "
+      "branch's new root 4x nearer to its prediction than any other candidate; a real-axis collision "
+      "passes as a pair). On a grid the points are output points: between two of them the branches are "
+      "continued by as many internal steps as that needs (.internal_steps; walker.NumericalError naming p "
+      "if a step cannot be certified even at the minimum step). Grid steps certified by a 4x distance "
+      "margin to a quadratic extrapolation (then provably the optimal assignment) cost one eigenvalue solve "
       "unless vectors=True (.slope is NaN there). Eigenproblems on `threads` C++ threads (0: all cores); "
       "results do not depend on the thread count.\n\n"
       "family: AffineQep or SmallMotionModel (swept in k); vector_weight: weight of the eigenvector "

@@ -8,6 +8,7 @@
 #define WALKER_INSTANTIATE_locus_gain_family 1
 #define WALKER_INSTANTIATE_locus_qep_callback 1
 #define WALKER_INSTANTIATE_locus_root_locus 1
+#define WALKER_INSTANTIATE_locus_step_rule 1
 #include <walker/locus/adaptive.hpp>
 #include <walker/locus/affine_qep.hpp>
 #include <walker/locus/asymptotics.hpp>
@@ -16,3 +17,4 @@
 #include <walker/locus/gain_family.hpp>
 #include <walker/locus/qep_callback.hpp>
 #include <walker/locus/root_locus.hpp>
+#include <walker/locus/step_rule.hpp>

@@ -3,7 +3,11 @@
 // isotropic model of hexapod.md §5) with a greedy nearest-neighbour baseline that swaps, the
 // sensitivities (L1) against the closed form, the adaptive sweep against a dense grid, the
 // crossings against walker::poly's exact gain intervals, against dense bisection and against a
-// crossing built by a spectral shift, thread-count independence (bit for bit), bad input.
+// crossing built by a spectral shift, thread-count independence (bit for bit), bad input; the
+// columns on coarse grids against the branches of a fine continuation (an independent tracker
+// on the values alone, below), the real root through z = 0 on coarse grids against its closed
+// form, the fast grid step without allocation.
+#include "alloc_counter.hpp"
 #include "hexapod_model_util.hpp"
 #include "instrumented.hpp"
 
@@ -15,6 +19,8 @@
 #include <walker/locus/batch.hpp>
 #include <walker/locus/crossings.hpp>
 #include <walker/locus/gain_family.hpp>
+#include <walker/hexapod/physical_model.hpp>
+#include <walker/linalg/assignment.hpp>
 #include <walker/locus/root_locus.hpp>
 #include <walker/poly/gain_intervals.hpp>
 
@@ -27,6 +33,8 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace walker_test;
@@ -241,6 +249,233 @@ bool bitwise_equal(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& B) {
       if (nx != ny || (!nx && !(x == y))) return false;
     }
   return true;
+}
+
+
+struct FineUnionFind {
+  std::vector<int> parent;
+  explicit FineUnionFind(Eigen::Index n) : parent(static_cast<std::size_t>(n)) {
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  }
+  int find(Eigen::Index a) {
+    auto u = static_cast<std::size_t>(a);
+    while (parent[u] != static_cast<int>(u)) {
+      parent[u] = parent[static_cast<std::size_t>(parent[u])];
+      u = static_cast<std::size_t>(parent[u]);
+    }
+    return static_cast<int>(u);
+  }
+  void unite(Eigen::Index a, Eigen::Index b) { parent[static_cast<std::size_t>(find(a))] = find(b); }
+};
+
+/// The fine continuation of the roots of q through the points outs: rows (outs.size() x 2n, in
+/// the reference's branch order) and, per interval [outs[i], outs[i + 1]], the labels of the
+/// branches that were exchangeable on the way (one label per group).
+struct FineContinuation {
+  Eigen::MatrixXcd rows;
+  std::vector<std::vector<int>> groups;
+  long steps = 0, rejected = 0;
+};
+
+/// Values only (walker::linalg::QuadraticEigenSolver per step; no eigenvectors, no
+/// sensitivities, no root_locus code). Roots within `cluster` (relative) of each other form a
+/// cluster, predicted by the cubic extrapolation of its centroid through the last four points
+/// (the centroid of an isolated cluster is smooth, also through a collision inside it) plus each
+/// member's offset. A step is taken only if every branch's nearest new root lies in one cluster
+/// and every root of another cluster is 100 times farther from the prediction than both its
+/// observed error and its error estimate |cubic − quadratic extrapolation|: the steps are 100
+/// times finer than the spacing of the roots requires. Otherwise the step is halved; only at the
+/// minimum step (1e-10 of the span) are unresolved branches accepted as exchangeable (their
+/// history restarts). Exchangeable for an interval: the members of one cluster, and branches
+/// accepted together at the minimum step, anywhere on the interval.
+inline FineContinuation fine_continuation(const AffineQep& q, const VectorXd& outs,
+                                          double cluster = 1e-3) {
+  const Eigen::Index N = 2 * q.M0.rows();
+  walker::linalg::QuadraticEigenSolver solver;
+  auto solve = [&](double p) -> VectorXcd {
+    const MatrixXd M = q.M0 + p * q.M1, D = q.D0 + p * q.D1, K = q.K0 + p * q.K1;
+    return solver.compute(M, D, K).values;
+  };
+  auto same_cluster = [&](cd a, cd b) {
+    return std::abs(a - b) <= 0.5 * cluster * (std::abs(a) + std::abs(b)) + 1e-300;
+  };
+  auto clusters = [&](const VectorXcd& v, FineUnionFind& uf) {
+    for (Eigen::Index a = 0; a < N; ++a)
+      for (Eigen::Index b = a + 1; b < N; ++b)
+        if (same_cluster(v[a], v[b])) uf.unite(a, b);
+  };
+  auto side = [](cd z) { return std::abs(z.imag()) <= 1e-10 * std::abs(z) ? 0 : (z.imag() > 0 ? 1 : -1); };
+  const double span = std::abs(outs[outs.size() - 1] - outs[0]);
+  const double h_max = span / 1000, h_min = 1e-10 * span;
+  const double dir = outs.size() > 1 && outs[1] < outs[0] ? -1.0 : 1.0;
+  FineContinuation fc;
+  fc.rows.resize(outs.size(), N);
+  std::vector<double> hp;        // the last <= 4 points
+  std::vector<VectorXcd> hz;     // branch values there
+  std::vector<int> valid(static_cast<std::size_t>(N), 4);  // trusted history points per branch
+  double p = outs[0];
+  VectorXcd z = solve(p);
+  hp.push_back(p);
+  hz.push_back(z);
+  fc.rows.row(0) = z.transpose();
+  double h = h_min;  // a tiny first step: the constant predictor separates every pair
+  VectorXcd zp(N), w;
+  VectorXd est(N);
+  for (Eigen::Index i = 1; i < outs.size(); ++i) {
+    const double x = outs[i];
+    FineUnionFind interval(N);
+    clusters(z, interval);
+    while (dir * (x - p) > 0) {
+      const bool last = h >= std::abs(x - p) * (1 - 1e-12);
+      const double pn = last ? x : p + dir * h;
+      const double hh = std::abs(pn - p);
+      w = solve(pn);
+      // predictions: the centroid of b's current cluster, extrapolated, plus b's offset
+      FineUnionFind cz(N);
+      clusters(z, cz);
+      for (Eigen::Index b = 0; b < N; ++b) {
+        int m = static_cast<int>(hp.size());
+        for (Eigen::Index a = 0; a < N; ++a)
+          if (cz.find(a) == cz.find(b)) m = std::min(m, valid[static_cast<std::size_t>(a)]);
+        m = std::max(m, 1);
+        auto centroid = [&](std::size_t k) {
+          cd s = 0;
+          int c = 0;
+          for (Eigen::Index a = 0; a < N; ++a)
+            if (cz.find(a) == cz.find(b)) {
+              s += hz[k][a];
+              ++c;
+            }
+          return s / static_cast<double>(c);
+        };
+        auto lagrange = [&](int pts) {
+          const std::size_t k0 = hp.size() - static_cast<std::size_t>(pts);
+          cd acc = 0;
+          for (std::size_t a = k0; a < hp.size(); ++a) {
+            double L = 1;
+            for (std::size_t c = k0; c < hp.size(); ++c)
+              if (c != a) L *= (pn - hp[c]) / (hp[a] - hp[c]);
+            acc += L * centroid(a);
+          }
+          return acc;
+        };
+        const cd c3 = lagrange(m), c2 = m > 1 ? lagrange(m - 1) : c3;
+        zp[b] = c3 + (z[b] - centroid(hp.size() - 1));
+        est[b] = std::abs(c3 - c2);
+      }
+      // groups of new roots: their clusters, and every root within 100 x the error of a
+      // prediction (not across the real axis: a complex root meets it only with its conjugate)
+      FineUnionFind cw(N), g(N);
+      clusters(w, cw);
+      clusters(w, g);
+      std::vector<Eigen::Index> nearest(static_cast<std::size_t>(N));
+      for (Eigen::Index b = 0; b < N; ++b) {
+        Eigen::Index j = 0;
+        for (Eigen::Index k = 1; k < N; ++k)
+          if (std::abs(w[k] - zp[b]) < std::abs(w[j] - zp[b])) j = k;
+        nearest[static_cast<std::size_t>(b)] = j;
+        const double r = 100 * std::max(std::abs(w[j] - zp[b]), est[b]);
+        const int s = side(z[b]) == side(w[j]) ? side(z[b]) : 0;
+        for (Eigen::Index k = 0; k < N; ++k)
+          if (std::abs(w[k] - zp[b]) <= r && !(s != 0 && side(w[k]) == -s)) g.unite(k, j);
+      }
+      std::vector<int> roots_in(static_cast<std::size_t>(N), 0), preds_in(static_cast<std::size_t>(N), 0);
+      std::vector<char> unresolved(static_cast<std::size_t>(N), 0);
+      for (Eigen::Index k = 0; k < N; ++k) {
+        ++roots_in[static_cast<std::size_t>(g.find(k))];
+        for (Eigen::Index k2 = 0; k2 < N; ++k2)
+          if (g.find(k) == g.find(k2) && cw.find(k) != cw.find(k2)) unresolved[static_cast<std::size_t>(g.find(k))] = 1;
+      }
+      for (Eigen::Index b = 0; b < N; ++b) ++preds_in[static_cast<std::size_t>(g.find(nearest[static_cast<std::size_t>(b)]))];
+      const bool counts = roots_in == preds_in;
+      const bool any_unresolved = std::find(unresolved.begin(), unresolved.end(), 1) != unresolved.end();
+      if ((!counts || any_unresolved) && h > h_min && hh > h_min) {
+        h = std::max(hh / 2, h_min);
+        ++fc.rejected;
+        continue;
+      }
+      if (!counts) throw std::runtime_error("fine continuation: no step at p = " + std::to_string(p));
+      // inside each group: the optimal assignment of the distance to the predictions
+      VectorXcd znew(N);
+      for (Eigen::Index root = 0; root < N; ++root) {
+        if (g.find(root) != root) continue;
+        std::vector<Eigen::Index> bs, js;
+        for (Eigen::Index b = 0; b < N; ++b)
+          if (g.find(nearest[static_cast<std::size_t>(b)]) == root) bs.push_back(b);
+        for (Eigen::Index k = 0; k < N; ++k)
+          if (g.find(k) == root) js.push_back(k);
+        MatrixXd cost(static_cast<Eigen::Index>(bs.size()), static_cast<Eigen::Index>(js.size()));
+        for (std::size_t a = 0; a < bs.size(); ++a)
+          for (std::size_t c = 0; c < js.size(); ++c)
+            cost(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(c)) = std::min(std::abs(w[js[c]] - zp[bs[a]]), 1e12);
+        const auto pa = walker::linalg::optimal_assignment(cost);
+        for (std::size_t a = 0; a < bs.size(); ++a) {
+          znew[bs[a]] = w[js[static_cast<std::size_t>(pa[a])]];
+          if (bs.size() > 1) interval.unite(bs[a], bs[0]);
+          if (unresolved[static_cast<std::size_t>(root)]) valid[static_cast<std::size_t>(bs[a])] = 0;
+        }
+      }
+      z = znew;
+      p = pn;
+      ++fc.steps;
+      hp.push_back(p);
+      hz.push_back(z);
+      if (hp.size() > 4) {
+        hp.erase(hp.begin());
+        hz.erase(hz.begin());
+      }
+      for (auto& v : valid) v = std::min(v + 1, 4);
+      h = std::min(hh * 1.5, h_max);
+      if (last) break;
+    }
+    clusters(z, interval);
+    fc.rows.row(i) = z.transpose();
+    std::vector<int> lab(static_cast<std::size_t>(N));
+    for (Eigen::Index b = 0; b < N; ++b) lab[static_cast<std::size_t>(b)] = interval.find(b);
+    fc.groups.push_back(lab);
+  }
+  return fc;
+}
+
+/// Rows of `coarse` (the points outs[0], outs[stride], ... of fc) whose columns do not equal
+/// the fine continuation's branches: column b must hold, at every row, the reference branch it
+/// started as (matched by value at row 0), up to exchanges inside the groups met since the
+/// previous row; values compared to rtol (1 + |z|). The first mismatch is described in `first`.
+inline int fine_mismatches(const Eigen::MatrixXcd& coarse, const FineContinuation& fc,
+                           Eigen::Index stride, double rtol, std::string* first = nullptr) {
+  const Eigen::Index N = coarse.cols();
+  std::vector<Eigen::Index> pi(static_cast<std::size_t>(N)), next;
+  auto match = [&](Eigen::Index ci, Eigen::Index ri, const std::vector<int>* lab) {
+    MatrixXd cost(N, N);
+    for (Eigen::Index b = 0; b < N; ++b)
+      for (Eigen::Index c = 0; c < N; ++c) {
+        const cd r = fc.rows(ri, c);
+        const bool allowed = !lab || (*lab)[static_cast<std::size_t>(pi[static_cast<std::size_t>(b)])] == (*lab)[static_cast<std::size_t>(c)];
+        cost(b, c) = allowed ? std::min(std::abs(coarse(ci, b) - r) / (1 + std::abs(r)), 1e6) : 1e6;
+      }
+    next = walker::linalg::optimal_assignment(cost);
+    double worst = 0;
+    for (Eigen::Index b = 0; b < N; ++b) worst = std::max(worst, cost(b, next[static_cast<std::size_t>(b)]));
+    return worst;
+  };
+  match(0, 0, nullptr);
+  pi = next;
+  int bad = 0;
+  for (Eigen::Index i = 1; i < coarse.rows(); ++i) {
+    FineUnionFind uf(N);
+    for (Eigen::Index t = (i - 1) * stride; t < i * stride; ++t)
+      for (Eigen::Index b = 0; b < N; ++b) uf.unite(b, fc.groups[static_cast<std::size_t>(t)][static_cast<std::size_t>(b)]);
+    std::vector<int> lab(static_cast<std::size_t>(N));
+    for (Eigen::Index b = 0; b < N; ++b) lab[static_cast<std::size_t>(b)] = uf.find(b);
+    const double worst = match(i, i * stride, &lab);
+    if (worst > rtol) {
+      if (bad == 0 && first) *first = "row " + std::to_string(i) + ": |dz| / (1 + |z|) = " + std::to_string(worst);
+      ++bad;
+      match(i, i * stride, nullptr);  // resynchronise
+    }
+    pi = next;
+  }
+  return bad;
 }
 
 }  // namespace
@@ -867,4 +1102,171 @@ TEST_CASE("imaginary_axis_crossings: twelve real roots crossing z = 0 together a
     CHECK(it->direction == walker::locus::CrossingDirection::Stabilising);
     CHECK(std::abs(it->omega) <= 1e-9);
   }
+}
+
+namespace {
+AffineQep msu_family(double tau, double reach, double depth) {
+  walker::hexapod::MsuOptions mo;
+  mo.tau = tau;
+  const walker::hexapod::PhysicalHexapod h = walker::hexapod::msu_hexapod(mo);
+  return walker::locus::gain_family(walker::hexapod::build_model(h, reach, depth, {0, 1, 2, 3, 4, 5}).model);
+}
+
+/// np uniform points from p0 to p1 (decreasing when p1 < p0).
+VectorXd grid_from_to(double p0, double p1, Eigen::Index np) {
+  if (p0 < p1) return walker::locus::uniform_grid(p0, p1, np);
+  return walker::locus::uniform_grid(p1, p0, np).reverse();
+}
+
+/// Every grid in `grids` (point counts dividing 400 evenly) from p0 to p1 against the fine
+/// continuation through the 401-point grid; returns the mismatched rows over all grids.
+int coarse_vs_fine(const AffineQep& q, double p0, double p1, const std::vector<int>& grids,
+                   const char* what, const LocusOptions& o = {}) {
+  const FineContinuation fc = fine_continuation(q, grid_from_to(p0, p1, 401));
+  int bad = 0;
+  for (int np : grids) {
+    const VectorXd ps = grid_from_to(p0, p1, np);
+    const RootLocus L = walker::locus::root_locus(q, ps, o);
+    std::string first;
+    const int b = fine_mismatches(L.roots, fc, 400 / (np - 1), 1e-7, &first);
+    std::printf("[locus] %s, %d points from %g to %g: %ld internal steps (%ld rejected), fine "
+                "continuation %ld steps, mismatched rows %d %s\n",
+                what, np, p0, p1, static_cast<long>(L.internal_steps),
+                static_cast<long>(L.rejected_steps), fc.steps, b, first.c_str());
+    CHECK(L.p == ps);
+    CHECK(L.internal_steps >= np - 1);
+    bad += b;
+  }
+  return bad;
+}
+}  // namespace
+
+TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000]) of the MSU hexapod, "
+          "three stances, tau = 0.6 s and 1e-3 s, equal the branches of a fine continuation at "
+          "every point and for every branch",
+          "[locus][coarse]") {
+  struct Case {
+    double tau, reach, depth;
+    std::vector<int> grids;
+  };
+  const std::vector<Case> cases{{0.6, 0.162, 0.15, {11, 101, 401}},
+                                {1e-3, 0.162, 0.15, {11, 101, 401}},
+                                {0.6, 0.18, 0.13, {11, 401}},
+                                {1e-3, 0.18, 0.13, {11, 401}},
+                                {0.6, 0.16, 0.17, {11, 401}},
+                                {1e-3, 0.16, 0.17, {11, 401}}};
+  for (const Case& c : cases) {
+    char what[96];
+    std::snprintf(what, sizeof what, "MSU tau %g s, stance (%g, %g)", c.tau, c.reach, c.depth);
+    CHECK(coarse_vs_fine(msu_family(c.tau, c.reach, c.depth), 0, 1000, c.grids, what) == 0);
+  }
+  // with eigenvectors at every grid point: the same branches
+  LocusOptions ov;
+  ov.vectors = true;
+  CHECK(coarse_vs_fine(msu_family(0.6, 0.162, 0.15), 0, 1000, {101}, "MSU, vectors = true", ov) == 0);
+}
+
+TEST_CASE("root_locus: coarse grids (11 to 401 points, increasing and decreasing) of random "
+          "hexapod models (3 and 6 legs) equal the branches of a fine continuation at every "
+          "point and for every branch",
+          "[locus][coarse]") {
+  std::mt19937 g(7011);
+  for (int m = 0; m < 4; ++m) {
+    RandomModelSpec spec;
+    spec.legs = m % 2 == 0 ? 3 : 6;
+    const AffineQep q = walker::locus::gain_family(random_model(g, spec));
+    char what[64];
+    std::snprintf(what, sizeof what, "random model %d (%d legs)", m, spec.legs);
+    CHECK(coarse_vs_fine(q, 0, 40, {11, 101, 401}, what) == 0);
+    if (m == 0) CHECK(coarse_vs_fine(q, 40, 0, {11, 401}, "random model 0, decreasing") == 0);
+  }
+}
+
+TEST_CASE("root_locus: a grid step that cannot be certified at the minimum step raises "
+          "NumericalError naming p (MSU hexapod, options.min_step = options.max_step = the span)",
+          "[locus]") {
+  const AffineQep q = msu_family(0.6, 0.162, 0.15);
+  LocusOptions o;
+  o.min_step = o.max_step = 1000;
+  const VectorXd ps = walker::locus::uniform_grid(0, 1000, 11);
+  CHECK_THROWS_AS(walker::locus::root_locus(q, ps, o), walker::NumericalError);
+  CHECK_THROWS_WITH(walker::locus::root_locus(q, ps, o),
+                    Catch::Contains("cannot be certified") && Catch::Contains("from p = 0 to p = 100"));
+  // the adaptive sweep follows the same rule and counts its steps
+  const RootLocus A = walker::locus::root_locus_adaptive(q, 30, 40, 1e-3);
+  CHECK(A.internal_steps == A.p.size() - 1);
+}
+
+TEST_CASE("imaginary_axis_crossings: a real root through z = 0 next to a real-axis collision, "
+          "bracketed on coarse grids (16, 64, 256 points), equals its closed form det K(p) = 0 to "
+          "1e-12 like the default sweep (1 x 1 and 2 x 2 families)",
+          "[locus]") {
+  // 1.5 z² + (0.01 − p) z + 0.5 − 10 p: the pair crosses at p = 0.01 (D = 0), collides on the
+  // real axis at p = 0.049975 and a real root passes z = 0 at p = 0.05 (K = 0)
+  AffineQep q1;
+  q1.M0 = MatrixXd::Constant(1, 1, 1.5);
+  q1.D0 = MatrixXd::Constant(1, 1, 0.01);
+  q1.K0 = MatrixXd::Constant(1, 1, 0.5);
+  q1.M1 = MatrixXd::Zero(1, 1);
+  q1.D1 = MatrixXd::Constant(1, 1, -1);
+  q1.K1 = MatrixXd::Constant(1, 1, -10);
+  // det(K0 + p K1) = 1.25 − 20 p − 200 p²: real roots through z = 0 at p = (−1 ± √3.5) / 20
+  AffineQep q2;
+  q2.M0 = q2.K0 = (MatrixXd(2, 2) << 1.5, 1, 1, 1.5).finished();
+  q2.D0 = (MatrixXd(2, 2) << 1.01, 1, 1, 1.01).finished();
+  q2.M1 = q2.D1 = MatrixXd::Zero(2, 2);
+  q2.K1 = (MatrixXd(2, 2) << -10, 10, 10, 10).finished();
+  const std::vector<double> exact1{0.01, 0.05};
+  const std::vector<double> exact2{(-1 - std::sqrt(3.5)) / 20, (-1 + std::sqrt(3.5)) / 20};
+  for (int f = 0; f < 2; ++f) {
+    const AffineQep& q = f == 0 ? q1 : q2;
+    const std::vector<double>& exact = f == 0 ? exact1 : exact2;
+    for (int grid : {0, 16, 64, 256}) {
+      const auto cr = grid == 0 ? walker::locus::imaginary_axis_crossings(q, -2.0, 0.1)
+                                : walker::locus::imaginary_axis_crossings(
+                                      q, walker::locus::root_locus(q, walker::locus::uniform_grid(-2.0, 0.1, grid)));
+      std::printf("[locus] %dx%d family, grid %d:", f + 1, f + 1, grid);
+      for (const Crossing& c : cr) std::printf(" %.15g", c.p);
+      std::printf("\n");
+      REQUIRE(cr.size() == exact.size());
+      for (std::size_t i = 0; i < cr.size(); ++i) CHECK(std::abs(cr[i].p - exact[i]) <= 1e-12);
+    }
+  }
+}
+
+TEST_CASE("root_locus: the fast grid step (T6) with its certificate does not allocate once warm "
+          "(counting malloc)",
+          "[locus]") {
+  if (!kCanCountAllocations) {
+    WARN("allocation counting unavailable (sanitizer or non-glibc build): not checked");
+    return;
+  }
+  // three well separated, slowly moving pairs: every grid step is certified in one values-only
+  // step after the first
+  const MatrixXd E = MatrixXd::Identity(3, 3);
+  const VectorXd d = (VectorXd(3) << 1, 2, 3).finished(), a = (VectorXd(3) << 10, 40, 90).finished(),
+                 b = (VectorXd(3) << 1, 2, 3).finished();
+  const AffineQep q = walker::locus::stiffness_family(E, MatrixXd(d.asDiagonal()), MatrixXd(a.asDiagonal()),
+                                                      MatrixXd(b.asDiagonal()));
+  const VectorXd ps = walker::locus::uniform_grid(0, 1, 201);
+  LocusOptions o;
+  walker::locus::detail::GridSweep sweep(o, ps, 6, "test");
+  walker::locus::detail::PointSolver solver(q, o.method);
+  std::vector<walker::locus::detail::PointData> pts(static_cast<std::size_t>(ps.size()));
+  for (Eigen::Index i = 0; i < ps.size(); ++i) solver.solve(ps[i], pts[static_cast<std::size_t>(i)], false);
+  RootLocus L;
+  walker::locus::detail::init_locus(L, ps.size(), 6);
+  sweep.start(pts[0], L);
+  for (Eigen::Index i = 1; i < 10; ++i) sweep.step_to(pts[static_cast<std::size_t>(i)], solver, L, i);
+  sweep.finish(L);
+  const Eigen::Index rejected = L.rejected_steps, steps = L.internal_steps;
+  const long allocs = count_allocations([&] {
+    for (Eigen::Index i = 10; i < ps.size(); ++i) sweep.step_to(pts[static_cast<std::size_t>(i)], solver, L, i);
+  });
+  sweep.finish(L);
+  std::printf("[locus] fast grid steps: %ld steps, %ld rejected, %ld allocations\n",
+              static_cast<long>(L.internal_steps - steps), static_cast<long>(L.rejected_steps - rejected), allocs);
+  CHECK(L.rejected_steps == rejected);  // every step was a fast step
+  CHECK(L.internal_steps - steps == ps.size() - 10);
+  CHECK(allocs == 0);
 }

@@ -150,9 +150,7 @@ REGISTRY = {
         check_locus, nonfinite_ok=_LOCUS_NONFINITE, weight=0.5),
     "walker.locus.imaginary_axis_crossings": Entry(locus.imaginary_axis_crossings, families().flatmap(lambda f: _range.flatmap(
         lambda r: calls(st.just(f), st.just(r[0]), st.just(r[1]), crossing_rtol=opt(st.sampled_from([1e-12, 1e-6])),
-                        threads=opt(st.integers(0, 2))))), check_crossings, weight=0.6),
-    # (no coarse `grid`: a real root through z = 0 on a coarse bracketing grid is a known defect,
-    # pinned by the strict xfails test_regression_crossing_real_root_through_zero_*)
+                        grid=opt(st.sampled_from([16, 64])), threads=opt(st.integers(0, 2))))), check_crossings, weight=0.6),
     "walker.locus.stable_intervals": Entry(locus.stable_intervals, families().flatmap(lambda f: _range.flatmap(
         lambda r: calls(st.just(f), st.just(r[0]), st.just(r[1])))), check_intervals, weight=0.6),
     "walker.locus.branch_power_fits": Entry(_power_fits, calls(families(), floats(1.0, 90.0)), weight=0.5),
@@ -218,23 +216,22 @@ def test_regression_batch_0d_array_names_argument(fn):
         fn()
 
 
-@pytest.mark.xfail(strict=True, reason="bug: AffineQep(M0=1.5, D0=0.01, K0=0.5, D1=-1, K1=-10) on [-2, 0.1]: the real "
-                                       "root through 0 at p = 0.05 (K(p) = 0) is reported at p = 0.062585 with grid=64, "
-                                       "0.050507 with grid=256, and missed with grid=16 (the default finds 0.05): not "
-                                       "refined to the documented 1e-12 (found by the fuzz profile)")
 @pytest.mark.parametrize("grid", [16, 64, 256])
 def test_regression_crossing_real_root_through_zero_refined(grid):
+    """Was: AffineQep(M0=1.5, D0=0.01, K0=0.5, D1=-1, K1=-10) on [-2, 0.1]: the real root through 0 at p = 0.05
+    (K(p) = 0, 2.5e-5 after a real-axis collision) reported at p = 0.062585 with grid=64, 0.050507 with grid=256 and
+    missed with grid=16 (found by the fuzz profile); fixed in locus/crossings.hpp (wide grid steps with an event are
+    swept again, the refinement predicts from the real end of a bracket with a collision)."""
     f = locus.AffineQep([[1.5]], [[0.01]], [[0.5]], M1=[[0.0]], D1=[[-1.0]], K1=[[-10.0]])
     ps = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1, grid=grid))
     # closed forms: the pair crosses at D(p) = 0 (p = 0.01), the real root at K(p) = 0 (p = 0.05)
     assert len(ps) == 2 and abs(ps[0] - 0.01) <= 1e-12 and abs(ps[1] - 0.05) <= 1e-12, ps
 
 
-@pytest.mark.xfail(strict=True, reason="bug: M0 = K0 = [[1.5, 1], [1, 1.5]], D0 = [[1.01, 1], [1, 1.01]], K1 = [[-10, 10], "
-                                       "[10, 10]] on [-2, 0.1] with grid=16 reports the real crossing at p = 0.0999 "
-                                       "instead of 0.043541 (the default grid finds it): the same defect as "
-                                       "test_regression_crossing_real_root_through_zero_refined (found by the property tests)")
 def test_regression_crossing_real_root_through_zero_2x2_coarse_grid():
+    """Was: M0 = K0 = [[1.5, 1], [1, 1.5]], D0 = [[1.01, 1], [1, 1.01]], K1 = [[-10, 10], [10, 10]] on [-2, 0.1] with
+    grid=16 reported the real crossing at p = 0.0999 instead of 0.043541 (found by the property tests); fixed with
+    test_regression_crossing_real_root_through_zero_refined."""
     A = [[1.5, 1.0], [1.0, 1.5]]
     f = locus.AffineQep(A, [[1.01, 1.0], [1.0, 1.01]], A, K1=[[-10.0, 10.0], [10.0, 10.0]])
     ref = sorted(c["p"] for c in locus.imaginary_axis_crossings(f, -2.0, 0.1))

@@ -2,14 +2,16 @@
 //
 // From an accepted point p with branches z_b (locus/root_locus.hpp, (T1)–(T3)) a trial step
 // h gives p' = p + h, the roots at p' and the assignment. The step is
-//   * rejected if   e = max_b |z_pred,b − z_b(p')| / (1 + |z_b(p')|) > tol                   (A1)
+//   * judged by the rule of locus/step_rule.hpp, shared with the internal steps of a grid:
+//     rejected if   e = max_b |z_pred,b − z_b(p')| / (1 + |z_b(p')|) > tol                  (A1)
 //     (the first-order predictor error is ~ |z''| h²/2: it is the local error estimate), unless
-//     h <= min_step (then accepted and counted in RootLocus::forced_steps); retried with
-//     h · clamp(0.8 sqrt(tol / e), 0.2, 0.5);
+//     h <= min_step (then accepted and counted in RootLocus::forced_steps), and rejected if
+//     its assignment is not certified (A5) (at min_step: NumericalError); retried with
+//     h · clamp(0.8 sqrt(1 / E), 0.2, 0.5), E = max(e / tol, rho (A5));
 //   * rejected and halved while h > event_step if an event lies inside it: the sign of Re z
 //     changes on a branch (an imaginary-axis crossing, locus/crossings.hpp) or the number of
 //     real roots changes (a collision on the real axis, where dz/dp is unbounded);      (A2)
-//   * accepted otherwise; the next step is h · clamp(0.8 sqrt(tol / e), 0.5, 2), within
+//   * accepted otherwise; the next step is h · clamp(0.8 sqrt(1 / E), 0.5, 2), within
 //     [min_step, max_step].                                                             (A3)
 //   * (A4) as (A2) when the cubic Hermite interpolant of Re z_b on the step (end values and
 //     sensitivities (L1)) reaches the other side of the imaginary axis inside the step while
@@ -20,6 +22,7 @@
 #include <walker/error.hpp>
 #include <walker/instance.hpp>
 #include <walker/locus/root_locus.hpp>
+#include <walker/locus/step_rule.hpp>
 
 #include <Eigen/Core>
 
@@ -37,13 +40,6 @@ Eigen::Index real_root_count(const Eigen::VectorXcd& z) {
     if (finite(z[i]) && std::abs(z[i].imag()) <= 1e-10 * std::abs(z[i])) ++c;  // (rounding-split
                                                                               // real multiples)
   return c;
-}
-/// (A1)/(A3): the step factor 0.8 sqrt(tol / e) (the predictor error grows like h²), clamped
-/// to [lo, hi]; hi when e = 0 (a linear branch), lo when e is not finite.
-inline double step_factor(double e, double tol, double lo, double hi) {
-  if (!(e == e) || std::isinf(e)) return lo;
-  if (e <= 0) return hi;
-  return std::clamp(0.8 * std::sqrt(tol / e), lo, hi);
 }
 /// (A4): the cubic Hermite interpolant of Re z on a step (end values f0, f1, end slopes times
 /// the step m0, m1) has an extremum inside on the other side of the axis than both ends (an
@@ -81,8 +77,9 @@ bool has_event(const Eigen::VectorXcd& z0, const Eigen::VectorXcd& s0, const Eig
 
 /// Adaptive root locus of an AffineQep or a QepCallback on [pmin, pmax] (pmin < pmax finite)
 /// with predictor tolerance tol > 0
-/// (file header (A1)–(A3)); RootLocus::p holds the points used. Throws InvalidArgument for bad
-/// input, NumericalError when more than options.max_points points would be needed.
+/// (file header (A1)–(A5)); RootLocus::p holds the points used. Throws InvalidArgument for bad
+/// input, NumericalError when more than options.max_points points would be needed or when a
+/// step cannot be certified at options.min_step (naming p).
 template <class Family>
 RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, double tol,
                               const LocusOptions& options = {}) {
@@ -96,9 +93,7 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
           "must be finite and > 0, got ", tol);
   detail::check_options(options, where);
   auto step_opt = [&](double v, double def, const char* name) {
-    require(std::isfinite(v) && v >= 0, arg_context(where, name), "must be finite and >= 0, got ",
-            v);
-    return v > 0 ? v : def;
+    return detail::step_option(v, def, where, name);
   };
   const double span = pmax - pmin;
   const double h_max = step_opt(options.max_step, span / 8, "options.max_step");
@@ -110,6 +105,7 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
   const Eigen::Index N = 2 * n;
   detail::PointSolver solver(qep, options.method);
   detail::Tracker tracker(options.vector_weight);
+  detail::Certifier certifier;
   detail::PointData d;
   solver.solve(pmin, d);
   tracker.start(d);
@@ -130,11 +126,17 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
     const double hh = pn - p;
     solver.solve(pn, d);
     const double e = tracker.assign(d, perm, err);
+    const detail::StepCheck check =
+        certifier.check(tracker.values(), tracker.assignment_prediction(), nullptr, d.z, perm,
+                        &tracker.vectors(), &d.U, true);
     // h is exactly h_min after a halving that reached it; hh = pn − p may differ from h by
     // rounding, so it is tested separately (only the last, shortened step has hh < h)
     const bool small = h <= h_min || hh <= h_min;
-    if (!(e <= tol) && !small) {  // (A1)
-      h = std::max(hh * detail::step_factor(e, tol, 0.2, 0.5), h_min);
+    const detail::StepVerdict v = detail::step_verdict(e, tol, check, small);  // (A1), (A5)
+    if (!v.accept) {
+      if (!check.certified && small)
+        detail::fail_uncertified(where, p, pn, h_min, check, tracker.values());
+      h = std::max(hh * v.factor, h_min);
       ++rejected;
       continue;
     }
@@ -144,14 +146,14 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
       ++rejected;
       continue;
     }
-    if (!(e <= tol)) ++forced;
+    if (v.forced) ++forced;
     tracker.advance(d, perm);
     p = pn;
     ps.push_back(p);
     zs.push_back(tracker.values());
     ss.push_back(tracker.slopes());
     es.push_back(err);
-    h = std::clamp(hh * detail::step_factor(e, tol, 0.5, 2.0), h_min, h_max);  // (A3)
+    h = std::clamp(hh * v.factor, h_min, h_max);  // (A3)
     if (last) break;
   }
 
@@ -172,6 +174,7 @@ RootLocus root_locus_adaptive(const Family& qep, double pmin, double pmax, doubl
   }
   L.forced_steps = forced;
   L.rejected_steps = rejected;
+  L.internal_steps = np - 1;
   return L;
 }
 

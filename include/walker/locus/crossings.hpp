@@ -7,8 +7,19 @@
 //       <= event_step, and split steps in which a branch crosses twice. A bracket is a step whose end values of Re z_b have different signs
 //       (Re z < 0 versus Re z >= 0). For a conjugate pair only the branch with Im z >= 0 is
 //       refined (the other one mirrors it exactly).
+//       On a given locus (a grid), a step wider than the event width (LocusOptions::event_step,
+//       default 1e-3 of the locus' span) that has a sign change of Re z on a branch or a change
+//       of the number of real roots (a collision, which can hide a real root through z = 0 next
+//       to it) is swept again by root_locus_adaptive() with that event width, and its steps are
+//       the brackets: a coarse grid brackets as the adaptive sweep does.
 //  (C2) Refinement on the single critical eigenvalue: f(p) = Re z_b(p), where z_b(p) is the
-//       root nearest to the first-order prediction (T1) from the nearer bracket end; Newton
+//       root nearest to the first-order prediction (T1) from the nearer bracket end — from the
+//       end where z_b is real if it is real at one end only (a collision inside the bracket: on
+//       the complex side both roots of the pair have the same Re z, on the real side only the
+//       continuation from the real end is the branch), with the curvature of the two end slopes
+//       (L1) added; the point is moved halfway to that end until the root is kMargin times
+//       nearer to the prediction, beyond the size of that curvature term, than any other root
+//       ((A5), locus/step_rule.hpp: near-copies of a root crossing close together); Newton
 //       p <- p − f / Re(dz/dp) with dz/dp from (L1), safeguarded by bisection (a Newton point
 //       outside the bracket, an unreliable derivative or a step that does not halve the one
 //       before it bisects), until |Δp| or the bracket width <= crossing_rtol max(|p|, 1e-3 span).
@@ -83,24 +94,58 @@ Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
   Complex za = br.za, zb = br.zb, sa = br.sa, sb = br.sb;
   const int side_a = axis_side(za.real());
   PointData d;
-  auto root_at = [&](double x, Complex& z, Complex& s) {
-    solver.solve(x, d);
-    const bool near_a = std::abs(x - a) <= std::abs(b - x);
-    const Complex z0 = near_a ? za : zb, s0 = near_a ? sa : sb;
-    const double x0 = near_a ? a : b;
-    const Complex zp = finite(s0) ? z0 + (x - x0) * s0 : za + (x - a) / (b - a) * (zb - za);
-    Eigen::Index best = 0;
-    double bd = std::numeric_limits<double>::infinity();
-    for (Eigen::Index j = 0; j < d.z.size(); ++j) {
-      if (!finite(d.z[j])) continue;
-      const double dist = std::abs(d.z[j] - zp);
-      if (dist < bd) {
-        bd = dist;
-        best = j;
+  // the root of the branch at x (moved towards the end it is predicted from until the choice
+  // is unambiguous: kMargin, as in (A5))
+  int solves = 0;
+  auto root_at = [&](double& x, Complex& z, Complex& s) {
+    for (int tries = 0;; ++tries) {
+      solver.solve(x, d);
+      ++solves;
+      // a collision inside the bracket: predict from the end where the branch is real
+      const bool near_a = is_real(za) != is_real(zb) ? is_real(za)
+                                                     : std::abs(x - a) <= std::abs(b - x);
+      const Complex z0 = near_a ? za : zb, s0 = near_a ? sa : sb;
+      const double x0 = near_a ? a : b, t = x - x0;
+      const Complex chord = za + (x - a) / (b - a) * (zb - za);
+      // first order from the nearer end, plus the curvature of the end slopes; the size of that
+      // term is the error estimate (the chord's distance without slopes)
+      Complex zp = chord;
+      double radius = 0;
+      if (finite(s0)) {
+        const Complex lin = z0 + t * s0;
+        zp = lin;
+        radius = std::abs(lin - chord);
+        if (finite(sa) && finite(sb)) {
+          zp = lin + 0.5 * t * t * (sb - sa) / (b - a);
+          radius = std::abs(zp - lin);
+        }
       }
+      Eigen::Index best = 0;
+      double bd = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < d.z.size(); ++j) {
+        if (!finite(d.z[j])) continue;
+        const double dist = std::abs(d.z[j] - zp);
+        if (dist < bd) {
+          bd = dist;
+          best = j;
+        }
+      }
+      z = d.z[best];
+      s = d.slope[best];
+      const double floor = root_floor(d.z);
+      const int side = half_plane(z0, floor) == half_plane(z, floor) ? half_plane(z, floor) : 0;
+      double second = std::numeric_limits<double>::infinity();
+      for (Eigen::Index j = 0; j < d.z.size(); ++j) {
+        const Complex w = d.z[j];
+        if (j == best || !finite(w) || near_equal(w, z, floor)) continue;
+        if (side != 0 && half_plane(w, floor) == -side) continue;
+        second = std::min(second, std::abs(w - zp));
+      }
+      if (kMargin * std::max(bd, radius) < second || tries >= 40 ||
+          std::abs(x - x0) <= 1e-15 * std::abs(x0))
+        return;
+      x = x0 + (x - x0) / 2;
     }
-    z = d.z[best];
-    s = d.slope[best];
   };
   // start: regula falsi on Re z
   double x = a - za.real() * (b - a) / (zb.real() - za.real());
@@ -144,7 +189,7 @@ Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
   const bool up = std::isfinite(c.dre_dp) && c.dre_dp != 0 ? c.dre_dp > 0
                                                           : (side_a < 0) == (br.b > br.a);
   c.direction = up ? CrossingDirection::Destabilising : CrossingDirection::Stabilising;
-  c.iterations = it + 1;
+  c.iterations = solves;
   return c;
 }
 
@@ -169,8 +214,9 @@ inline bool lower_mirror(std::complex<double> z) { return z.imag() < -1e-9 * (1 
 
 }  // namespace detail
 
-/// Crossings of a given locus (its steps are the brackets, (C1)–(C3)); the locus should come from
-/// root_locus_adaptive() (event refinement) or a fine grid. Sorted by p, then branch.
+/// Crossings of a given locus (its steps are the brackets, (C1)–(C3); a wide step with an event is
+/// swept again, (C1)): the locus from root_locus_adaptive() (its steps are already split at
+/// events) or a grid. Sorted by p, then branch.
 template <class Family>
 std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocus& loc,
                                                const LocusOptions& options = {}) {
@@ -183,17 +229,55 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
   require(std::isfinite(options.crossing_rtol) && options.crossing_rtol > 0,
           arg_context(where, "options.crossing_rtol"), "must be finite and > 0, got ",
           options.crossing_rtol);
+  const Eigen::Index np = loc.p.size();
+  const double span = np > 1 ? std::abs(loc.p[np - 1] - loc.p[0]) : 0.0;
+  const double h_evt = detail::step_option(options.event_step, 1e-3 * span, where, "options.event_step");
   std::vector<detail::Bracket> brs;
-  for (Eigen::Index i = 0; i + 1 < loc.p.size(); ++i)
-    for (Eigen::Index b = 0; b < loc.roots.cols(); ++b) {
-      const std::complex<double> z0 = loc.roots(i, b), z1 = loc.roots(i + 1, b);
+  auto add_brackets = [&](const RootLocus& l, Eigen::Index i, const std::vector<Eigen::Index>& label) {
+    for (Eigen::Index b = 0; b < l.roots.cols(); ++b) {
+      const std::complex<double> z0 = l.roots(i, b), z1 = l.roots(i + 1, b);
       if (!detail::finite(z0) || !detail::finite(z1)) continue;
       if (detail::axis_side(z0.real()) == detail::axis_side(z1.real())) continue;
       if (detail::lower_mirror(z0) && detail::lower_mirror(z1)) continue;  // mirror of a +imag branch
-      brs.push_back({loc.p[i], loc.p[i + 1], z0, z1, loc.slope(i, b), loc.slope(i + 1, b), b});
+      brs.push_back({l.p[i], l.p[i + 1], z0, z1, l.slope(i, b), l.slope(i + 1, b),
+                     label.empty() ? b : label[static_cast<std::size_t>(b)]});
     }
+  };
+  const std::vector<Eigen::Index> same;
+  Eigen::MatrixXd cost;
+  for (Eigen::Index i = 0; i + 1 < np; ++i) {
+    const double lo = std::min(loc.p[i], loc.p[i + 1]), hi = std::max(loc.p[i], loc.p[i + 1]);
+    bool event = detail::real_root_count(Eigen::VectorXcd(loc.roots.row(i).transpose())) !=
+                 detail::real_root_count(Eigen::VectorXcd(loc.roots.row(i + 1).transpose()));
+    for (Eigen::Index b = 0; b < loc.roots.cols() && !event; ++b) {
+      const std::complex<double> z0 = loc.roots(i, b), z1 = loc.roots(i + 1, b);
+      event = detail::finite(z0) && detail::finite(z1) &&
+              detail::axis_side(z0.real()) != detail::axis_side(z1.real());
+    }
+    if (!event || hi - lo <= h_evt) {
+      add_brackets(loc, i, same);
+      continue;
+    }
+    // (C1) a wide step with an event: swept again with the event width of the whole locus
+    LocusOptions o = options;
+    o.event_step = h_evt;
+    o.min_step = detail::step_option(options.min_step, 1e-10 * span, where, "options.min_step");
+    o.max_step = 0;
+    o.initial_step = 0;
+    const RootLocus sub = root_locus_adaptive(qep, lo, hi, options.sweep_tol, o);
+    // its branches are the locus' columns: matched at the step's lower end
+    const Eigen::Index r = loc.p[i] <= loc.p[i + 1] ? i : i + 1, N = loc.roots.cols();
+    cost.resize(N, N);
+    for (Eigen::Index c = 0; c < N; ++c)
+      for (Eigen::Index k = 0; k < N; ++k) {
+        const std::complex<double> x = sub.roots(0, k), y = loc.roots(r, c);
+        cost(k, c) = detail::finite(x) && detail::finite(y) ? std::min(std::abs(x - y), 1e9)
+                                                            : (detail::finite(x) == detail::finite(y) ? 0.0 : 1e12);
+      }
+    const std::vector<Eigen::Index> label = linalg::optimal_assignment(cost);
+    for (Eigen::Index k = 0; k + 1 < sub.p.size(); ++k) add_brackets(sub, k, label);
+  }
   if (brs.empty()) return {};
-  const double span = std::abs(loc.p[loc.p.size() - 1] - loc.p[0]);
   // the absolute floor of the p tolerance: 1e-3 span, at most 1 (a span of 1e20 made it 1e17
   // and a crossing at p = 0.5 was reported unrefined at 0.25: the hypothesis fuzz profile)
   const double pscale = std::min(1e-3 * span, 1.0);

@@ -10,7 +10,10 @@
 //    kSlopeGuard (2|z| ||M|| + ||D||) (unit u, v: a (near-)multiple eigenvalue, whose left vector
 //    is not unique) or for an infinite root.
 //  * Predictor (T1): z_pred,b = z_b(p_{i-1}) + (p_i − p_{i-1}) dz_b/dp, the secant of the last
-//    step when the sensitivity is unreliable, 0 (constant predictor) at the first step.
+//    step when the sensitivity is unreliable, 0 (constant predictor) at the first step. The
+//    assignment (T2) and its certificate (A5) use this predictor with the curvature term
+//    h² c_b / 2 added where the branch has a previous point (c_b from the quadratic through the
+//    previous value and the current value and slope: a second-order predictor).
 //  * Corrector (T2): optimal assignment (linalg::optimal_assignment, Hungarian; never greedy) of
 //    branches to the new roots with the cost
 //      c(b, j) = |w_j − z_pred,b| / (|z_pred,b| + s0) + vector_weight (1 − |u_bᴴ û_j|),
@@ -28,23 +31,33 @@
 //    hexapod.md §5.1) has no unique eigenvector and (L1) does not apply: its sensitivity is
 //    NaN (the predictor takes the secant of the branch's last step) and the branch keeps the
 //    eigenvector of its last simple point.
-//  * Predictor error (T3): RootLocus::predictor_error(i, b) = |z_pred,b − z_b(p_i)|, and per
-//    column max_i of it / (1 + |z_b(p_i)|) (the adaptive step criterion, locus/adaptive.hpp).
+//  * Predictor error (T3): RootLocus::predictor_error(i, b) = |z_pred − z_b(p_i)| of the
+//    first-order predictor (T1) (on a grid: the largest over the internal steps that led from
+//    p_{i-1} to p_i), and per column max_i of it / (1 + |z_b(p_i)|) (the adaptive step
+//    criterion, locus/adaptive.hpp).
+//  * Grid points are output points, not steps (T7): from p_{i-1} to p_i the branches are
+//    continued by as many internal steps as the predictor and the separation of the roots
+//    need, each one accepted by the rule of the adaptive sweep (locus/step_rule.hpp: (A1) with
+//    LocusOptions::sweep_tol, and the certified assignment (A5)); a step is retried smaller
+//    until its assignment is certified, and one that cannot be certified at
+//    LocusOptions::min_step raises NumericalError naming p. RootLocus::internal_steps counts
+//    the accepted steps (n_p − 1 when every grid step is certified as it stands).
 //  * Fast step on grids (T6; LocusOptions::vectors = false): the points are solved for their
-//    values only; the predictor extrapolates each branch through its last three points
-//    (quadratic; linear or constant at the start) and each branch takes its nearest new root.
-//    The step is accepted only when these choices are a permutation and every branch's root is
-//    at least kMarginFast times nearer to its prediction than any other root not (near-)equal
-//    to it: then every cost is individually minimal, so the choice IS the optimal assignment
-//    (T2) of the distance cost, and no eigenvector could change it. Otherwise (crossings,
-//    collisions, coarse grids) the step is redone with vectors: both ends re-solved with
-//    eigenvectors, the old end matched to the branches, then (T1)–(T5). RootLocus::slope is
-//    NaN at points solved without vectors.
-//  * Parallelism: the eigenproblems are solved in chunks on a std::thread pool
-//    (LocusOptions::threads, 0 = std::thread::hardware_concurrency()), each thread with its own
-//    solver; the tracking pass is sequential afterwards. Every point is solved by the same
-//    deterministic code from the same inputs, so the result is bit-for-bit independent of the
-//    thread count (tested).
+//    values only (in parallel); the predictor extrapolates each branch through its last three
+//    points (quadratic; linear at the second point) and each branch takes its nearest new
+//    root. The step to p_i is accepted in one go when these choices are a permutation and (A5)
+//    certifies it with the error radius |quadratic − linear extrapolation| per branch (no
+//    eigenvectors, no collision groups): then every branch's root is kMargin times nearer to its
+//    prediction than any other candidate, so the choice IS the optimal assignment (T2) of the
+//    distance cost and no eigenvector could change it. Otherwise (crossings, collisions, coarse
+//    grids) the interval is continued by internal steps with eigenvectors (T7): its start
+//    re-solved with eigenvectors and matched to the branches, then (T1)–(T5) and (A5) per step.
+//    RootLocus::slope is NaN at points reached by the fast step.
+//  * Parallelism: the eigenproblems of the grid points are solved in chunks on a std::thread
+//    pool (LocusOptions::threads, 0 = std::thread::hardware_concurrency()), each thread with its
+//    own solver; the tracking pass, with its internal steps, is sequential afterwards. Every
+//    point is solved by the same deterministic code from the same inputs, so the result is bit
+//    for bit independent of the thread count (tested).
 #pragma once
 
 #include <walker/detail/parallel_for.hpp>
@@ -54,6 +67,7 @@
 #include <walker/linalg/quadratic_eigen.hpp>
 #include <walker/locus/affine_qep.hpp>
 #include <walker/locus/qep_callback.hpp>
+#include <walker/locus/step_rule.hpp>
 
 #include <Eigen/Core>
 
@@ -80,18 +94,23 @@ struct LocusOptions {
   linalg::QepMethod method = linalg::QepMethod::Auto;
   /// Grid sweeps: eigenvectors and sensitivities (L1) at every point (tracking by (T1)–(T5) at
   /// every step, RootLocus::slope everywhere). Default: values only, with the fast step (T6)
-  /// and the vector step wherever (T6) is not conclusive.
+  /// and internal steps with vectors (T7) wherever (T6) is not certified.
   bool vectors = false;
-  // ---- adaptive sweep (locus/adaptive.hpp); 0 = default, given as a fraction of |pmax − pmin|
-  double initial_step = 0;  ///< first step; default span / 64
+  // ---- steps of the adaptive sweep (locus/adaptive.hpp) and internal steps of a grid (T7);
+  // 0 = default, given as a fraction of the span |pmax − pmin| (a grid: |p_last − p_0|)
+  double initial_step = 0;  ///< adaptive: first step; default span / 64
   double max_step = 0;      ///< largest step; default span / 8
-  double min_step = 0;      ///< smallest step (accepted even above tolerance); default 1e-10 span
-  double event_step = 0;    ///< steps with a Re z sign change or a real-axis collision are
-                            ///< halved down to this width; default 1e-3 span
-  std::size_t max_points = 200000;  ///< adaptive: NumericalError beyond this many points
+  double min_step = 0;      ///< smallest step: accepted there even above tolerance, but never
+                            ///< uncertified (NumericalError); default 1e-10 span
+  double event_step = 0;    ///< adaptive: steps with a Re z sign change or a real-axis
+                            ///< collision are halved down to this width; default 1e-3 span
+  /// adaptive: NumericalError beyond this many points; a grid: beyond this many internal steps
+  /// in addition to the grid's own
+  std::size_t max_points = 200000;
   // ---- crossings (locus/crossings.hpp)
-  double sweep_tol = 1e-2;       ///< tolerance of the adaptive sweep that brackets crossings
-                                 ///< (its events (A2), (A4) split every bracket apart)
+  double sweep_tol = 1e-2;       ///< tolerance (A1) of the adaptive sweep that brackets
+                                 ///< crossings (its events (A2), (A4) split every bracket
+                                 ///< apart), and of the internal steps of a grid (T7)
   double crossing_rtol = 1e-12;  ///< |Δp| <= crossing_rtol max(|p|, 1e-3 span) at the end
   int max_refine_iterations = 200;
 };
@@ -103,22 +122,22 @@ struct RootLocus {
   Eigen::MatrixXcd slope;               ///< dz/dp by (L1) per root; NaN where unreliable
   Eigen::MatrixXd predictor_error;      ///< |z_pred − z| per step (T3); row 0 is 0
   Eigen::VectorXd max_predictor_error;  ///< per column: max_i predictor_error / (1 + |z|)
-  /// adaptive only: steps accepted at min_step although above tolerance (0 for a grid).
+  /// steps accepted at min_step although above tolerance (A1)
   Eigen::Index forced_steps = 0;
-  /// adaptive only: rejected trial steps (tolerance or event refinement).
+  /// rejected trial steps (tolerance, certification (A5), event refinement; on a grid also the
+  /// fast steps (T6) that were not certified)
   Eigen::Index rejected_steps = 0;
+  /// accepted continuation steps from p_0 to p_last: adaptive n_p − 1; a grid n_p − 1 plus the
+  /// internal steps between its points (T7)
+  Eigen::Index internal_steps = 0;
 };
 
 namespace detail {
 
-using Complex = std::complex<double>;
 inline constexpr double kSlopeGuard = 1e-8;
 inline constexpr double kBigCost = 1e12;
 inline constexpr double kDistCap = 1e9;
-inline constexpr double kMultipleTol = 1e-7;
-inline constexpr double kMarginFast = 4.0;
 
-inline bool finite(const Complex& z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 inline Complex complex_nan() {
   return Complex(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
 }
@@ -272,10 +291,19 @@ class BasicTracker {
 
   const Eigen::VectorXcd& values() const { return z_; }
   const Eigen::VectorXcd& slopes() const { return s_; }
+  /// The current unit right eigenvectors, column b for branch b (those of the last point, also
+  /// of (near-)multiple roots: a basis of their eigenspace).
+  const Eigen::MatrixXcd& vectors() const { return Ucur_; }
   double p() const { return p_; }
 
   /// Predicted branch values at p_new (T1).
   void predict(double p_new, Eigen::VectorXcd& zp) const;
+
+  /// The prediction of the assignment (T1 with the curvature term) at p_new.
+  void predict_assignment(double p_new, Eigen::VectorXcd& zp) const;
+
+  /// The assignment prediction of the last assign() (for the certificate (A5)).
+  const Eigen::VectorXcd& assignment_prediction() const { return zq_; }
 
   /// Corrector (T2): perm[b] = index in d of branch b; err[b] = |z_pred − z| (T3), 0 for
   /// infinite–infinite. Returns max_b err[b] / (1 + |z_b|) over finite branches.
@@ -288,8 +316,8 @@ class BasicTracker {
   double vw_;
   double p_ = 0, pprev_ = 0;
   bool has_prev_ = false;
-  Eigen::VectorXcd z_, s_, zprev_, zp_;
-  Eigen::MatrixXcd U_, corr_;
+  Eigen::VectorXcd z_, s_, zprev_, zp_, zq_;
+  Eigen::MatrixXcd U_, Ucur_, corr_;
   Eigen::MatrixXd cost_;
   std::vector<int> age_;  // points since U_.col(b) was refreshed, capped at 2 (T5)
 };
@@ -301,6 +329,7 @@ void BasicTracker<Lazy>::start(const PointData& d) {
   z_ = d.z;
   s_ = d.slope;
   U_ = d.U;
+  Ucur_ = d.U;
   age_.assign(static_cast<std::size_t>(d.z.size()), 0);
   for (std::size_t b = 0; b < age_.size(); ++b)
     if (d.multiple[b]) age_[b] = 2;  // never seen simple (T5)
@@ -322,12 +351,28 @@ void BasicTracker<Lazy>::predict(double p_new, Eigen::VectorXcd& zp) const {
 }
 
 template <class Lazy>
+void BasicTracker<Lazy>::predict_assignment(double p_new, Eigen::VectorXcd& zp) const {
+  predict(p_new, zp);
+  if (!has_prev_) return;
+  const double h = p_new - p_, t = pprev_ - p_;
+  for (Eigen::Index b = 0; b < z_.size(); ++b) {
+    const Complex s = s_[b];
+    if (!finite(s) || !finite(z_[b]) || !finite(zprev_[b])) continue;
+    // q(τ) = z + s τ + c τ² / 2 through the previous value: q(t) = zprev
+    const Complex c = 2.0 * (zprev_[b] - z_[b] - s * t) / (t * t);
+    const Complex q = zp[b] + 0.5 * h * h * c;
+    if (finite(q)) zp[b] = q;
+  }
+}
+
+template <class Lazy>
 double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>& perm,
                                   Eigen::VectorXd& err) {
   const Eigen::Index N = z_.size();
   require<DimensionError>(d.z.size() == N, "locus tracking: the number of roots changed (",
                           N, " -> ", d.z.size(), ")");
   predict(d.p, zp_);
+  predict_assignment(d.p, zq_);
   double wmax = 0;
   for (Eigen::Index j = 0; j < N; ++j)
     if (finite(d.z[j])) wmax = std::max(wmax, std::abs(d.z[j]));
@@ -337,12 +382,12 @@ double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>&
   for (Eigen::Index j = 0; j < N; ++j) {
     const bool fj = finite(d.z[j]);
     for (Eigen::Index b = 0; b < N; ++b) {
-      const bool fb = finite(zp_[b]);
+      const bool fb = finite(zq_[b]);
       const bool vec_ok = !d.multiple[static_cast<std::size_t>(j)] &&
                           age_[static_cast<std::size_t>(b)] <= 1;  // (T5)
       const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j))) : 0.0;
       if (fb && fj) {
-        const double dist = std::abs(d.z[j] - zp_[b]) / (std::abs(zp_[b]) + s0);
+        const double dist = std::abs(d.z[j] - zq_[b]) / (std::abs(zq_[b]) + s0);
         cost_(b, j) = std::min(dist, kDistCap) + vec;
       } else if (!fb && !fj) {
         cost_(b, j) = vec;
@@ -377,6 +422,7 @@ void BasicTracker<Lazy>::advance(const PointData& d, const std::vector<Eigen::In
     const Eigen::Index j = perm[static_cast<std::size_t>(b)];
     z_[b] = d.z[j];
     s_[b] = d.slope[j];
+    Ucur_.col(b) = d.U.col(j);
     auto& age = age_[static_cast<std::size_t>(b)];
     if (!d.multiple[static_cast<std::size_t>(j)]) {  // (T4)
       U_.col(b) = d.U.col(j);
@@ -412,55 +458,64 @@ class BasicFastStep {
   double p_previous() const { return p_[1]; }
   const Eigen::VectorXcd& previous() const { return z_[1]; }
 
-  /// Quadratic (Lagrange) extrapolation through the stored points to x.
-  void predict(double x, Eigen::VectorXcd& zp) const;
+  /// Lagrange extrapolation to x through the last min(order + 1, stored) points (order 2:
+  /// quadratic).
+  void predict(double x, Eigen::VectorXcd& zp, int order = 2) const;
 
-  /// One step to the roots w at x. true: perm (branch b -> index in w) and err (|w − z_pred|)
-  /// are set and are the optimal assignment (file header (T6)); false: not conclusive.
+  /// One step to the roots w at x: every branch takes its nearest root (one of a (near-)equal
+  /// cluster). false: these are not a permutation. true: perm (branch b -> index in w) and err
+  /// (|w − z_pred|) are set, check is (A5) with the error radius |quadratic − linear
+  /// extrapolation| per branch (locus/step_rule.hpp; no eigenvectors, no groups) and e is
+  /// max_b err_b / (1 + |w|) (A1).
   bool try_step(const Eigen::VectorXcd& w, double x, std::vector<Eigen::Index>& perm,
-                Eigen::VectorXd& err);
+                Eigen::VectorXd& err, Certifier& certifier, StepCheck& check, double& e);
 
  private:
   int count_ = 0;
   double p_[3] = {0, 0, 0};
-  Eigen::VectorXcd z_[3], zp_;
+  Eigen::VectorXcd z_[3], zp_, zl_;
+  Eigen::VectorXd radius_;
   std::vector<char> used_;
 };
 using FastStep = BasicFastStep<>;
 
 template <class Lazy>
-void BasicFastStep<Lazy>::predict(double x, Eigen::VectorXcd& zp) const {
+void BasicFastStep<Lazy>::predict(double x, Eigen::VectorXcd& zp, int order) const {
   const Eigen::Index N = z_[0].size();
   zp.resize(N);
+  const int m = std::min(count_, order + 1);
   double w[3] = {1, 0, 0};
-  if (count_ == 2) {
+  if (m == 2) {
     w[0] = (x - p_[1]) / (p_[0] - p_[1]);
     w[1] = (x - p_[0]) / (p_[1] - p_[0]);
-  } else if (count_ == 3) {
+  } else if (m == 3) {
     w[0] = (x - p_[1]) * (x - p_[2]) / ((p_[0] - p_[1]) * (p_[0] - p_[2]));
     w[1] = (x - p_[0]) * (x - p_[2]) / ((p_[1] - p_[0]) * (p_[1] - p_[2]));
     w[2] = (x - p_[0]) * (x - p_[1]) / ((p_[2] - p_[0]) * (p_[2] - p_[1]));
   }
   for (Eigen::Index b = 0; b < N; ++b) {
     Complex z = w[0] * z_[0][b];
-    for (int k = 1; k < count_; ++k) z += w[k] * z_[static_cast<std::size_t>(k)][b];
+    for (int k = 1; k < m; ++k) z += w[k] * z_[static_cast<std::size_t>(k)][b];
     zp[b] = z;
   }
 }
 
 template <class Lazy>
 bool BasicFastStep<Lazy>::try_step(const Eigen::VectorXcd& w, double x,
-                                   std::vector<Eigen::Index>& perm, Eigen::VectorXd& err) {
-  predict(x, zp_);
+                                   std::vector<Eigen::Index>& perm, Eigen::VectorXd& err,
+                                   Certifier& certifier, StepCheck& check, double& e) {
+  if (count_ < 2) return false;  // a constant predictor has no error estimate
+  predict(x, zp_, 2);
+  predict(x, zl_, 1);
   const Eigen::Index N = w.size();
   used_.assign(static_cast<std::size_t>(N), 0);
   perm.assign(static_cast<std::size_t>(N), -1);
   err.resize(N);
-  auto same = [&](Eigen::Index i, Eigen::Index j) {
-    return std::abs(w[i] - w[j]) <= kMultipleTol * (std::abs(w[i]) + std::abs(w[j])) + 1e-300;
-  };
+  radius_.resize(N);
   for (Eigen::Index j = 0; j < N; ++j)
     if (!finite(w[j])) return false;
+  e = 0;
+  const double fw = root_floor(w);
   for (Eigen::Index b = 0; b < N; ++b) {
     const Complex zp = zp_[b];
     if (!finite(zp)) return false;
@@ -473,24 +528,22 @@ bool BasicFastStep<Lazy>::try_step(const Eigen::VectorXcd& w, double x,
         best = j;
       }
     }
-    double d2 = std::numeric_limits<double>::infinity();
     Eigen::Index pick = -1;  // an unused member of best's (near-)multiple cluster
-    for (Eigen::Index j = 0; j < N; ++j) {
-      if (same(j, best)) {
-        if (pick < 0 && !used_[static_cast<std::size_t>(j)]) pick = j;
-      } else {
-        d2 = std::min(d2, std::abs(w[j] - zp));
-      }
-    }
-    if (pick < 0 || !(kMarginFast * d1 < d2 || (d1 == 0 && d2 > 0))) return false;
+    for (Eigen::Index j = 0; j < N && pick < 0; ++j)
+      if ((j == best || near_equal(w[j], w[best], fw)) && !used_[static_cast<std::size_t>(j)])
+        pick = j;
+    if (pick < 0) return false;
     used_[static_cast<std::size_t>(pick)] = 1;
     perm[static_cast<std::size_t>(b)] = pick;
     err[b] = std::abs(w[pick] - zp);
+    radius_[b] = std::abs(zp - zl_[b]);
+    e = std::max(e, err[b] / (1.0 + std::abs(w[pick])));
   }
+  check = certifier.check(z_[0], zp_, &radius_, w, perm, nullptr, nullptr, false);
   return true;
 }
 
-/// (T6) fallback: d re-ordered so that root b is branch b of the values z (same p; the two
+/// (T7) start: d re-ordered so that root b is branch b of the values z (same p; the two
 /// solves agree to rounding, matched by optimal assignment on the distance).
 template <class = void>
 void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost, PointData& out) {
@@ -554,28 +607,170 @@ void init_locus(RootLocus& L, Eigen::Index np, Eigen::Index N) {
   L.max_predictor_error.setZero(N);
 }
 
-template <class = void>
-void store_row(RootLocus& L, Eigen::Index i, const Tracker& t, const Eigen::VectorXd* err) {
-  L.p[i] = t.p();
-  L.roots.row(i) = t.values().transpose();
-  L.slope.row(i) = t.slopes().transpose();
-  if (err) {
-    L.predictor_error.row(i) = err->transpose();
-    for (Eigen::Index b = 0; b < err->size(); ++b) {
-      const Complex z = t.values()[b];
-      const double rel = finite(z) ? (*err)[b] / (1.0 + std::abs(z)) : (*err)[b];
-      L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
+/// The continuation along a grid (T6), (T7): row by row, sequential (the same steps whatever
+/// the thread count that solved the grid points).
+template <class Lazy = void>
+class BasicGridSweep {
+ public:
+  BasicGridSweep(const LocusOptions& o, const Eigen::VectorXd& ps, Eigen::Index N,
+                 const char* where);
+
+  /// Row 0: the roots d at ps[0] (with eigenvectors when options.vectors).
+  void start(const PointData& d, RootLocus& L);
+
+  /// Row `row`: the roots d at ps[row] (with eigenvectors when options.vectors), reached from
+  /// the previous row by the fast step (T6) or by internal steps solved by `solver` (T7).
+  void step_to(const PointData& d, PointSolver& solver, RootLocus& L, Eigen::Index row);
+
+  /// The step counts into L.
+  void finish(RootLocus& L) const {
+    L.internal_steps = steps_;
+    L.rejected_steps = rejected_;
+    L.forced_steps = forced_;
+  }
+
+ private:
+  void store(RootLocus& L, Eigen::Index row, double p, const Eigen::VectorXcd& z,
+             const Eigen::VectorXcd& slope);
+
+  const char* where_;
+  bool vectors_;
+  double tol_, h_min_, h_max_, h_;
+  std::size_t max_extra_;
+  Eigen::Index N_, steps_ = 0, rejected_ = 0, forced_ = 0;
+  bool have_vectors_ = false;  // the tracker holds the branches at the last row (with vectors)
+  Tracker tracker_;
+  FastStep fast_;
+  Certifier certifier_;
+  PointData dprev_, dord_, dnew_;
+  Eigen::MatrixXd cost_;
+  Eigen::VectorXcd znew_, no_slope_;
+  Eigen::VectorXd err_, err_row_;
+  std::vector<Eigen::Index> perm_;
+};
+using GridSweep = BasicGridSweep<>;
+
+template <class Lazy>
+BasicGridSweep<Lazy>::BasicGridSweep(const LocusOptions& o, const Eigen::VectorXd& ps,
+                                     Eigen::Index N, const char* where)
+    : where_(where), vectors_(o.vectors), tol_(o.sweep_tol), max_extra_(o.max_points), N_(N),
+      tracker_(o.vector_weight) {
+  require(std::isfinite(o.sweep_tol) && o.sweep_tol > 0, arg_context(where, "options.sweep_tol"),
+          "must be finite and > 0, got ", o.sweep_tol);
+  const double span = ps.size() > 1 ? std::abs(ps[ps.size() - 1] - ps[0]) : 1.0;
+  h_max_ = step_option(o.max_step, span / 8, where, "options.max_step");
+  h_min_ = std::min(step_option(o.min_step, 1e-10 * span, where, "options.min_step"), h_max_);
+  h_ = ps.size() > 1 ? std::clamp(std::abs(ps[1] - ps[0]), h_min_, h_max_) : h_max_;
+  znew_.resize(N);
+  no_slope_ = Eigen::VectorXcd::Constant(N, complex_nan());
+  err_row_.setZero(N);
+}
+
+template <class Lazy>
+void BasicGridSweep<Lazy>::store(RootLocus& L, Eigen::Index row, double p,
+                                 const Eigen::VectorXcd& z, const Eigen::VectorXcd& slope) {
+  L.p[row] = p;
+  L.roots.row(row) = z.transpose();
+  L.slope.row(row) = slope.transpose();
+  L.predictor_error.row(row) = err_row_.transpose();
+  for (Eigen::Index b = 0; b < N_; ++b) {
+    const double rel = finite(z[b]) ? err_row_[b] / (1.0 + std::abs(z[b])) : err_row_[b];
+    L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
+  }
+}
+
+template <class Lazy>
+void BasicGridSweep<Lazy>::start(const PointData& d, RootLocus& L) {
+  fast_.start(d.p, d.z);
+  if (vectors_) {
+    tracker_.start(d);
+    have_vectors_ = true;
+  }
+  err_row_.setZero(N_);
+  store(L, 0, d.p, d.z, vectors_ ? d.slope : no_slope_);
+}
+
+template <class Lazy>
+void BasicGridSweep<Lazy>::step_to(const PointData& d, PointSolver& solver, RootLocus& L,
+                                   Eigen::Index row) {
+  const double x = d.p;
+  err_row_.setZero(N_);
+  if (!vectors_) {  // (T6): the whole step to x on the values alone
+    StepCheck check;
+    double e = 0;
+    if (fast_.try_step(d.z, x, perm_, err_, certifier_, check, e) &&
+        step_verdict(e, tol_, check, false).accept) {
+      for (Eigen::Index b = 0; b < N_; ++b) znew_[b] = d.z[perm_[static_cast<std::size_t>(b)]];
+      h_ = std::max(h_, std::min(std::abs(x - fast_.p()), h_max_));
+      fast_.push(x, znew_);
+      have_vectors_ = false;
+      ++steps_;
+      err_row_ = err_;
+      store(L, row, x, znew_, no_slope_);
+      return;
+    }
+    ++rejected_;
+    if (!have_vectors_) {  // (T7) from the last row, re-solved with eigenvectors
+      solver.solve(fast_.p(), dprev_, true);
+      order_like(fast_.values(), dprev_, cost_, dord_);
+      tracker_.start(dord_);
+      if (fast_.has_previous()) tracker_.set_previous(fast_.p_previous(), fast_.previous());
+      have_vectors_ = true;
     }
   }
+  // (T7): internal steps with eigenvectors, each accepted by the rule of locus/step_rule.hpp
+  double p = tracker_.p();
+  const double dir = x > p ? 1.0 : -1.0;
+  // the first trial is the whole step when its end is already solved with eigenvectors
+  double h = vectors_ ? std::abs(x - p) : std::min(h_, std::abs(x - p));
+  for (;;) {
+    const double rest = std::abs(x - p);
+    const bool last = h >= rest * (1 - 1e-12);
+    const double pn = last ? x : p + dir * h;
+    const double hh = std::abs(pn - p);
+    const PointData* dn = &d;
+    if (!(last && vectors_)) {
+      solver.solve(pn, dnew_, true);
+      dn = &dnew_;
+    }
+    const double e = tracker_.assign(*dn, perm_, err_);
+    const StepCheck check =
+        certifier_.check(tracker_.values(), tracker_.assignment_prediction(), nullptr, dn->z,
+                         perm_, &tracker_.vectors(), &dn->U, true);
+    const bool at_min = h <= h_min_ || hh <= h_min_;
+    const StepVerdict v = step_verdict(e, tol_, check, at_min);
+    if (!v.accept) {
+      if (!check.certified && at_min)
+        fail_uncertified(where_, p, pn, h_min_, check, tracker_.values());
+      ++rejected_;
+      h = std::max(hh * v.factor, h_min_);
+      continue;
+    }
+    if (v.forced) ++forced_;
+    tracker_.advance(*dn, perm_);
+    fast_.push(pn, tracker_.values());
+    err_row_ = err_row_.cwiseMax(err_);
+    ++steps_;
+    require<NumericalError>(static_cast<std::size_t>(steps_ - row) <= max_extra_, where_,
+                            ": more than ", max_extra_,
+                            " internal steps needed between the grid points (near p = ", pn,
+                            "); raise options.max_points");
+    h = std::clamp(hh * v.factor, h_min_, h_max_);
+    p = pn;
+    if (last) break;
+  }
+  h_ = h;
+  store(L, row, x, tracker_.values(), tracker_.slopes());
 }
 
 }  // namespace detail
 
 /// Root locus of the family (an AffineQep or a QepCallback) on the grid ps (strictly monotone,
-/// finite): all 2n roots per point
-/// as branches (columns), with sensitivities and predictor errors (file header). Columns at
-/// ps[0] are in linalg::quadratic_eigen's order. Throws DimensionError / InvalidArgument for bad
-/// input (naming the argument), NumericalError from the eigensolver.
+/// finite): all 2n roots per point as branches (columns), continued between the points by
+/// certified internal steps (T7), with sensitivities and predictor errors (file header).
+/// Columns at ps[0] are in linalg::quadratic_eigen's order. Throws DimensionError /
+/// InvalidArgument for bad input (naming the argument), NumericalError from the eigensolver or
+/// when a step cannot be certified at options.min_step (naming p).
 template <class Family>
 RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOptions& options = {}) {
   constexpr const char* where = "root_locus";
@@ -590,71 +785,25 @@ RootLocus root_locus(const Family& qep, const Eigen::VectorXd& ps, const LocusOp
 
   RootLocus L;
   detail::init_locus(L, np, N);
-  const bool all_vectors = options.vectors;
-  detail::Tracker tracker(options.vector_weight);
-  detail::FastStep fast;
-  detail::PointData dprev, dord, dnew;
-  Eigen::MatrixXd cost;
-  Eigen::VectorXcd znew(N);
-  const Eigen::VectorXcd no_slope = Eigen::VectorXcd::Constant(N, detail::complex_nan());
-  std::vector<Eigen::Index> perm;
-  Eigen::VectorXd err;
+  detail::GridSweep sweep(options, ps, N, where);
   // chunks bound the memory of the stored points; the solves inside are independent
   const Eigen::Index chunk = std::max<Eigen::Index>(32, 8 * static_cast<Eigen::Index>(T));
   std::vector<detail::PointData> pts(static_cast<std::size_t>(std::min(chunk, np)));
   for (Eigen::Index c0 = 0; c0 < np; c0 += chunk) {
     const Eigen::Index m = std::min(chunk, np - c0);
     detail::parallel_for_each(static_cast<std::size_t>(m), T, [&](unsigned w, std::size_t i) {
-      solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i], all_vectors);
+      solvers[w].solve(ps[c0 + static_cast<Eigen::Index>(i)], pts[i], options.vectors);
     });
-    for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index i = 0; i < m; ++i) {  // sequential: the same steps whatever T
       const detail::PointData& d = pts[static_cast<std::size_t>(i)];
       const Eigen::Index row = c0 + i;
-      if (all_vectors) {
-        if (row == 0) {
-          tracker.start(d);
-          detail::store_row(L, 0, tracker, nullptr);
-          continue;
-        }
-        tracker.assign(d, perm, err);
-        tracker.advance(d, perm);
-        detail::store_row(L, row, tracker, &err);
-        continue;
-      }
-      // (T6), sequential: the same steps whatever the thread count
-      if (row == 0) {
-        fast.start(d.p, d.z);
-        L.p[0] = d.p;
-        L.roots.row(0) = d.z.transpose();
-        L.slope.row(0) = no_slope.transpose();
-        continue;
-      }
-      const Eigen::VectorXcd* slope = &no_slope;
-      if (fast.try_step(d.z, d.p, perm, err)) {
-        for (Eigen::Index b = 0; b < N; ++b) znew[b] = d.z[perm[static_cast<std::size_t>(b)]];
-      } else {  // the vector step on both ends
-        solvers[0].solve(fast.p(), dprev, true);
-        detail::order_like(fast.values(), dprev, cost, dord);
-        tracker.start(dord);
-        if (fast.has_previous()) tracker.set_previous(fast.p_previous(), fast.previous());
-        solvers[0].solve(d.p, dnew, true);
-        tracker.assign(dnew, perm, err);
-        tracker.advance(dnew, perm);
-        znew = tracker.values();
-        slope = &tracker.slopes();
-      }
-      fast.push(d.p, znew);
-      L.p[row] = d.p;
-      L.roots.row(row) = znew.transpose();
-      L.slope.row(row) = slope->transpose();
-      L.predictor_error.row(row) = err.transpose();
-      for (Eigen::Index b = 0; b < N; ++b) {
-        const detail::Complex z = znew[b];
-        const double rel = detail::finite(z) ? err[b] / (1.0 + std::abs(z)) : err[b];
-        L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
-      }
+      if (row == 0)
+        sweep.start(d, L);
+      else
+        sweep.step_to(d, solvers[0], L, row);
     }
   }
+  sweep.finish(L);
   return L;
 }
 
@@ -681,9 +830,7 @@ WALKER_INSTANCE(locus_root_locus,
 WALKER_INSTANCE(locus_root_locus, void detail::check_grid<>(const Eigen::VectorXd&, const char*))
 WALKER_INSTANCE(locus_root_locus,
                 void detail::init_locus<>(RootLocus&, Eigen::Index, Eigen::Index))
-WALKER_INSTANCE(locus_root_locus,
-                void detail::store_row<>(RootLocus&, Eigen::Index, const detail::Tracker&,
-                                         const Eigen::VectorXd*))
+WALKER_INSTANCE(locus_root_locus, class detail::BasicGridSweep<void>)
 WALKER_INSTANCE(locus_root_locus,
                 RootLocus root_locus<AffineQep>(const AffineQep&, const Eigen::VectorXd&,
                                                 const LocusOptions&))

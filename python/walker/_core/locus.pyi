@@ -55,7 +55,7 @@ class RootLocus:
     """
     Tracked branches: roots[i, b] is branch b at p[i] (columns continuous in p).
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int, int]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], int, int, int]:
         ...
     def __repr__(self) -> str:
         ...
@@ -64,7 +64,12 @@ class RootLocus:
     @property
     def forced_steps(self) -> int:
         """
-        Adaptive sweep only: steps accepted at the minimum step although above tolerance.
+        Steps accepted at the minimum step although above tolerance.
+        """
+    @property
+    def internal_steps(self) -> int:
+        """
+        Accepted continuation steps from p[0] to p[-1]: the adaptive sweep len(p) - 1; a grid len(p) - 1 plus the steps taken between its points (as many as the certified tracking needs).
         """
     @property
     def max_predictor_error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -84,7 +89,7 @@ class RootLocus:
     @property
     def rejected_steps(self) -> int:
         """
-        Adaptive sweep only: rejected trial steps (tolerance or event refinement).
+        Rejected trial steps (tolerance, uncertified assignment, event refinement; on a grid also the values-only steps that were not certified).
         """
     @property
     def roots(self) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, n]"]:
