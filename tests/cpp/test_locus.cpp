@@ -1141,7 +1141,8 @@ int coarse_vs_fine(const AffineQep& q, double p0, double p1, const std::vector<i
 }
 }  // namespace
 
-TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000]) of the MSU hexapod, "
+TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000]; not under sanitizers) "
+          "of the MSU hexapod, "
           "three stances, tau = 0.6 s and 1e-3 s, equal the branches of a fine continuation at "
           "every point and for every branch",
           "[locus][coarse]") {
@@ -1155,6 +1156,11 @@ TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000]) of the 
                                 {1e-3, 0.18, 0.13, {11, 401}},
                                 {0.6, 0.16, 0.17, {11, 401}},
                                 {1e-3, 0.16, 0.17, {11, 401}}};
+  // Not under sanitizers (tests/cpp/instrumented.hpp): the fine continuation takes ~2500 solves
+  // of 48 roots per case even on k in [0, 50] (a minute or more under ASan); the random models
+  // of the next test run the same code there, and the Python tests compare the MSU grids
+  // against their own fine continuation in the Release build.
+  if (walker_test::kInstrumented) return;
   for (const Case& c : cases) {
     char what[96];
     std::snprintf(what, sizeof what, "MSU tau %g s, stance (%g, %g)", c.tau, c.reach, c.depth);
@@ -1171,7 +1177,8 @@ TEST_CASE("root_locus: coarse grids (11 to 401 points, increasing and decreasing
           "point and for every branch",
           "[locus][coarse]") {
   std::mt19937 g(7011);
-  for (int m = 0; m < 4; ++m) {
+  // (one model of 3 and one of 6 legs under sanitizers: tests/cpp/instrumented.hpp)
+  for (int m = 0; m < walker_test::instrumented_count(4, 2); ++m) {
     RandomModelSpec spec;
     spec.legs = m % 2 == 0 ? 3 : 6;
     const AffineQep q = walker::locus::gain_family(random_model(g, spec));
