@@ -1141,7 +1141,7 @@ int coarse_vs_fine(const AffineQep& q, double p0, double p1, const std::vector<i
 }
 }  // namespace
 
-TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000]; not under sanitizers) "
+TEST_CASE("root_locus: coarse grids (11 to 401 points on k in [0, 1000], not under sanitizers) "
           "of the MSU hexapod, "
           "three stances, tau = 0.6 s and 1e-3 s, equal the branches of a fine continuation at "
           "every point and for every branch",
