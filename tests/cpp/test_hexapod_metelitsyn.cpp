@@ -41,6 +41,17 @@ struct Tally {
   }
 };
 
+/// The sample covered every kind of case: nearly all samples counted, and each verdict (stable,
+/// unstable, matrix and scalar condition) on at least the given fraction of `trials`.
+void check_coverage(const Tally& t, int trials, int unstable_per) {
+  INFO(t.str());
+  CHECK(t.cases > trials * 95 / 100);
+  CHECK(t.stable > trials / 10);
+  CHECK(t.cases - t.stable > trials / unstable_per);
+  CHECK(t.matrix > trials / 20);
+  CHECK(t.scalar > trials / 100);
+}
+
 /// The implications every sample must satisfy; `roots` are the problem's own roots computed
 /// independently of the margins.
 void check_implications(const MetelitsynMargins& m, const Eigen::VectorXcd& roots, Tally& t) {
@@ -199,12 +210,7 @@ TEST_CASE("fast_metelitsyn (2.7) invariant on 1000 random models (250 under sani
     if (std::abs(max_real(f.roots)) < 1e-9) continue;
     check_implications(m, f.roots, t);
   }
-  INFO(t.str());
-  CHECK(t.cases > trials * 95 / 100);
-  CHECK(t.stable > trials / 10);
-  CHECK(t.cases - t.stable > trials / 20);
-  CHECK(t.matrix > trials / 20);
-  CHECK(t.scalar > trials / 100);
+  check_coverage(t, trials, 20);
 }
 
 TEST_CASE("slow_metelitsyn (2.12) invariant on 1000 random models (250 under sanitizers): never "
@@ -230,12 +236,7 @@ TEST_CASE("slow_metelitsyn (2.12) invariant on 1000 random models (250 under san
     check_implications(m, s.roots, t);
     CHECK((max_real(m.roots) < 0) == (max_real(s.roots) < 0));
   }
-  INFO(t.str());
-  CHECK(t.cases > trials * 95 / 100);
-  CHECK(t.stable > trials / 10);
-  CHECK(t.cases - t.stable > trials / 25);
-  CHECK(t.matrix > trials / 20);
-  CHECK(t.scalar > trials / 100);
+  check_coverage(t, trials, 25);
 }
 
 TEST_CASE("Metelitsyn invariants: (2.7) unchanged under C, B -> λ²C, λB, and ρ of (2.12) "

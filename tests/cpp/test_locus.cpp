@@ -1190,7 +1190,8 @@ TEST_CASE("root_locus: coarse grids (11 to 401 points, increasing and decreasing
 }
 
 TEST_CASE("root_locus: a grid step that cannot be certified at the minimum step raises "
-          "NumericalError naming p (MSU hexapod, options.min_step = options.max_step = the span)",
+          "NumericalError naming p (MSU hexapod, options.min_step = options.max_step = the span), "
+          "and so do more internal steps than options.max_points",
           "[locus]") {
   const AffineQep q = msu_family(0.6, 0.162, 0.15);
   LocusOptions o;
@@ -1199,6 +1200,13 @@ TEST_CASE("root_locus: a grid step that cannot be certified at the minimum step 
   CHECK_THROWS_AS(walker::locus::root_locus(q, ps, o), walker::NumericalError);
   CHECK_THROWS_WITH(walker::locus::root_locus(q, ps, o),
                     Catch::Contains("cannot be certified") && Catch::Contains("from p = 0 to p = 100"));
+  // the internal steps are bounded by options.max_points (beyond the grid's own): the 11-point
+  // grid needs some 300 of them, 5 are allowed
+  LocusOptions om;
+  om.max_points = 5;
+  CHECK_THROWS_AS(walker::locus::root_locus(q, ps, om), walker::NumericalError);
+  CHECK_THROWS_WITH(walker::locus::root_locus(q, ps, om),
+                    Catch::Contains("more than 5 internal steps") && Catch::Contains("options.max_points"));
   // the adaptive sweep follows the same rule and counts its steps
   const RootLocus A = walker::locus::root_locus_adaptive(q, 30, 40, 1e-3);
   CHECK(A.internal_steps == A.p.size() - 1);

@@ -348,3 +348,10 @@ def test_root_locus_reports_its_internal_steps_in_repr_and_pickle():
     assert pickle.loads(pickle.dumps(L)).internal_steps == L.internal_steps
     A = locus.root_locus(model, (30.0, 40.0), tol=1e-2)
     assert A.internal_steps == len(A.p) - 1
+
+
+def test_root_locus_grid_needing_more_internal_steps_than_max_points_raises_numerical_error():
+    # the 11-point MSU grid on [0, 100] needs more than 10 internal steps (test above); 5 allowed
+    model = hexapod.build_model(hexapod.msu_hexapod(), 0.162, 0.15)["model"]
+    with pytest.raises(walker.NumericalError, match=r"more than 5 internal steps.*max_points"):
+        locus.root_locus(model, np.linspace(0.0, 100.0, 11), max_points=5)

@@ -37,8 +37,7 @@ template <class = void>
 Eigen::Index real_root_count(const Eigen::VectorXcd& z) {
   Eigen::Index c = 0;
   for (Eigen::Index i = 0; i < z.size(); ++i)
-    if (finite(z[i]) && std::abs(z[i].imag()) <= 1e-10 * std::abs(z[i])) ++c;  // (rounding-split
-                                                                              // real multiples)
+    if (finite(z[i]) && is_real(z[i])) ++c;  // (step_rule.hpp: rounding-split real multiples)
   return c;
 }
 /// (A4): the cubic Hermite interpolant of Re z on a step (end values f0, f1, end slopes times

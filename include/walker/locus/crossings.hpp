@@ -244,7 +244,6 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
     }
   };
   const std::vector<Eigen::Index> same;
-  Eigen::MatrixXd cost;
   for (Eigen::Index i = 0; i + 1 < np; ++i) {
     const double lo = std::min(loc.p[i], loc.p[i + 1]), hi = std::max(loc.p[i], loc.p[i + 1]);
     bool event = detail::real_root_count(Eigen::VectorXcd(loc.roots.row(i).transpose())) !=
@@ -265,16 +264,10 @@ std::vector<Crossing> imaginary_axis_crossings(const Family& qep, const RootLocu
     o.max_step = 0;
     o.initial_step = 0;
     const RootLocus sub = root_locus_adaptive(qep, lo, hi, options.sweep_tol, o);
-    // its branches are the locus' columns: matched at the step's lower end
-    const Eigen::Index r = loc.p[i] <= loc.p[i + 1] ? i : i + 1, N = loc.roots.cols();
-    cost.resize(N, N);
-    for (Eigen::Index c = 0; c < N; ++c)
-      for (Eigen::Index k = 0; k < N; ++k) {
-        const std::complex<double> x = sub.roots(0, k), y = loc.roots(r, c);
-        cost(k, c) = detail::finite(x) && detail::finite(y) ? std::min(std::abs(x - y), 1e9)
-                                                            : (detail::finite(x) == detail::finite(y) ? 0.0 : 1e12);
-      }
-    const std::vector<Eigen::Index> label = linalg::optimal_assignment(cost);
+    // its branches are the locus' columns: matched as multisets at the step's lower end
+    const Eigen::Index r = loc.p[i] <= loc.p[i + 1] ? i : i + 1;
+    const Eigen::VectorXcd z_sub = sub.roots.row(0).transpose(), z_loc = loc.roots.row(r).transpose();
+    const std::vector<Eigen::Index> label = linalg::match_roots(z_sub, z_loc).index;
     for (Eigen::Index k = 0; k + 1 < sub.p.size(); ++k) add_brackets(sub, k, label);
   }
   if (brs.empty()) return {};
