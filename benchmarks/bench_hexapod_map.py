@@ -294,6 +294,33 @@ class _AffineQep:
         return sla.eig(A, self.Bp, right=vectors, check_finite=False, overwrite_a=True)
 
 
+def full_qep(mdl: dict, method: str = "companion") -> "_AffineQep":
+    """The full problem (1.6) in symmetric form (§3), K_s = K0 + k K1, ready per k."""
+    A, L = mdl["A"], mdl["L"]
+    N = L.shape[0]
+    Lt = tr(L)
+    A0, Al, As, G, B0, C, B = (mdl[x] for x in ("A0", "A_leg", "A_star", "G", "B0", "C", "B"))
+    LtA0, LtB0, LtG, LtC = Lt @ A0, Lt @ B0, Lt @ G, Lt @ C
+    Aq = A + (LtA0 @ L).sum(0)
+    Bq = (LtB0 @ L).sum(0)
+    Gq = (LtG @ L).sum(0)
+    Ms = _blocks(Aq, tr(As) - LtA0, As - A0 @ L, Al + A0)
+    Ds = _blocks(Bq, -LtB0, -B0 @ L, B + B0)
+    K0 = _blocks(Gq, -LtG, -G @ L, C + G)
+    K1 = _blocks(np.zeros((6, 6)), -LtC, np.zeros((N, 3, 6)), C)
+    return _AffineQep(Ms, Ds, K0, K1, None, method)
+
+
+def numpy_degree_point(rho: float, h: float, gains=GAINS, stance=SIX) -> Optional[np.ndarray]:
+    """The peer of a stability-degree-only map at one point: the model, then the 48 roots
+    (eigenvalues only) per gain; None outside the workspace."""
+    mdl = numpy_model(rho, h, stance)
+    if mdl is None:
+        return None
+    q = full_qep(mdl)
+    return np.array([-float(np.max(q.solve(float(k), False).real)) for k in gains])
+
+
 class NumpyPoint:
     """Everything at one stance that does not depend on k; .gain(k) does the rest.
     method: "companion" (default, dgeev on the companion matrix) or "pencil" (QZ)."""
@@ -309,13 +336,8 @@ class NumpyPoint:
         Bq = (LtB0 @ L).sum(0)
         Gq = (LtG @ L).sum(0)
         AF = A + (Lt @ As).sum(0)
-        # symmetric form (§3), K_s = K0 + k K1
-        Ms = _blocks(Aq, tr(As) - LtA0, As - A0 @ L, Al + A0)
-        Ds = _blocks(Bq, -LtB0, -B0 @ L, B + B0)
-        K0 = _blocks(Gq, -LtG, -G @ L, C + G)
-        K1 = _blocks(np.zeros((6, 6)), -LtC, np.zeros((N, 3, 6)), C)
-        self.n = Ms.shape[0]
-        self.full = _AffineQep(Ms, Ds, K0, K1, None, method)
+        self.full = full_qep(mdl, method)
+        self.n = self.full.m
         # fast (2.4)/(2.5), C^1 = C, B^1 = B: 𝓝 = N0 + k N1
         m = 3 * N
         self.m = m
@@ -585,6 +607,33 @@ def main(argv: Optional[list[str]] = None) -> int:
             peer[method] = (t_ns / len(sample), t_ns / len(sample) * n_in + t_no, results)
         t_np_point, t_np_map, results = peer[args.methods[0]]
 
+        # the stability degree alone: walker outputs=["stability_degree"] against the peer that
+        # builds the model and solves only the 48 roots per gain (same sample, scaled)
+        def run_degree(threads: int):
+            return hexapod.stability_map(machine, reach, depth, gains=list(GAINS), threads=threads,
+                                         outputs=["stability_degree"])
+
+        deg1 = run_degree(1)
+        t_d1 = median_time(lambda: run_degree(1), repeat=args.repeat)
+        deg_results: dict = {}
+
+        def peer_degree_sample() -> None:
+            for i, j in sample:
+                deg_results[(i, j)] = numpy_degree_point(reach[j], depth[i])
+
+        def peer_degree_outside() -> None:
+            for i, j in outside:
+                numpy_degree_point(reach[j], depth[i])
+
+        t_dns = median_time(peer_degree_sample, repeat=1 if args.numpy_full else args.repeat,
+                            min_time=0.0)
+        t_dno = median_time(peer_degree_outside, repeat=args.repeat) if len(outside) else 0.0
+        t_np_deg_map = t_dns / len(sample) * n_in + t_dno
+        deg_diff = max(float(np.max(np.abs(np.asarray(deg1.stability_degree)[:, i, j] - v)
+                                    / (1 + np.abs(v)))) for (i, j), v in deg_results.items())
+        deg_same = np.array_equal(np.asarray(deg1.stability_degree), np.asarray(res1.stability_degree),
+                                  equal_nan=True)
+
         pairs = []
         for (i, j), d in results.items():
             wv = {f: np.asarray(getattr(res1, f), dtype=float)[:, i, j]
@@ -626,6 +675,10 @@ def main(argv: Optional[list[str]] = None) -> int:
         for method, (tp, tm, _) in peer.items():
             out.append(f"| numpy/scipy peer, roots by {PEER_LABEL[method]}{est} | {fmt(tp)} | "
                        f"{fmt(tm)} |")
+        out.append(f"| walker stability_map(outputs=['stability_degree']), threads=1 | "
+                   f"{fmt(t_d1 / n_in)} | {fmt(t_d1)} |")
+        out.append(f"| numpy/scipy peer, stability degree only (model + 48 eigenvalues per gain)"
+                   f"{est} | {fmt(t_dns / len(sample))} | {fmt(t_np_deg_map)} |")
         out.append("")
         r1 = t_np_map / t_w1
         r2 = t_w1 / t_w2
@@ -638,6 +691,14 @@ def main(argv: Optional[list[str]] = None) -> int:
                    f"{'yes' if r1 >= 10 else 'no'} |")
         out.append(f"| walker threads=1 / walker threads=2 | ≥ 1.8 | {r2:.2f} | "
                    f"{'yes' if r2 >= 1.8 else 'no'} |")
+        r_deg = t_np_deg_map / t_d1
+        out.append(f"| stability degree only: peer / walker threads=1 (whole map) | (none) | "
+                   f"{r_deg:.2f} | |")
+        out.append("")
+        out.append(f"Stability degree only: walker's values equal the full map's bit for bit: "
+                   f"{'yes' if deg_same else 'NO'}; against the peer's at the sample points: max "
+                   f"rel. diff {deg_diff:.1e}. The full map costs {t_w1 / t_d1:.2f}x the "
+                   f"degree-only map.")
         out.append("")
         mism = int(np.sum(ws != mask))
         out.append(f"Cross-check: workspace masks differ at {mism} of {n_all} points; "

@@ -1,5 +1,5 @@
 """Type stubs of walker.hexapod."""
-from typing import Any, Callable, Dict, List, Literal, Optional, Sequence
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -528,11 +528,13 @@ class StabilityMap:
     fast_exact: npt.NDArray[np.float64]
     slow_exact: npt.NDArray[np.float64]
     Ps_min_eig: npt.NDArray[np.float64]
+    outputs: Tuple[str, ...]
     failed_points: int
 
 def stability_map(machine: PhysicalHexapod, reach: npt.ArrayLike, depth: npt.ArrayLike, *,
                   gains: Sequence[float] = ..., stance_legs: Optional[Sequence[int]] = ...,
                   threads: int = ..., length_unit: Optional[float] = ...,
+                  outputs: Union[None, str, Sequence[str]] = ...,
                   progress: Optional[Callable[[int, int], None]] = ...) -> StabilityMap: ...
 def workspace_grid(machine: PhysicalHexapod, n_reach: int = ..., n_depth: int = ...,
                    margin: float = ...) -> tuple[_FloatArray, _FloatArray]: ...

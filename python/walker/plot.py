@@ -46,6 +46,7 @@ __all__ = [
     "periodic_dependence",
     "frequency_responses",
     "stability_maps",
+    "stability_map_outputs",
     "root_locus",
     "stance_boundary",
     "transient",
@@ -545,6 +546,20 @@ def _map_field(fn: str, m: Any, gain_index: int, color: str) -> np.ndarray:
     return np.where(m.workspace == 1, np.asarray(getattr(m, color))[gain_index], np.nan)
 
 
+# what stability_maps() draws besides the colour: the boundaries of (2.7), (2.12) and (2.10)
+_MAP_CONTOURS = (("fast_rho", 1.0, "tab:red", "(2.7) holds"),
+                 ("slow_rho_scalar", 1.0, "tab:orange", "(2.12) scalar holds"),
+                 ("slow_degree", 0.0, "tab:cyan", "(2.10) stable"))
+
+
+def stability_map_outputs(color: str = "fast_degree") -> Tuple[str, ...]:
+    """The outputs of :func:`walker.hexapod.stability_map` that :func:`stability_maps` reads
+    with this `color`: pass them as ``outputs=`` to compute nothing else."""
+    if color not in _MAP_COLOURS:
+        raise _bad("stability_map_outputs", "color", f"must be one of {', '.join(_MAP_COLOURS)}, got {color!r}")
+    return tuple(dict.fromkeys((color,) + tuple(c[0] for c in _MAP_CONTOURS)))
+
+
 @_styled
 def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "fast_degree",
                    l2: Optional[float] = None, title: Optional[str] = None) -> Any:
@@ -558,7 +573,8 @@ def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "f
     where (2.7) (matrix form, ρ < 1), (2.12) (printed scalar form) hold and where (2.10) is
     stable (δ = 0). Axes: reach ρ and depth h of the foot in units of `l2` (default each
     map's shank length l2). The colour range runs from the 3rd percentile (a root of (2.10)
-    through infinity, §4.2, gives huge negative δ). Returns the Figure (the filled values:
+    through infinity, §4.2, gives huge negative δ). The maps need the outputs
+    :func:`stability_map_outputs` (`color`) names. Returns the Figure (the filled values:
     each axes' first QuadMesh)."""
     from matplotlib.lines import Line2D
 
@@ -585,9 +601,7 @@ def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "f
         ax.grid(False)
         ax.contour(R, H, ws.astype(float), levels=[0.5], colors="k", linewidths=1.5)
         handles = [Line2D([], [], color="k", lw=1.5, label="workspace")]
-        for field, level, colour, name in (("fast_rho", 1.0, "tab:red", "(2.7) holds"),
-                                           ("slow_rho_scalar", 1.0, "tab:orange", "(2.12) scalar holds"),
-                                           ("slow_degree", 0.0, "tab:cyan", "(2.10) stable")):
+        for field, level, colour, name in _MAP_CONTOURS:
             z = np.where(ws, np.asarray(getattr(m, field))[gain_index], np.nan)
             if np.any(np.isfinite(z)) and np.nanmax(z) > level > np.nanmin(z):
                 ax.contour(R, H, z, levels=[level], colors=colour, linewidths=1.2, linestyles="--")

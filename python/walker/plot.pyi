@@ -15,6 +15,7 @@ __all__ = [
     "periodic_dependence",
     "frequency_responses",
     "stability_maps",
+    "stability_map_outputs",
     "root_locus",
     "stance_boundary",
     "transient",
@@ -52,6 +53,7 @@ def frequency_responses(
     mode: Optional[int] = ...,
     title: Optional[str] = ...,
 ) -> Figure: ...
+def stability_map_outputs(color: str = ...) -> Tuple[str, ...]: ...
 def stability_maps(
     maps: Mapping[str, StabilityMap], gain_index: int = ..., color: str = ...,
     l2: Optional[float] = ..., title: Optional[str] = ...

@@ -64,6 +64,80 @@ py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& v) {
   return out;
 }
 
+// The names of StabilityMap's per-gain arrays and the MapOutputs flag that computes each
+// (fast_rho and fast_rho_scalar come from one computation, as slow_rho and slow_rho_scalar).
+struct MapArray {
+  const char* name;
+  bool wh::MapOutputs::*flag;
+  std::vector<Eigen::MatrixXd> wh::StabilityMap::*data;
+  const char* doc;
+};
+constexpr MapArray kMapArrays[] = {
+    {"stability_degree", &wh::MapOutputs::stability_degree, &wh::StabilityMap::stability_degree,
+     "(gains, depth, reach): delta of the full system (1.6) [1/s] (> 0: stable)."},
+    {"fast_degree", &wh::MapOutputs::fast_degree, &wh::StabilityMap::fast_degree,
+     "(gains, depth, reach): -max Re w of the fast problem (2.4) [1/s]."},
+    {"slow_degree", &wh::MapOutputs::slow_degree, &wh::StabilityMap::slow_degree,
+     "(gains, depth, reach): -max Re z of the slow problem (2.10) [1/s] (finite roots)."},
+    {"fast_rho", &wh::MapOutputs::fast_rho, &wh::StabilityMap::fast_rho,
+     "(gains, depth, reach): rho of the fast condition (2.7), matrix form (> 1: holds)."},
+    {"fast_rho_scalar", &wh::MapOutputs::fast_rho, &wh::StabilityMap::fast_rho_scalar,
+     "(gains, depth, reach): rho_scalar of (2.7) (> 1: holds)."},
+    {"slow_rho", &wh::MapOutputs::slow_rho, &wh::StabilityMap::slow_rho,
+     "(gains, depth, reach): rho of the slow condition (2.12) with ell (> 1: holds)."},
+    {"slow_rho_scalar", &wh::MapOutputs::slow_rho, &wh::StabilityMap::slow_rho_scalar,
+     "(gains, depth, reach): rho_scalar of (2.12) (> 1: holds)."},
+    {"fast_exact", &wh::MapOutputs::fast_exact, &wh::StabilityMap::fast_exact,
+     "(gains, depth, reach): 1 where every eigenvector passes b^2 p > e^2 a for (2.7)."},
+    {"slow_exact", &wh::MapOutputs::slow_exact, &wh::StabilityMap::slow_exact,
+     "(gains, depth, reach): the same exact test for (2.12)."},
+    {"Ps_min_eig", &wh::MapOutputs::Ps_min_eig, &wh::StabilityMap::Ps_min_eig,
+     "(gains, depth, reach): lambda_min sym(A_q + k A_F) (scaled by ell)."}};
+
+std::string map_array_names() {
+  std::string all;
+  for (const MapArray& a : kMapArrays) all += std::string(all.empty() ? "" : ", ") + a.name;
+  return all;
+}
+
+/// outputs=None: everything; else a sequence of array names (a single name is taken as one).
+wh::MapOutputs map_outputs(py::handle obj, const char* where) {
+  if (obj.is_none()) return {};
+  wh::MapOutputs o = wh::MapOutputs::none();
+  std::vector<py::handle> items;
+  if (py::isinstance<py::str>(obj)) {
+    items.push_back(obj);
+  } else {
+    as_sequence(obj, where, "outputs", "output names");
+    for (py::handle h : obj) items.push_back(h);
+  }
+  require(!items.empty(), arg_context(where, "outputs"), "is empty (None computes every output; names: ",
+          map_array_names(), ")");
+  for (py::handle h : items) {
+    require(py::isinstance<py::str>(h), arg_context(where, "outputs"), "entries must be output names (",
+            map_array_names(), "), got a ", std::string(py::str(py::type::handle_of(h).attr("__name__"))));
+    const std::string name = h.cast<std::string>();
+    bool found = false;
+    for (const MapArray& a : kMapArrays)
+      if (name == a.name) {
+        o.*(a.flag) = true;
+        found = true;
+      }
+    require(found, arg_context(where, "outputs"), "unknown output '", name, "' (names: ", map_array_names(), ")");
+  }
+  return o;
+}
+
+/// The per-gain array `name` of a map, or AttributeError naming the outputs argument when it was
+/// not computed.
+py::array_t<double> map_array(const wh::StabilityMap& s, const MapArray& a) {
+  if (!(s.outputs.*(a.flag)))
+    throw py::attribute_error(std::string("StabilityMap.") + a.name +
+                              " was not computed: stability_map(..., outputs=[...]) did not ask for '" +
+                              a.name + "' (see StabilityMap.outputs)");
+  return stack(s.*(a.data));
+}
+
 py::dict stance_dict(const wh::LegStance& s) {
   py::dict d;
   d["reach"] = s.reach;
@@ -275,10 +349,10 @@ void bind_hexapod_physical(py::module_& m) {
       "machine: PhysicalHexapod; reach, depth [m] (§6.2); stance_legs: 0-based indices of the legs on the "
       "ground (None: all). The matrices follow §6.3-§6.4.");
 
-  py::class_<wh::StabilityMap>(m, "StabilityMap",
+  py::class_<wh::StabilityMap> map_cls(m, "StabilityMap",
                                "A stability map over reach × depth: per-gain arrays of shape (gains, depth, "
-                               "reach), NaN outside the workspace; distances in units of l2.")
-      .def_property_readonly("reach", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.reach); },
+                               "reach), NaN outside the workspace; distances in units of l2.");
+  map_cls.def_property_readonly("reach", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.reach); },
                              "Reach axis of the grid [m].")
       .def_property_readonly("depth", [](const wh::StabilityMap& s) { return Eigen::VectorXd(s.depth); },
                              "Depth axis of the grid [m].")
@@ -291,28 +365,18 @@ void bind_hexapod_physical(py::module_& m) {
                              "(depth, reach): distance of the foot to the joint-1 axis / l2 (minimum over legs).")
       .def_property_readonly("d_out", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_out); },
                              "(depth, reach): (l1 + l2 - s) / l2, the distance to the stretched knee (minimum over legs).")
-      .def_property_readonly("d_in", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_in); },
-                             "(depth, reach): (s - |l1 - l2|) / l2, the distance to the folded knee (minimum over legs).")
-      .def_property_readonly("stability_degree", [](const wh::StabilityMap& s) { return stack(s.stability_degree); },
-                             "(gains, depth, reach): delta of the full system (1.6) [1/s] (> 0: stable).")
-      .def_property_readonly("fast_degree", [](const wh::StabilityMap& s) { return stack(s.fast_degree); },
-                             "(gains, depth, reach): -max Re w of the fast problem (2.4) [1/s].")
-      .def_property_readonly("slow_degree", [](const wh::StabilityMap& s) { return stack(s.slow_degree); },
-                             "(gains, depth, reach): -max Re z of the slow problem (2.10) [1/s] (finite roots).")
-      .def_property_readonly("fast_rho", [](const wh::StabilityMap& s) { return stack(s.fast_rho); },
-                             "(gains, depth, reach): rho of the fast condition (2.7), matrix form (> 1: holds).")
-      .def_property_readonly("fast_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.fast_rho_scalar); },
-                             "(gains, depth, reach): rho_scalar of (2.7) (> 1: holds).")
-      .def_property_readonly("slow_rho", [](const wh::StabilityMap& s) { return stack(s.slow_rho); },
-                             "(gains, depth, reach): rho of the slow condition (2.12) with ell (> 1: holds).")
-      .def_property_readonly("slow_rho_scalar", [](const wh::StabilityMap& s) { return stack(s.slow_rho_scalar); },
-                             "(gains, depth, reach): rho_scalar of (2.12) (> 1: holds).")
-      .def_property_readonly("fast_exact", [](const wh::StabilityMap& s) { return stack(s.fast_exact); },
-                             "(gains, depth, reach): 1 where every eigenvector passes b^2 p > e^2 a for (2.7).")
-      .def_property_readonly("slow_exact", [](const wh::StabilityMap& s) { return stack(s.slow_exact); },
-                             "(gains, depth, reach): the same exact test for (2.12).")
-      .def_property_readonly("Ps_min_eig", [](const wh::StabilityMap& s) { return stack(s.Ps_min_eig); },
-                             "(gains, depth, reach): lambda_min sym(A_q + k A_F) (scaled by ell).")
+      ;
+  map_cls.def_property_readonly("d_in", [](const wh::StabilityMap& s) { return Eigen::MatrixXd(s.d_in); },
+                             "(depth, reach): (s - |l1 - l2|) / l2, the distance to the folded knee (minimum over legs).");
+  for (const MapArray& a : kMapArrays)  // the per-gain arrays (AttributeError when not computed)
+    map_cls.def_property_readonly(a.name, [a](const wh::StabilityMap& s) { return map_array(s, a); }, a.doc);
+  map_cls
+      .def_property_readonly("outputs", [](const wh::StabilityMap& s) {
+        py::list names;
+        for (const MapArray& a : kMapArrays)
+          if (s.outputs.*(a.flag)) names.append(a.name);
+        return py::tuple(names);
+      }, "The names of the per-gain arrays computed (stability_map's outputs); the others raise AttributeError.")
       .def_readonly("failed_points", &wh::StabilityMap::failed_points,
                     "Grid points inside the workspace where an analysis failed (their entries are NaN).")
       .def("__repr__", [](const wh::StabilityMap& s) {
@@ -327,9 +391,10 @@ void bind_hexapod_physical(py::module_& m) {
   m.def(
       "stability_map",
       [](const wh::PhysicalHexapod& h, py::handle reach, py::handle depth, py::handle gains,
-         py::handle stance_legs, int threads, py::handle length_unit, py::object progress) {
+         py::handle stance_legs, int threads, py::handle length_unit, py::handle outputs, py::object progress) {
         constexpr const char* w = "stability_map";
         wh::StabilityMapOptions o;
+        o.outputs = map_outputs(outputs, w);
         as_sequence(gains, w, "gains", "gains k");  // a list, tuple or 1-d array (not a 0-d array)
         const Eigen::VectorXd g = as_vector(gains, w, "gains");
         o.gains.assign(g.data(), g.data() + g.size());
@@ -349,7 +414,7 @@ void bind_hexapod_physical(py::module_& m) {
       },
       py::arg("machine"), py::arg("reach"), py::arg("depth"), py::kw_only(), py::arg_v("gains", py::make_tuple(40.0), "(40.0,)"),
       py::arg("stance_legs") = py::none(), py::arg("threads") = 0, py::arg("length_unit") = py::none(),
-      py::arg("progress") = py::none(),
+      py::arg("outputs") = py::none(), py::arg("progress") = py::none(),
       "Stability map (§6.5) over the grid reach × depth for each gain: the full system's stability "
       "degree, the reduced fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar "
       "forms, and the exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular "
@@ -357,7 +422,10 @@ void bind_hexapod_physical(py::module_& m) {
       "thread (Ctrl-C cancels).\n\n"
       "machine: PhysicalHexapod; reach, depth: 1-D grid axes [m]; gains: the gains k; stance_legs: 0-based "
       "legs on the ground (None: all); threads: worker threads (0: all cores); length_unit: ell of (2.12) [m] "
-      "(None: the machine's). Returns a StabilityMap.");
+      "(None: the machine's); outputs: the names of the arrays to compute (None: all of stability_degree, "
+      "fast_degree, slow_degree, fast_rho, fast_rho_scalar, slow_rho, slow_rho_scalar, fast_exact, slow_exact, "
+      "Ps_min_eig), e.g. ['stability_degree'] alone solves one eigenvalues-only QEP per point and gain. "
+      "Returns a StabilityMap (its outputs attribute lists what was computed).");
 }
 
 }  // namespace walker::bindings

@@ -93,3 +93,40 @@ def test_cli_plot_maps_writes_a_png(tmp_path):
                        capture_output=True, text=True, check=True)
     assert out.stat().st_size > 10_000
     assert "figure written" in r.stderr and "fast_degree from" in r.stdout   # (no progress bar off a terminal)
+
+
+def test_stability_map_outputs_compute_only_what_is_asked_and_equal_the_full_map():
+    """Invariant: an output computed alone (or with another) equals the full map's bit for bit;
+    what was not asked for raises AttributeError naming the outputs argument."""
+    names = ("stability_degree", "fast_degree", "slow_degree", "fast_rho", "fast_rho_scalar", "slow_rho",
+             "slow_rho_scalar", "fast_exact", "slow_exact", "Ps_min_eig")
+    for machine, stance in ((hexapod.msu_hexapod(), None),
+                            (hexapod.msu_hexapod(knee="down", sensor="joints", tau=1e-3), [0, 3, 4])):
+        reach, depth = small_grid(5)
+        gains = [0.0, 200.0]
+        full = hexapod.stability_map(machine, reach, depth, gains=gains, stance_legs=stance, threads=2)
+        assert full.outputs == names
+        for asked in (["stability_degree"], "fast_degree", ["fast_rho_scalar"], ["slow_exact", "Ps_min_eig"],
+                      ("fast_exact", "slow_degree")):
+            part = hexapod.stability_map(machine, reach, depth, gains=gains, stance_legs=stance, threads=1,
+                                         outputs=asked)
+            want = {asked} if isinstance(asked, str) else set(asked)
+            want |= {"fast_rho", "fast_rho_scalar"} if want & {"fast_rho", "fast_rho_scalar"} else set()
+            want |= {"slow_rho", "slow_rho_scalar"} if want & {"slow_rho", "slow_rho_scalar"} else set()
+            assert set(part.outputs) == want
+            np.testing.assert_array_equal(part.workspace, full.workspace)
+            for n in names:
+                if n in want:
+                    np.testing.assert_array_equal(getattr(part, n), getattr(full, n))
+                else:
+                    assert not hasattr(part, n)
+                    with pytest.raises(AttributeError, match=f"{n} was not computed.*outputs"):
+                        getattr(part, n)
+
+
+def test_stability_map_outputs_bad_names_raise_named_errors():
+    m = hexapod.msu_hexapod()
+    for bad, msg in ((["stability"], "unknown output 'stability'"), ([], "outputs.*empty"), ([1], "outputs.*names"),
+                     (3, "outputs")):
+        with pytest.raises(walker.InvalidArgumentError, match=msg):
+            hexapod.stability_map(m, [0.1], [0.1], outputs=bad)

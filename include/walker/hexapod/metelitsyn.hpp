@@ -102,6 +102,9 @@ class BasicMetelitsynWorkspace {
 
   Index size() const { return n_; }
   bool exact_test() const { return exact_; }
+  /// The roots of det(𝒜 w² + ℬ w + 𝒫) = 0 (QEP order) solved by the exact test of the last
+  /// evaluate() or margins(); meaningful only with exact_test.
+  const Eigen::VectorXcd& roots() const { return qep_.result().values; }
 
   /// The bounds for (𝒜, ℬ, 𝒫) = (Acal, Bcal, Pcal), each n x n (DimensionError otherwise).
   MetelitsynBounds evaluate(const MatrixRef& Acal, const MatrixRef& Bcal, const MatrixRef& Pcal);

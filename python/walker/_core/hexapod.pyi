@@ -1025,6 +1025,11 @@ class StabilityMap:
         The length unit ell used by (2.12) [m].
         """
     @property
+    def outputs(self) -> tuple:
+        """
+        The names of the per-gain arrays computed (stability_map's outputs); the others raise AttributeError.
+        """
+    @property
     def reach(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Reach axis of the grid [m].
@@ -1234,9 +1239,9 @@ def stability_degree_asymptote(leg: IsotropicLeg, Mn: typing.SupportsFloat | typ
     Leading term of (3.7) for large k: (c beta0 + gamma beta) / (2 k c Mn) [1/s], for the
     IsotropicLeg leg, modal mass Mn [kg] and gain k > 0.
     """
-def stability_map(machine: PhysicalHexapod, reach: typing.Any, depth: typing.Any, *, gains: typing.Any = (40.0,), stance_legs: typing.Any = None, threads: typing.SupportsInt | typing.SupportsIndex = 0, length_unit: typing.Any = None, progress: typing.Any = None) -> StabilityMap:
+def stability_map(machine: PhysicalHexapod, reach: typing.Any, depth: typing.Any, *, gains: typing.Any = (40.0,), stance_legs: typing.Any = None, threads: typing.SupportsInt | typing.SupportsIndex = 0, length_unit: typing.Any = None, outputs: typing.Any = None, progress: typing.Any = None) -> StabilityMap:
     """
     Stability map (§6.5) over the grid reach × depth for each gain: the full system's stability degree, the reduced fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar forms, and the exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular sets. Runs in C++ threads with the GIL released; progress(done, total) is called from the calling thread (Ctrl-C cancels).
     
-    machine: PhysicalHexapod; reach, depth: 1-D grid axes [m]; gains: the gains k; stance_legs: 0-based legs on the ground (None: all); threads: worker threads (0: all cores); length_unit: ell of (2.12) [m] (None: the machine's). Returns a StabilityMap.
+    machine: PhysicalHexapod; reach, depth: 1-D grid axes [m]; gains: the gains k; stance_legs: 0-based legs on the ground (None: all); threads: worker threads (0: all cores); length_unit: ell of (2.12) [m] (None: the machine's); outputs: the names of the arrays to compute (None: all of stability_degree, fast_degree, slow_degree, fast_rho, fast_rho_scalar, slow_rho, slow_rho_scalar, fast_exact, slow_exact, Ps_min_eig), e.g. ['stability_degree'] alone solves one eigenvalues-only QEP per point and gain. Returns a StabilityMap (its outputs attribute lists what was computed).
     """

@@ -195,9 +195,11 @@ def cmd_map(args: argparse.Namespace) -> int:
     if args.threads < 0:
         raise CliError(f"--threads: must be >= 0 (0: all cores), got {args.threads}")
     with Progress("stability map", total=reach.size * depth.size, unit="pt") as bar:
+        # only what the table and the figure show (MAP_FIELDS covers every colour and contour
+        # of plot.stability_maps): no exact per-eigenvector tests
         maps = hexapod.stability_map(loaded.machine, reach, depth, gains=[float(k) for k in ks],
                                      stance_legs=loaded.stance_legs, threads=args.threads,
-                                     progress=bar.points())
+                                     outputs=MAP_FIELDS, progress=bar.points())
     ws = np.asarray(maps.workspace) == 1
     table = Table(["k"] + MAP_COLUMNS,
                   meta=dict(model=loaded.name, gains=[float(k) for k in ks], l2_m=maps.l2,

@@ -41,7 +41,9 @@ def cmd_plot_maps(args: argparse.Namespace) -> int:
         reach, depth = hexapod.workspace_grid(machine, args.grid, args.grid)
         with Progress(f"map ({sensor}, k = {args.k:g})", total=args.grid * args.grid, unit="pt") as bar:
             variants[sensor] = hexapod.stability_map(machine, reach, depth, gains=[args.k], stance_legs=stance,
-                                                     threads=args.threads, progress=bar.points())
+                                                     threads=args.threads,
+                                                     outputs=plot.stability_map_outputs(args.color),
+                                                     progress=bar.points())
     fig = plot.stability_maps(variants, title=f"{args.stance} stance, τ = {args.tau:g} s, knee {args.knee}",
                               color=args.color)
     for name, m in variants.items():

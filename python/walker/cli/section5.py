@@ -72,9 +72,15 @@ def fast_region_maps(maps: Dict[str, object], label: str) -> Dict[str, "hexapod.
     return {k.split("|")[1]: v for k, v in maps.items() if k.startswith(head)}
 
 
+# what the claims below and the report's map figures read (not the exact test of (2.7), not
+# λmin sym P_s)
+MAP_OUTPUTS = ("stability_degree", "fast_degree", "slow_degree", "fast_rho", "slow_rho", "slow_rho_scalar",
+               "slow_exact")
+
+
 def _maps(machine, reach, depth, gains, stance, progress=None, length_unit=None):
     return hexapod.stability_map(machine, reach, depth, gains=list(gains), stance_legs=list(stance),
-                                 length_unit=length_unit, progress=progress)
+                                 length_unit=length_unit, outputs=MAP_OUTPUTS, progress=progress)
 
 
 def claims(n: int = 24, progress: Optional[Callable[[str], None]] = None) -> Tuple[List[Claim], Dict[str, object]]:
