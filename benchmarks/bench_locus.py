@@ -28,8 +28,10 @@ walker.locus.gain_family).
    (still affine in k: locus.AffineQep(M, D - 2 sigma M, K0 - sigma D + sigma^2 M, K1=K1)), whose
    roots are those of the model plus sigma: its imaginary-axis crossings are the gains where a
    branch of the physical locus has decay rate exactly sigma (Re z = -sigma).
-   walker: locus.root_locus(family, (0, 1000), tol=TOL) + locus.imaginary_axis_crossings(family,
-   0, 1000, crossing_rtol=1e-10), timed together (threads=1 and 2).
+   walker: L = locus.root_locus(family, (0, 1000), tol=TOL) + locus.imaginary_axis_crossings(
+   family, 0, 1000, crossing_rtol=1e-10, locus=L) (the crossings bracketed on that locus: one
+   sweep), timed together (threads=1 and 2); 2': the crossings with their own bracketing sweep
+   (no locus=, two sweeps), and whether both give the same crossings.
    peer: the dense 10^4-point grid of benchmark 1 on this family (eigvals loop + greedy sort,
    timed for real on this family), then for every sign change of Re on a sorted column (the
    conjugate mirror, both ends Im < 0, skipped as walker does) a bisection in k with scipy
@@ -310,10 +312,10 @@ def main(argv: Optional[list[str]] = None) -> int:
                           L.p.size))
         (e_ours, e_ours_med), n_ours = tried[-1][1], tried[-1][2]
 
-        def ours2(threads: int):
+        def ours2(threads: int):  # one sweep: the crossings bracketed on the locus (locus=L)
             L = locus.root_locus(fam2, (KMIN, KMAX), tol=TOL, threads=threads)
             cr = locus.imaginary_axis_crossings(fam2, KMIN, KMAX, threads=threads,
-                                                crossing_rtol=CROSSING_RTOL)
+                                                crossing_rtol=CROSSING_RTOL, locus=L)
             return L, cr
 
         _, wc1 = ours2(1)
@@ -323,18 +325,23 @@ def main(argv: Optional[list[str]] = None) -> int:
         t_c1 = median_time(lambda: ours2(1), repeat=repeat)
         t_c2 = median_time(lambda: ours2(2), repeat=repeat)
 
-        def ours_one_sweep(threads: int):  # the crossings bracketed on the same locus (locus=L)
+        def ours_two_sweeps(threads: int):  # the crossings' own bracketing sweep (sweep_tol)
             L = locus.root_locus(fam2, (KMIN, KMAX), tol=TOL, threads=threads)
             cr = locus.imaginary_axis_crossings(fam2, KMIN, KMAX, threads=threads,
-                                                crossing_rtol=CROSSING_RTOL, locus=L)
+                                                crossing_rtol=CROSSING_RTOL)
             return L, cr
 
-        _, wc_one = ours_one_sweep(1)
-        one_sweep_same = ([(c["p"], c["multiplicity"]) for c in wc_one]
-                          == [(c["p"], c["multiplicity"]) for c in wc1])
-        one_sweep_dk = max((abs(a["p"] - b["p"]) / abs(b["p"]) for a, b in zip(wc_one, wc1)),
+        _, wc_two = ours_two_sweeps(1)
+        # the same crossings: the same number, multiplicities and directions, and the gains
+        # within the tolerance both were refined to (each within crossing_rtol of the true one)
+        pscale_c = min(1e-3 * (KMAX - KMIN), 1.0)
+        one_sweep_same = (len(wc_two) == len(wc1) and all(
+            a["multiplicity"] == b["multiplicity"] and a["direction"] == b["direction"]
+            and abs(a["p"] - b["p"]) <= 2 * CROSSING_RTOL * max(abs(b["p"]), pscale_c)
+            for a, b in zip(wc_two, wc1)))
+        one_sweep_dk = max((abs(a["p"] - b["p"]) / abs(b["p"]) for a, b in zip(wc_two, wc1)),
                            default=0.0)
-        t_c1_one = median_time(lambda: ours_one_sweep(1), repeat=repeat)
+        t_c1_two = median_time(lambda: ours_two_sweeps(1), repeat=repeat)
 
         pscale = 1e-3 * (KMAX - KMIN)
         ours_cr = [(c["p"], c["z"], c["multiplicity"]) for c in wc1]
@@ -383,8 +390,9 @@ def main(argv: Optional[list[str]] = None) -> int:
                f"AffineQep(M, D − 2σM, K0 − σD + σ²M, K1 = K1); its imaginary-axis crossings "
                f"are the gains where a branch of the model has Re z = −σ (the unshifted model: "
                f"{len(base_cr)} crossings on [0, 1000] by imaginary_axis_crossings). walker: "
-               f"root_locus(tol={TOL:g}) + imaginary_axis_crossings(crossing_rtol=1e-10, its own "
-               f"bracketing sweep at the default sweep_tol 1e-2); "
+               f"root_locus(tol={TOL:g}) + imaginary_axis_crossings(crossing_rtol=1e-10, locus=L: "
+               f"bracketed on that locus, one sweep; 2': with its own bracketing sweep at the "
+               f"default sweep_tol 1e-2); "
                f"peer: the {N_GRID}-point grid on this family ({fmt(t_p2_grid)}, measured) + "
                f"{n_bis} eigvals in bisections of the sign changes ({fmt(t_p2_bis)}, measured)")
     out.append(f"- locus accuracy (max over branches, then max / median over {len(kc)} random "
@@ -413,12 +421,14 @@ def main(argv: Optional[list[str]] = None) -> int:
         f"1e-10, threads=1", t_c1, t_p2, TARGET_CROSS)
     row(f"2. locus (tol {TOL:g}, acc. {e_ours:.1e} vs peer {e_peer:.1e}) + all crossings to "
         f"1e-10, threads=2", t_c2, t_p2, TARGET_CROSS)
-    row(f"2'. same, crossings bracketed on that locus (locus=L, one sweep), threads=1",
-        t_c1_one, t_p2, TARGET_CROSS)
+    row(f"2'. same, crossings with their own bracketing sweep (two sweeps), threads=1",
+        t_c1_two, t_p2, TARGET_CROSS)
     out.append("")
-    out.append(f"One-sweep crossings (2'): {len(wc_one)} found, "
-               + ("the same set as 2" if one_sweep_same else "NOT the same set as 2")
-               + f" (max |Δk|/k {one_sweep_dk:.1e} over the pairs in order).")
+    out.append(f"Crossings bracketed on the locus (2) and by their own sweep (2'): {len(wc1)} and "
+               f"{len(wc_two)} found, "
+               + ("the same crossings" if one_sweep_same else "NOT the same crossings")
+               + f" (multiplicities and directions equal, gains within 2 × crossing_rtol; max "
+                 f"|Δk|/k {one_sweep_dk:.1e} over the pairs in order).")
     out.append("")
     n_o = sum(c[2] for c in ours_cr)
     n_p = sum(c[2] for c in peer_cr)

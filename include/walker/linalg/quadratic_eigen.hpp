@@ -61,10 +61,14 @@
 //    returns the Schur basis vector Z^T e_i (not an eigenvector: backward error ~1e15 eps
 //    before, <= 3 eps after). The eigenvalues are never changed by the vector computation
 //    (a sweep with and without vectors sees the same roots).
-//  * Left (QepOptions::left_eigenvectors): inverse iteration on Q(z)^H (2 steps, a third if
-//    the backward error is still above 64 eps), started from conj(x) (which is the answer
-//    for symmetric M, D, K) or a fixed vector when right vectors are not computed.
-//    Infinite eigenvalues: left null vector of M.
+//  * Left (QepOptions::left_eigenvectors): with right vectors on the companion path, from the
+//    same eigendecomposition C P = P Λ: the rows of P^{-1} are the companion's left vectors,
+//    and the bottom half w₂ of one gives y = M^{-T} w₂ (one LU of P, one transposed solve per
+//    vector; about a fifth of the cost of inverse iteration at n = 24). A vector whose backward
+//    error is above 64 eps (ill-conditioned P: near-multiple eigenvalues) and every other case
+//    take inverse iteration on Q(z)^H (2 steps, a third if the backward error is still above
+//    64 eps), started from conj(x) (which is the answer for symmetric M, D, K) or a fixed
+//    vector when right vectors are not computed. Infinite eigenvalues: left null vector of M.
 //  * Columns have unit 2-norm and the phase that makes their largest-modulus entry real
 //    positive; the columns of a conjugate pair are exact conjugates.
 //  * Multiple eigenvalues: right vectors of a semisimple multiple eigenvalue come from the
@@ -477,6 +481,10 @@ class BasicQuadraticEigenSolver {
     Qc_.resize(n, n);
     LUc_.resize(n, n);
     luc_.emplace(n);
+    plu_.emplace(2 * n);
+    pu_.resize(2 * n);
+    pv_.resize(2 * n);
+    ps_.resize(2 * n);
   }
 
   // out = A x (transpose: A^T x) for real A and complex x, through the real/imag parts.
@@ -522,6 +530,50 @@ class BasicQuadraticEigenSolver {
     }
     if (den == 0) return num == 0 ? 0.0 : kInf;
     return num / den;
+  }
+
+  // x <- A^{-T} x for the real LU P A = L U (A^T = U^T L^T P): x real, `tmp` scratch.
+  static void solve_transposed(const Eigen::PartialPivLU<Mat>& lu, Vec& x, Vec& tmp) {
+    lu.matrixLU().template triangularView<Eigen::Upper>().transpose().solveInPlace(x);
+    lu.matrixLU().template triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
+    tmp.noalias() = lu.permutationP().transpose() * x;
+    x = tmp;
+  }
+
+  // The left eigenvector of finite eigenvalue raw_[r] from the companion's eigendecomposition,
+  // into y_ (unit norm); false if it is not accurate (backward error above
+  // kQepRefineBackwardError) or not finite. With C P = P Λ (P the real pseudo-eigenvectors of
+  // the balanced companion, Λ block diagonal), the rows of P^{-1} are left (pseudo-)vectors:
+  // rows u, v of a pair (a ± ib) give w^H = u ∓ i v, and w^H C = ζ w^H for the scaled companion
+  // [[0, E], [-M^{-1}K/γ², -M^{-1}D/γ]] gives y^H Q(z) = 0 with y = M^{-T} w₂ (w₂ the bottom
+  // half of w, z = γζ). One transposed solve with the LU of P per row and one with the LU of M.
+  bool left_from_companion(int r, Complex z) {
+    const Index n = cap_, N = 2 * n;
+    const double im = es_->eigenvalues()[r].imag();
+    const Index ru = im >= 0 ? r : r - 1;  // the real-part row of the pair (or the real root)
+    auto inverse_row = [&](Index row, Vec& out) {
+      out.setZero();
+      out[row] = 1.0;
+      solve_transposed(*plu_, out, ps_);
+    };
+    inverse_row(ru, pu_);
+    if (im != 0) {
+      inverse_row(ru + 1, pv_);
+    } else {
+      pv_.setZero();
+    }
+    const double sgn = im > 0 ? 1.0 : (im < 0 ? -1.0 : 0.0);
+    // w = conj(w^H)^T: real part u, imaginary part ±v (w^H = u − i v for the +imag member);
+    // the unbalanced row is (row of P^{-1}) / bal; y = M^{-T} w₂ by parts
+    xr_ = pu_.tail(n).cwiseQuotient(bal_.tail(n));
+    xi_ = (sgn * pv_.tail(n)).cwiseQuotient(bal_.tail(n));
+    solve_transposed(*lu_, xr_, tr_);
+    solve_transposed(*lu_, xi_, ti_);
+    y_.real() = xr_;
+    y_.imag() = xi_;
+    if (!normalize(y_)) return false;
+    (void)N;
+    return backward_error(z, false, y_, true) <= kQepRefineBackwardError;
   }
 
   // Complex LU of Q(z) (or of M for an infinite eigenvalue); tiny pivots lifted to eps||Q||.
@@ -623,6 +675,11 @@ class BasicQuadraticEigenSolver {
       result_.condition.resize(N);
     else
       result_.condition.resize(0);
+    // left vectors from the companion's pseudo-eigenvectors (left_from_companion) when the
+    // eigendecomposition computed them; inverse iteration on Q(z)^H otherwise, and for a vector
+    // that is not accurate
+    const bool schur_left = want_left && want_right && method == QepMethod::Companion;
+    if (schur_left) plu_->compute(es_->pseudoEigenvectors());
 
     for (Index k = 0; k < N; ++k) {
       const auto ku = static_cast<std::size_t>(k);
@@ -674,7 +731,10 @@ class BasicQuadraticEigenSolver {
         result_.right.col(k) = x_;
         result_.backward_error[k] = be;
       }
-      if (want_left) {
+      if (want_left && schur_left && !infinite && left_from_companion(r, z)) {
+        normalize_phase(y_);
+        result_.left.col(k) = y_;
+      } else if (want_left) {
         if (!factored) factor(z, infinite);
         if (want_right)
           y_ = x_.conjugate();
@@ -738,6 +798,8 @@ class BasicQuadraticEigenSolver {
   CVec ax_, bx_, cx_, res_, x_, xb_, y_, w_, lin_;
   CMat Qc_, LUc_;
   std::optional<Eigen::PartialPivLU<CMat>> luc_;
+  std::optional<Eigen::PartialPivLU<Mat>> plu_;  // LU of the companion's pseudo-eigenvectors
+  Vec pu_, pv_, ps_;
 };
 
 template <class Lazy>
