@@ -618,13 +618,23 @@ class BasicQuadraticEigenSolver {
   }
   // unit norm, largest-modulus entry real positive
   static void normalize_phase(CVec& x) {
+    // the largest |x_i| by |x_i|² (no hypot per entry); by |x_i| when a square overflows
     Index j = 0;
-    double best = -1;
+    double best2 = -1;
     for (Index i = 0; i < x.size(); ++i)
-      if (std::abs(x[i]) > best) {
-        best = std::abs(x[i]);
+      if (std::norm(x[i]) > best2) {
+        best2 = std::norm(x[i]);
         j = i;
       }
+    if (!(best2 < std::numeric_limits<double>::infinity())) {
+      double b = -1;
+      for (Index i = 0; i < x.size(); ++i)
+        if (std::abs(x[i]) > b) {
+          b = std::abs(x[i]);
+          j = i;
+        }
+    }
+    const double best = std::abs(x[j]);
     if (best > 0) x *= std::conj(x[j]) / best;
     normalize(x);
     x[j] = Complex(x[j].real(), 0.0);

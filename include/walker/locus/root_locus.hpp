@@ -244,8 +244,8 @@ void BasicPointSolver<Lazy>::solve(double p, PointData& out, bool vectors) {
   for (Eigen::Index j = 0; j < N; ++j)  // (T4)
     for (Eigen::Index k = j + 1; k < N; ++k)
       if (finite(out.z[j]) && finite(out.z[k]) &&
-          std::abs(out.z[j] - out.z[k]) <=
-              kMultipleTol * (std::abs(out.z[j]) + std::abs(out.z[k])) + 1e-300) {
+          cabs(out.z[j] - out.z[k]) <=
+              kMultipleTol * (cabs(out.z[j]) + cabs(out.z[k])) + 1e-300) {
         out.multiple[static_cast<std::size_t>(j)] = 1;
         out.multiple[static_cast<std::size_t>(k)] = 1;
       }
@@ -375,7 +375,7 @@ double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>&
   predict_assignment(d.p, zq_);
   double wmax = 0;
   for (Eigen::Index j = 0; j < N; ++j)
-    if (finite(d.z[j])) wmax = std::max(wmax, std::abs(d.z[j]));
+    if (finite(d.z[j])) wmax = std::max(wmax, cabs(d.z[j]));
   const double s0 = 1e-8 * wmax + 1e-300;
   corr_.noalias() = U_.adjoint() * d.U;  // u_bᴴ û_j (unit vectors)
   cost_.resize(N, N);
@@ -385,9 +385,9 @@ double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>&
       const bool fb = finite(zq_[b]);
       const bool vec_ok = !d.multiple[static_cast<std::size_t>(j)] &&
                           age_[static_cast<std::size_t>(b)] <= 1;  // (T5)
-      const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - std::abs(corr_(b, j))) : 0.0;
+      const double vec = vec_ok ? vw_ * std::max(0.0, 1.0 - cabs(corr_(b, j))) : 0.0;
       if (fb && fj) {
-        const double dist = std::abs(d.z[j] - zq_[b]) / (std::abs(zq_[b]) + s0);
+        const double dist = cabs(d.z[j] - zq_[b]) / (cabs(zq_[b]) + s0);
         cost_(b, j) = std::min(dist, kDistCap) + vec;
       } else if (!fb && !fj) {
         cost_(b, j) = vec;
@@ -402,8 +402,8 @@ double BasicTracker<Lazy>::assign(const PointData& d, std::vector<Eigen::Index>&
   for (Eigen::Index b = 0; b < N; ++b) {
     const Complex w = d.z[perm[static_cast<std::size_t>(b)]];
     if (finite(w) && finite(zp_[b])) {
-      err[b] = std::abs(w - zp_[b]);
-      emax = std::max(emax, err[b] / (1.0 + std::abs(w)));
+      err[b] = cabs(w - zp_[b]);
+      emax = std::max(emax, err[b] / (1.0 + cabs(w)));
     } else {
       err[b] = finite(w) == finite(zp_[b]) ? 0.0 : std::numeric_limits<double>::infinity();
       if (!(err[b] == 0)) emax = std::numeric_limits<double>::infinity();
@@ -522,7 +522,7 @@ bool BasicFastStep<Lazy>::try_step(const Eigen::VectorXcd& w, double x,
     Eigen::Index best = -1;
     double d1 = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < N; ++j) {
-      const double dist = std::abs(w[j] - zp);
+      const double dist = cabs(w[j] - zp);
       if (dist < d1) {
         d1 = dist;
         best = j;
@@ -535,9 +535,9 @@ bool BasicFastStep<Lazy>::try_step(const Eigen::VectorXcd& w, double x,
     if (pick < 0) return false;
     used_[static_cast<std::size_t>(pick)] = 1;
     perm[static_cast<std::size_t>(b)] = pick;
-    err[b] = std::abs(w[pick] - zp);
-    radius_[b] = std::abs(zp - zl_[b]);
-    e = std::max(e, err[b] / (1.0 + std::abs(w[pick])));
+    err[b] = cabs(w[pick] - zp);
+    radius_[b] = cabs(zp - zl_[b]);
+    e = std::max(e, err[b] / (1.0 + cabs(w[pick])));
   }
   check = certifier.check(z_[0], zp_, &radius_, w, perm, nullptr, nullptr, false);
   return true;
@@ -552,7 +552,7 @@ void order_like(const Eigen::VectorXcd& z, PointData& d, Eigen::MatrixXd& cost, 
   for (Eigen::Index b = 0; b < N; ++b)
     for (Eigen::Index j = 0; j < N; ++j) {
       const bool fb = finite(z[b]), fj = finite(d.z[j]);
-      cost(b, j) = (fb && fj) ? std::min(std::abs(z[b] - d.z[j]), kDistCap)
+      cost(b, j) = (fb && fj) ? std::min(cabs(z[b] - d.z[j]), kDistCap)
                               : (fb == fj ? 0.0 : kBigCost);
     }
   const std::vector<Eigen::Index> perm = linalg::optimal_assignment(cost);
@@ -674,7 +674,7 @@ void BasicGridSweep<Lazy>::store(RootLocus& L, Eigen::Index row, double p,
   L.slope.row(row) = slope.transpose();
   L.predictor_error.row(row) = err_row_.transpose();
   for (Eigen::Index b = 0; b < N_; ++b) {
-    const double rel = finite(z[b]) ? err_row_[b] / (1.0 + std::abs(z[b])) : err_row_[b];
+    const double rel = finite(z[b]) ? err_row_[b] / (1.0 + cabs(z[b])) : err_row_[b];
     L.max_predictor_error[b] = std::max(L.max_predictor_error[b], rel);
   }
 }

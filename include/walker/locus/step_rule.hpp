@@ -61,15 +61,23 @@ inline constexpr double kAbsFloor = 1e-12;
 
 inline bool finite(const Complex& z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
+/// |z| as sqrt(re² + im²) where the squares neither overflow nor underflow, std::abs (hypot)
+/// elsewhere: the sweeps compare O(N²) root distances per step, and glibc's hypot took a tenth
+/// of a locus sweep's time. Within an ulp or two of std::abs; NaN and ±inf as std::abs.
+inline double cabs(const Complex& z) {
+  const double n = z.real() * z.real() + z.imag() * z.imag();
+  return (n > 1e-280 && n < 1e280) ? std::sqrt(n) : std::abs(z);
+}
+
 /// (Near-)equal roots (T4): |a − b| <= kMultipleTol (|a| + |b|) + floor (floor: kAbsFloor times
 /// the largest root of the point, root_floor()).
 inline bool near_equal(const Complex& a, const Complex& b, double floor = 0) {
-  return std::abs(a - b) <= kMultipleTol * (std::abs(a) + std::abs(b)) + floor + 1e-300;
+  return cabs(a - b) <= kMultipleTol * (cabs(a) + cabs(b)) + floor + 1e-300;
 }
 /// Real for the sweeps (|Im z| <= 1e-10 |z| + floor: rounding-split real multiples count as
 /// real).
 inline bool is_real(const Complex& z, double floor = 0) {
-  return std::abs(z.imag()) <= 1e-10 * std::abs(z) + floor;
+  return std::abs(z.imag()) <= 1e-10 * cabs(z) + floor;
 }
 /// +1 in the open upper half plane, -1 in the open lower one, 0 on the real axis.
 inline int half_plane(const Complex& z, double floor = 0) {
@@ -79,7 +87,7 @@ inline int half_plane(const Complex& z, double floor = 0) {
 inline double root_floor(const Eigen::VectorXcd& z) {
   double m = 0;
   for (Eigen::Index i = 0; i < z.size(); ++i)
-    if (finite(z[i])) m = std::max(m, std::abs(z[i]));
+    if (finite(z[i])) m = std::max(m, cabs(z[i]));
   return kAbsFloor * m;
 }
 
@@ -204,7 +212,7 @@ double BasicCertifier<Lazy>::overlap(const Eigen::MatrixXcd& A, const Eigen::Vec
     if (c != a && near_equal(za[a], za[c], fa)) single_a = false;
   for (Eigen::Index c = 0; c < zb.size() && single_b; ++c)
     if (c != b && near_equal(zb[b], zb[c], fb)) single_b = false;
-  if (single_a && single_b) return std::abs(A.col(a).dot(B.col(b)));  // unit vectors
+  if (single_a && single_b) return cabs(A.col(a).dot(B.col(b)));  // unit vectors
   const Eigen::Index ka = orthonormal_cluster(A, za, fa, a, QA_);
   const Eigen::Index kb = orthonormal_cluster(B, zb, fb, b, QB_);
   // the largest cosine of the principal angles lies between the largest entry of QAᴴ QB and
@@ -212,7 +220,7 @@ double BasicCertifier<Lazy>::overlap(const Eigen::MatrixXcd& A, const Eigen::Vec
   double mx = 0, fro = 0;
   for (Eigen::Index i = 0; i < ka; ++i)
     for (Eigen::Index k = 0; k < kb; ++k) {
-      const double m = std::abs(QA_.col(i).dot(QB_.col(k)));
+      const double m = cabs(QA_.col(i).dot(QB_.col(k)));
       mx = std::max(mx, m);
       fro += m * m;
     }
@@ -273,7 +281,7 @@ StepCheck BasicCertifier<Lazy>::check(const Eigen::VectorXcd& z, const Eigen::Ve
     // infinite roots are matched among themselves (T2); a branch through infinity is not a
     // crossing of two finite branches
     if (!finite(zb) || !finite(wj) || !finite(pb)) continue;
-    const double d1 = std::abs(wj - pb);
+    const double d1 = cabs(wj - pb);
     const double r = radius ? std::max(d1, (*radius)[b]) : d1;
     if (!(r == r)) {  // NaN radius: nothing is certified
       out.branch = out.other = b;
@@ -286,7 +294,7 @@ StepCheck BasicCertifier<Lazy>::check(const Eigen::VectorXcd& z, const Eigen::Ve
       const Complex wk = w[k];
       if (k == j || !finite(wk) || near_equal(wj, wk, fw)) continue;
       if (hb != 0 && half_plane(wk, fw) == -hb) continue;  // the other half plane
-      const double dk = std::abs(wk - pb);
+      const double dk = cabs(wk - pb);
       if (vectors && kMargin * r >= 0.25 * dk) {  // (only where it could matter)
         if (own < 0) own = overlap(*Uz, z, fz, b, *Uw, w, fw, j, false);
         if (own >= kOverlapOwn && overlap(*Uz, z, fz, b, *Uw, w, fw, k, true) <= kOverlapOther)
