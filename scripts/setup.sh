@@ -63,7 +63,7 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
 # Tools the project installs from PyPI into .venv (build backend for the incremental
 # developer build; test, plot and benchmark extras).
-REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist pyyaml matplotlib threadpoolctl pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist pyyaml matplotlib threadpoolctl control pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
 req_stamp="$VENV/.walker-reqs"
 if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
   log "installing Python packages into $VENV: $REQS"
