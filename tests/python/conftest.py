@@ -259,7 +259,7 @@ _settings.load_profile(_os.environ.get("WALKER_HYPOTHESIS_PROFILE", "walker-ci")
 
 
 def pytest_terminal_summary(terminalreporter):
-    """The number of calls the property-based tests made (the issue-9 case count)."""
+    """The number of calls the property-based tests made (the reliability requirement counts them)."""
     import sys
 
     common = sys.modules.get("test_properties_common")

@@ -46,3 +46,24 @@ def test_citation_cff_names_the_package_licence_version_and_both_papers() -> Non
     for r in refs:
         # only what the papers print: no journal, volume or pages that no source establishes
         assert not {"journal", "volume", "start", "end", "pages", "year"} & set(r), r
+
+
+def test_no_source_comment_or_document_cites_an_issue_number() -> None:
+    """Invariant: the sources, scripts, tests and documents explain themselves without the
+    tracker's issue numbers (which a clone does not have)."""
+    pattern = re.compile(r"\bissues?[- #]?\d+", re.IGNORECASE)
+    dirs = ("include", "src", "python", "tests", "scripts", "benchmarks", "examples", "docs", "cmake", ".ci")
+    files = [p for d in dirs for p in (ROOT / d).rglob("*") if p.is_file()]
+    files += [ROOT / n for n in ("README.md", "DEVELOPERS.md", "CMakeLists.txt", "Makefile", "pyproject.toml")]
+    hits = []
+    for p in files:
+        if p.suffix in {".so", ".pyc", ".png", ".bin"} or "__pycache__" in p.parts:
+            continue
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
+            continue
+        for i, line in enumerate(text.splitlines(), 1):
+            if pattern.search(line):
+                hits.append(f"{p.relative_to(ROOT)}:{i}: {line.strip()[:100]}")
+    assert not hits, "issue numbers cited:\n" + "\n".join(hits[:20])

@@ -101,7 +101,7 @@ inline GaitParameters dimensionless_parameters(const GaitPhysical& g) {
   positive(g.C, "C");
   const double T0 = g.T / 4.0;
   GaitParameters out{g.P * g.V * T0 * T0 * T0 / g.A, g.P * g.y0 * T0 * T0 / g.A, g.A / g.C};
-  // finite inputs can still overflow (V = 1.7e308, the hypothesis fuzz profile, issue 9)
+  // finite inputs can still overflow (V = 1.7e308, the hypothesis fuzz profile)
   require<NumericalError>(std::isfinite(out.n0) && std::isfinite(out.n1) && std::isfinite(out.K0) &&
                               (out.K0 > 0),
                           where, ": the parameters overflow or underflow the floating-point range (n0 = ",

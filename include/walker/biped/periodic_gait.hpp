@@ -238,7 +238,7 @@ Eigen::Vector2d fixed_point_map(const ReducedParams& p, double theta0, double ps
 /// θ, ψ, φ of (4.7) at the (non-decreasing, ≥ 0) times `taus`, started at τ = 0 from
 /// (θ0, ψ0, φ0); any τ range (the branches of (4.5) switch at even τ). Throws NumericalError
 /// if the axis reaches a pole (θ = ±π/2).
-/// Near θ = ±π/2 (stated behaviour, issue 9): the axis e is integrated in its regular linear
+/// Near θ = ±π/2 (stated behaviour): the axis e is integrated in its regular linear
 /// form, so θ = atan2(e_x, |(e_y, e_z)|) stays accurate (~1e-15 absolute) up to the pole and
 /// is never NaN; a trajectory that approaches π/2 and turns back (θ_max = π/2 − 1e-9) is
 /// returned. NumericalError, with θ and τ in the message, when the axis passes (through or
@@ -420,7 +420,7 @@ Eigen::Vector3cd floquet_multipliers(const Eigen::Matrix3d& monodromy) {
   require_finite(monodromy, "floquet_multipliers", "monodromy");
   // balanced first (D^-1 A D, D powers of 2: the same eigenvalues), as LAPACK's dgeev does:
   // Eigen's EigenSolver does not balance, and entries 1e-38 next to -10 gave real multipliers
-  // +-9e-8 for +-3.4e-19 i (the hypothesis fuzz profile, issue 9)
+  // +-9e-8 for +-3.4e-19 i (the hypothesis fuzz profile)
   Mat balanced = monodromy;
   Vec scaling = Vec::Ones(3);
   linalg::detail::balance(balanced, scaling);

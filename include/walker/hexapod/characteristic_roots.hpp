@@ -129,7 +129,7 @@ double stability_degree(const SmallMotionModel& model, double k) {
 }
 
 /// True if every root has Re z < 0 (δ > 0).
-/// At a crossing (stated behaviour, issue 9): the test is the sign of δ of the COMPUTED roots,
+/// At a crossing (stated behaviour): the test is the sign of δ of the COMPUTED roots,
 /// no tolerance. At a gain k_c where a root is on the imaginary axis (e.g. a crossing from
 /// walker::locus, located to rounding) |δ(k_c)| is at rounding level (<= ~1e-9 (1 + ω) in the
 /// tests) and either answer may come: is_stable(k_c) == (stability_degree(k_c) > 0) is all that

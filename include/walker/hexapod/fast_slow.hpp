@@ -129,7 +129,7 @@ FastReduced fast_reduced(const walker::detail::lazy_t<SmallMotionModel, Lazy>& m
   f.Lambda = std::move(w.Lambda);
   f.Mcal = std::move(w.Mcal);
   f.Ncal = std::move(w.Ncal);
-  // finite k can still overflow 𝓝 (k = 1e300, the hypothesis fuzz profile, issue 9)
+  // finite k can still overflow 𝓝 (k = 1e300, the hypothesis fuzz profile)
   require(f.Ncal.allFinite(), arg_context("fast_reduced", "k"),
           "the stiffness term (1+k) C - k U'A_q^{-1}L'C (2.5) overflows the floating-point range at k = ", k);
   if (compute_roots) f.roots = linalg::quadratic_eigen(f.Lambda, f.Mcal, f.Ncal).values;  // (2.4)
@@ -146,7 +146,7 @@ SlowReduced slow_reduced(const walker::detail::lazy_t<SmallMotionModel, Lazy>& m
   s.Bq = model.B_q();
   s.Gq = model.G_q();
   s.P = s.Aq + k * s.AF;
-  // finite k can still overflow P (k = 1e300, the hypothesis fuzz profile, issue 9)
+  // finite k can still overflow P (k = 1e300, the hypothesis fuzz profile)
   require(s.P.allFinite(), arg_context("slow_reduced", "k"),
           "P = A_q + k A_F (2.10) overflows the floating-point range at k = ", k);
   s.Ps = linalg::sym(s.P);
@@ -155,7 +155,7 @@ SlowReduced slow_reduced(const walker::detail::lazy_t<SmallMotionModel, Lazy>& m
   s.Ps_positive_definite = s.min_eig_Ps > 0;
   s.det_Ps = s.Ps.determinant();
   // det of a finite P_s can overflow (k = 1e300: 6 eigenvalues ~ 1e300; the hypothesis fuzz
-  // profile, issue 9)
+  // profile)
   require<NumericalError>(std::isfinite(s.det_Ps), "slow_reduced: det P_s overflows the "
                           "floating-point range at k = ", k, " (λmin(P_s) = ", s.min_eig_Ps, ")");
   s.roots = linalg::quadratic_eigen(s.P, s.Bq, s.Gq).values;  // (2.10)

@@ -143,7 +143,7 @@ inline double stability_degree_asymptote(const IsotropicLeg& leg, double Mn, dou
   detail::check_modal_mass(Mn, where);
   require(std::isfinite(k) && k > 0, arg_context(where, "k"), "must be positive, got ", k);
   const double delta = (leg.c * leg.beta0 + leg.gamma * leg.beta) / (2 * k * leg.c * Mn);
-  // a tiny k (5e-324, the hypothesis fuzz profile, issue 9) overflows the k -> inf asymptote
+  // a tiny k (5e-324, the hypothesis fuzz profile) overflows the k -> inf asymptote
   require<NumericalError>(std::isfinite(delta), where, ": the asymptote (3.7) overflows the "
                           "floating-point range at k = ", k, " (it is the leading term for k -> inf)");
   return delta;

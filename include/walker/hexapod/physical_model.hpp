@@ -245,7 +245,7 @@ inline std::ostream& operator<<(std::ostream& os, const StanceWho& w) {
 ///                     (a distance == 0: "singular stance"); near-singular stance (a distance
 ///                     d with 0 < d < opt.min_distance (l1 + l2), default 1e-6 (l1 + l2):
 ///                     "near-singular", with d and the tolerance; d >= the tolerance is
-///                     accepted — stated behaviour, issue 9: a stance 1e-9 m from a singular
+///                     accepted — stated behaviour: a stance 1e-9 m from a singular
 ///                     set is rejected with the default options);
 ///   NumericalError  — J_f numerically singular (|det J_f| / (l0 + l1 + l2)³ below opt.min_jacobian_det).
 /// leg_stance_into() writes the stance into `st` and allocates nothing unless it throws (the
@@ -277,7 +277,7 @@ void leg_stance_into(const PhysicalLeg& leg, double reach, double depth, KneeBra
   st.d_in = st.s - std::abs(leg.l1 - leg.l2);
   const double tol = opt.min_distance * (leg.l1 + leg.l2);
   auto check = [&](double d, const char* name, const char* set) {
-    if (d == 0)  // reachable, but exactly on the singular set (issue 9: was "unreachable")
+    if (d == 0)  // reachable, but exactly on the singular set (was "unreachable")
       fail<InvalidArgument>(detail::StanceWho{where, index, reach, depth},
                             "singular stance: the foot is exactly on the singular set, ", name,
                             " = 0 (", set, ")");

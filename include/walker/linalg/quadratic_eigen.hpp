@@ -38,7 +38,7 @@
 //    else QZ. Explicit QepMethod::Companion with a singular or numerically singular M
 //    (rcond <= eps: solving with M has no correct digits) throws NumericalError naming 'M'
 //    and the estimate (it does not switch to QZ silently).
-//  * Nearly singular M on the QZ path (stated behaviour, issue 9): the eigenvalues that go
+//  * Nearly singular M on the QZ path (stated behaviour): the eigenvalues that go
 //    to infinity as M becomes singular are finite but of modulus ~ ||K||/(σ_min(M)·|z|) or
 //    ~||D||/σ_min(M); an eigenvalue whose |β| is below the tolerance above is reported as
 //    complex(inf, 0) even when it is (mathematically) finite — e.g. M = diag(1, 1e-20):
@@ -273,7 +273,7 @@ class BasicQuadraticEigenSolver {
     check_stiffness(K1, where, "K1");
     if (!std::isfinite(k)) fail<InvalidArgument>(arg_context(where, "k"), "is not finite (", k, ")");
     K_ = K0 + k * K1;
-    // finite K0, K1 and k can still overflow (k = 1e300, the hypothesis fuzz profile, issue 9)
+    // finite K0, K1 and k can still overflow (k = 1e300, the hypothesis fuzz profile)
     if (!K_.allFinite())
       fail<InvalidArgument>(arg_context(where, "k"), "K0 + k K1 overflows the floating-point range at k = ", k);
     return run(opts, where);
@@ -307,7 +307,7 @@ class BasicQuadraticEigenSolver {
       fail<NumericalError>(where, ": QepMethod::Companion needs a nonsingular 'M', but M is "
                            "singular (zero pivot in its LU); use QepMethod::QZ or Auto");
     // Numerically singular M: M^{-1}K, M^{-1}D carry no correct digits (and may overflow:
-    // M = diag(1, 1e-300) gave the roots 0, 0, -3 for -1, -2, -2). Refuse (issue 9).
+    // M = diag(1, 1e-300) gave the roots 0, 0, -3 for -1, -2, -2). Refuse.
     if (method == QepMethod::Companion && !(rcond_ > kEps))
       fail<NumericalError>(where, ": QepMethod::Companion needs a nonsingular 'M', but M is "
                            "numerically singular (reciprocal condition estimate ", rcond_,

@@ -200,7 +200,7 @@ inline void check_range(double pmin, double pmax, const char* where) {
           ", pmax = ", pmax);
   // The refinement's slopes dz/dp (L1) square z, which grows like p: past ~1e150 they overflow
   // (pmax = 1e300 reported a spurious crossing at p = 7.6e284 with dre_dp = NaN: the hypothesis
-  // fuzz profile, issue 9)
+  // fuzz profile)
   constexpr double kMaxAbsP = 1e150;
   require(std::abs(pmin) <= kMaxAbsP, arg_context(where, "pmin"), "must lie in [-1e150, 1e150], got ", pmin);
   require(std::abs(pmax) <= kMaxAbsP, arg_context(where, "pmax"), "must lie in [-1e150, 1e150], got ", pmax);

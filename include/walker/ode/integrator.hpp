@@ -35,7 +35,7 @@
 // NumericalError naming t and the component; an exception thrown by a callback is caught at
 // the C boundary and rethrown after CVODE has returned. Nothing aborts.
 //
-// Impossible tolerances (stated behaviour, issue 9). rtol <= 0, atol <= 0 (so atol = 0 too:
+// Impossible tolerances (stated behaviour). rtol <= 0, atol <= 0 (so atol = 0 too:
 // CVODE's pure relative control is not offered) and non-finite values are InvalidArgument
 // naming 'rtol' / 'atol' / 'atol_vector' (IntegratorOptions). A positive rtol below machine
 // epsilon (1e-17, 1e-300) is accepted: the local error test |e_i| <= rtol |y_i| + atol_i is

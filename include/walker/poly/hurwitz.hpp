@@ -316,7 +316,7 @@ RouthCount routh_count(const Polynomial<Scalar>& p) {
   rc = detail::routh_count_in<detail::DoubleDouble>(a, uncertain, ok);
   // Still uncertain in double-double (entries within their bounds are taken as zero): the
   // chain may be wrong when its quotients are huge, e.g. a tiny coefficient (1e-100 or
-  // subnormal) next to O(1) ones (issue 9). Root inclusions that keep every root off the axis
+  // subnormal) next to O(1) ones. Root inclusions that keep every root off the axis
   // decide the count exactly; when they do not, roots are within the bounds of the axis and
   // the degenerate reading above stands.
   // Where they agree with the chain, the chain's reading stands (with its degenerate flag: an
@@ -404,7 +404,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> hurwitz_minors(const Polynomial<Scalar>
 }
 
 /// Tsypkin–Bromberg stability degree delta = -max Re(roots).
-/// Roots ON the imaginary axis (stated behaviour, issue 9): when routh_count (exact, above)
+/// Roots ON the imaginary axis (stated behaviour): when routh_count (exact, above)
 /// finds roots on the axis and none in the open right half-plane — a polynomial with a root
 /// pair at exactly ±iω or a root at 0, i.e. a gain exactly at a crossing — the result is
 /// exactly +0.0 (not the ±1e-9 the computed real parts of a multiple axis root would give,

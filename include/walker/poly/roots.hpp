@@ -25,7 +25,7 @@
 //     the product bound |p(z)| = |a_n| prod |z - z_j|): either disc contains a root. At a
 //     root of multiplicity k the computed roots are off by ~eps^(1/k) (every floating-point
 //     method) and Newton's radius blows up (inf when p'(z) = 0); the product bound keeps the
-//     radius honest and finite (stated behaviour, issue 9: for (z+1)^4 the radii are ~2e-4 and
+//     radius honest and finite (stated behaviour: for (z+1)^4 the radii are ~2e-4 and
 //     contain the true error ~1e-8..1e-4; for (z^2+1)^2 ~1e-7);
 //   * conjugate pairing: roots whose inclusion disc misses the real axis are paired with the
 //     nearest conjugate and replaced by the exact conjugate pair of their mean; the others
@@ -439,8 +439,8 @@ class RootSolver {
     const Scalar qr = e.dr * ipr - e.di * ipi - sr;  // p'/p - S
     const Scalar qi = e.dr * ipi + e.di * ipr - si;
     if (!std::isfinite(qr) || !std::isfinite(qi)) {
-      // p'/p overflowed (|p| below ~1e-308 |p'|: z next to a root in the subnormal range, issue
-      // 9): the same correction in Bini's form w = N / (1 - N S), N = p/p', which stays finite
+      // p'/p overflowed (|p| below ~1e-308 |p'|: z next to a root in the subnormal range): the
+      // same correction in Bini's form w = N / (1 - N S), N = p/p', which stays finite
       Scalar idr, idi;  // 1/p'
       detail::crecip(e.dr, e.di, idr, idi);
       const Scalar nr = e.pr * idr - e.pi * idi, ni = e.pr * idi + e.pi * idr;
@@ -483,7 +483,7 @@ class RootSolver {
         // bound at every float, and the iterate oscillates between neighbours). A zero step —
         // 1/(p'/p - S) underflowed — is a stall, not convergence: the root stays active.
         // In the subnormal range the float grid is absolute (spacing denorm_min), coarser than
-        // eps * |z|: a step of a few grid points is converged there (issue 9: the root
+        // eps * |z|: a step of a few grid points is converged there (the root
         // -2.2e-313 of z^3 + z + 2.2e-313 never met the relative test).
         const Scalar aw = detail::cabs(wr, wi);
         const Scalar az = detail::cabs(zr_[i], zi_[i]);
@@ -530,7 +530,7 @@ class RootSolver {
                                    : std::numeric_limits<Scalar>::infinity();
       // Cluster bound: |p(z)| = |a_m| prod |z - z_j| >= |a_m| min_j |z - z_j|^m, so a root lies
       // within (|p(z)| / |a_m|)^(1/m). Newton's radius blows up at a multiple root (p' -> 0,
-      // inf when p'(z) = 0 exactly); this one stays ~ (eps)^(1/m) (issue 9: (z+1)^4 had
+      // inf when p'(z) = 0 exactly); this one stays ~ (eps)^(1/m) ((z+1)^4 had
       // radii 27 and inf). For |z| > 1 the evaluation holds p(z) / z^(m-1). In logs: no overflow.
       if (m > 1 && pabs < std::numeric_limits<Scalar>::infinity()) {
         Scalar cl = 0;
@@ -544,7 +544,7 @@ class RootSolver {
       }
       if (m == 1) rad_[i] = std::max(rad_[i], kEps * std::abs(zr_[i]));
       // the float grid's absolute spacing: a subnormal root is not exact because its residual
-      // underflowed to 0 (issue 9)
+      // underflowed to 0
       rad_[i] = std::max(rad_[i], std::numeric_limits<Scalar>::denorm_min());
     }
   }
