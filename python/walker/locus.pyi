@@ -1,6 +1,6 @@
 """Type stubs of walker.locus."""
 from concurrent.futures import Executor
-from typing import Any, Callable, Dict, List, Optional, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -44,7 +44,8 @@ def imaginary_axis_crossings(family: _Family, pmin: float, pmax: float, *, threa
                              sweep_tol: float = ...,
                              locus: Optional[RootLocus] = ...) -> List[Dict[str, Any]]: ...
 def stable_intervals(family: _Family, pmin: float, pmax: float, *,
-                     threads: int = ...) -> List[Tuple[float, float, bool, bool]]: ...
+                     threads: int = ...,
+                     crossings: Optional[Sequence[Dict[str, Any]]] = ...) -> List[Tuple[float, float, bool, bool]]: ...
 def branch_power_fits(locus: RootLocus, p_from: float) -> List[Tuple[float, float, float]]: ...
 
 def root_locus_batch(families: List[_Family], ps: npt.ArrayLike, *, tol: float = ...,

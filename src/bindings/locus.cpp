@@ -297,23 +297,53 @@ void bind_locus(py::module_& m) {
 
   m.def(
       "stable_intervals",
-      [](py::handle fam, double pmin, double pmax, int threads) {
+      [](py::handle fam, double pmin, double pmax, int threads, py::handle crossings) {
         constexpr const char* w = "stable_intervals";
         const wl::AffineQep q = family(fam, w);
         const wl::LocusOptions o = locus_options(w, threads, 1.0, "auto");
+        // crossings=: the list imaginary_axis_crossings returned (only each entry's p is read)
+        std::vector<wl::Crossing> given;
+        if (!crossings.is_none()) {
+          as_sequence(crossings, w, "crossings", "crossing dicts (as imaginary_axis_crossings returns)");
+          std::size_t i = 0;
+          for (py::handle c : crossings) {
+            py::object pv;
+            if (py::isinstance<py::dict>(c) && c.cast<py::dict>().contains("p")) pv = c.cast<py::dict>()["p"];
+            bool number = false;
+            wl::Crossing cr;
+            if (pv && !py::isinstance<py::str>(pv)) {
+              try {
+                cr.p = pv.cast<double>();
+                number = true;
+              } catch (const py::cast_error&) {
+              }
+            }
+            require(number, arg_context(w, "crossings"), "entry ", i,
+                    " is not a crossing dict with a number 'p' (as imaginary_axis_crossings returns)");
+            require(std::isfinite(cr.p), arg_context(w, "crossings"), "entry ", i, " has p = ", cr.p, " (not finite)");
+            require(given.empty() || cr.p >= given.back().p, arg_context(w, "crossings"),
+                    "must be sorted by p (entry ", i, ": p = ", cr.p, " after ", given.empty() ? 0.0 : given.back().p, ")");
+            given.push_back(cr);
+            ++i;
+          }
+        }
         std::vector<wl::StableInterval> iv;
         {
           py::gil_scoped_release release;
-          iv = wl::stable_intervals(q, pmin, pmax, o);
+          iv = crossings.is_none() ? wl::stable_intervals(q, pmin, pmax, o)
+                                   : wl::stable_intervals(q, pmin, pmax, given, o);
         }
         py::list out;
         for (const auto& s : iv) out.append(py::make_tuple(s.lower, s.upper, s.lower_closed, s.upper_closed));
         return out;
       },
       py::arg("family"), py::arg("pmin"), py::arg("pmax"), py::kw_only(), py::arg("threads") = 0,
+      py::arg("crossings") = py::none(),
       "The p intervals in [pmin, pmax] where every root of the family (AffineQep or SmallMotionModel) has "
       "Re z < 0: (lower, upper, lower_closed, upper_closed) tuples, from imaginary_axis_crossings on "
-      "`threads` C++ threads.");
+      "`threads` C++ threads; crossings=: the list imaginary_axis_crossings already returned for this family "
+      "on a range covering [pmin, pmax] (e.g. bracketed on a locus with locus=L: one sweep for the locus, the "
+      "crossings and the intervals); only each entry's p is read.");
 
   m.def(
       "branch_power_fits",

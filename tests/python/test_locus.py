@@ -355,3 +355,40 @@ def test_root_locus_grid_needing_more_internal_steps_than_max_points_raises_nume
     model = hexapod.build_model(hexapod.msu_hexapod(), 0.162, 0.15)["model"]
     with pytest.raises(walker.NumericalError, match=r"more than 5 internal steps.*max_points"):
         locus.root_locus(model, np.linspace(0.0, 100.0, 11), max_points=5)
+
+
+def test_one_sweep_locus_crossings_and_intervals_equal_the_separate_sweeps():
+    """Invariant: crossings bracketed on a locus (grid or adaptive) and the intervals built from
+    them equal the default path's (own bracketing sweep) on the shifted MSU family and on random
+    families; the crossings= argument is validated."""
+    model = hexapod.build_model(hexapod.msu_hexapod(), 0.162, 0.15)["model"]
+    fam = locus.gain_family(model)
+    M, D, K0, K1 = (np.array(x) for x in (fam.M0, fam.D0, fam.K0, fam.K1))
+    s = 14.0
+    families = [(locus.AffineQep(M, D - 2 * s * M, K0 - s * D + s * s * M, K1=K1), 0.0, 300.0)]
+    rng = np.random.default_rng(11)
+    for _ in range(3):
+        n = 3
+        X = rng.normal(size=(n, n))
+        families.append((locus.AffineQep(X @ X.T + n * np.eye(n), rng.normal(size=(n, n)), rng.normal(size=(n, n)),
+                                         K1=rng.normal(size=(n, n))), -5.0, 5.0))
+    rtol = 1e-10
+    for f, a, b in families:
+        ref = locus.imaginary_axis_crossings(f, a, b, crossing_rtol=rtol)
+        ref_iv = locus.stable_intervals(f, a, b)
+        for L in (locus.root_locus(f, (a, b), tol=0.1), locus.root_locus(f, np.linspace(a, b, 41))):
+            one = locus.imaginary_axis_crossings(f, a, b, crossing_rtol=rtol, locus=L)
+            assert [(c["multiplicity"], c["direction"]) for c in one] == [(c["multiplicity"], c["direction"]) for c in ref]
+            pscale = min(1e-3 * (b - a), 1.0)
+            for x, y in zip(one, ref):
+                assert abs(x["p"] - y["p"]) <= 2 * rtol * max(abs(y["p"]), pscale) + 2e-12 * max(abs(y["p"]), pscale)
+            iv = locus.stable_intervals(f, a, b, crossings=one)
+            assert len(iv) == len(ref_iv)
+            for u, v in zip(iv, ref_iv):
+                assert u[2:] == v[2:]
+                assert abs(u[0] - v[0]) <= 1e-9 * max(1.0, abs(v[0])) and abs(u[1] - v[1]) <= 1e-9 * max(1.0, abs(v[1]))
+    f, a, b = families[1]
+    for bad, msg in (([{"q": 1.0}], "entry 0 is not a crossing dict"), ([{"p": "x"}], "entry 0"),
+                     ([{"p": 2.0}, {"p": 1.0}], "sorted"), ([{"p": float("nan")}], "not finite"), (3.0, "crossings")):
+        with pytest.raises(walker.InvalidArgumentError, match=msg):
+            locus.stable_intervals(f, a, b, crossings=bad)

@@ -131,7 +131,7 @@ def root_locus_batch(families: typing.Any, ps: typing.Any, *, tol: typing.Suppor
     root_locus of every family (same ps / tol) in one call: the families are spread over `threads` C++ threads (each swept on one); every result equals the one-by-one call. A list in input order.
     families: AffineQep / SmallMotionModel list; vectors: as root_locus.
     """
-def stable_intervals(family: typing.Any, pmin: typing.SupportsFloat | typing.SupportsIndex, pmax: typing.SupportsFloat | typing.SupportsIndex, *, threads: typing.SupportsInt | typing.SupportsIndex = 0) -> list:
+def stable_intervals(family: typing.Any, pmin: typing.SupportsFloat | typing.SupportsIndex, pmax: typing.SupportsFloat | typing.SupportsIndex, *, threads: typing.SupportsInt | typing.SupportsIndex = 0, crossings: typing.Any = None) -> list:
     """
-    The p intervals in [pmin, pmax] where every root of the family (AffineQep or SmallMotionModel) has Re z < 0: (lower, upper, lower_closed, upper_closed) tuples, from imaginary_axis_crossings on `threads` C++ threads.
+    The p intervals in [pmin, pmax] where every root of the family (AffineQep or SmallMotionModel) has Re z < 0: (lower, upper, lower_closed, upper_closed) tuples, from imaginary_axis_crossings on `threads` C++ threads; crossings=: the list imaginary_axis_crossings already returned for this family on a range covering [pmin, pmax] (e.g. bracketed on a locus with locus=L: one sweep for the locus, the crossings and the intervals); only each entry's p is read.
     """

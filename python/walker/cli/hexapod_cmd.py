@@ -151,9 +151,10 @@ def cmd_locus(args: argparse.Namespace) -> int:
     ks = increasing(_gains(args, "0:1000:401"), "--k")
     if ks.size < 2:
         raise CliError("--k: a root locus needs at least two gains (e.g. 0:1000:401)")
+    # one sweep: the certified grid locus, the crossings bracketed on it, the intervals from them
     L = locus.root_locus(model, ks)
-    crossings = locus.imaginary_axis_crossings(model, float(ks[0]), float(ks[-1]))
-    intervals = locus.stable_intervals(model, float(ks[0]), float(ks[-1]))
+    crossings = locus.imaginary_axis_crossings(model, float(ks[0]), float(ks[-1]), locus=L)
+    intervals = locus.stable_intervals(model, float(ks[0]), float(ks[-1]), crossings=crossings)
     stable_text = ["{}{:.10g}, {:.10g}{}".format("[" if lo_c else "(", lo, hi, "]" if hi_c else ")")
                    for lo, hi, lo_c, hi_c in intervals]
     meta = dict(_model_meta(loaded), k_from=float(ks[0]), k_to=float(ks[-1]), points=len(L.p),
