@@ -21,8 +21,10 @@
 //       nearer to the prediction, beyond the size of that curvature term, than any other root
 //       ((A5), locus/step_rule.hpp: near-copies of a root crossing close together); Newton
 //       p <- p − f / Re(dz/dp) with dz/dp from (L1), safeguarded by bisection (a Newton point
-//       outside the bracket, an unreliable derivative or a step that does not halve the one
-//       before it bisects), until |Δp| or the bracket width <= crossing_rtol max(|p|, 1e-3 span).
+//       outside the bracket or a step that does not halve the one before it bisects; where the
+//       derivative is unreliable — (near-)multiple roots crossing together — Illinois regula
+//       falsi on the end values of Re z takes Newton's place), until |Δp| of a Newton step or the
+//       bracket width <= crossing_rtol max(|p|, 1e-3 span).
 //  (C3) A crossing reports p, ω = |Im z| (0: a real root through z = 0), the branch, the
 //       direction (Destabilising: Re z increases through 0 with p) and the multiplicity
 //       (crossings of coincident roots — e.g. the 3N − 6 redistribution copies of the isotropic
@@ -153,6 +155,11 @@ Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
   Complex zx, sx;
   double xe = x;  // the last evaluated point (zx, sx belong to it)
   double last_step = std::abs(b - a), prev_step = last_step;
+  // Illinois regula falsi where the slope is unreliable (a (near-)multiple root: the copies of
+  // a redistribution mode crossing together, whose slopes (L1) are NaN): the end values of
+  // Re z, the one kept twice in a row halved
+  double fa = za.real(), fb = zb.real();
+  int kept = 0;  // +1: a was kept by the last update, -1: b was
   int it = 0;
   for (; it < o.max_refine_iterations; ++it) {
     root_at(x, zx, sx);
@@ -162,22 +169,32 @@ Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
       a = x;
       za = zx;
       sa = sx;
+      fa = zx.real();
+      if (kept == -1) fb /= 2;  // b kept twice
+      kept = -1;
     } else {
       b = x;
       zb = zx;
       sb = sx;
+      fb = zx.real();
+      if (kept == 1) fa /= 2;  // a kept twice
+      kept = 1;
     }
     const double tol_p = o.crossing_rtol * std::max(std::abs(x), pscale);
     if (std::abs(b - a) <= tol_p) break;
     double xn = std::numeric_limits<double>::quiet_NaN();
     const double df = sx.real();
-    if (finite(sx) && df != 0) xn = x - zx.real() / df;
-    const bool newton_ok = std::isfinite(xn) && xn > std::min(a, b) && xn < std::max(a, b) &&
-                           std::abs(xn - x) <= 0.5 * prev_step;
-    if (!newton_ok) xn = a + (b - a) / 2;
+    const bool newton = finite(sx) && df != 0;
+    if (newton)
+      xn = x - zx.real() / df;
+    else if (fb != fa)
+      xn = a - fa * (b - a) / (fb - fa);  // (secant: never taken as converged on its step size)
+    const bool step_ok = std::isfinite(xn) && xn > std::min(a, b) && xn < std::max(a, b) &&
+                         std::abs(xn - x) <= 0.5 * prev_step;
+    if (!step_ok) xn = a + (b - a) / 2;
     prev_step = last_step;
     last_step = std::abs(xn - x);
-    if (newton_ok && last_step <= tol_p) break;  // converged Newton: |Δp| <= tol
+    if (newton && step_ok && last_step <= tol_p) break;  // converged Newton: |Δp| <= tol
     x = xn;
   }
   Crossing c;

@@ -417,7 +417,7 @@ def locus_report(kmax: float = 1000.0):
     for label, stance in (("six legs", None), ("tripod", list(msu.tripod))):
         model = hexapod.build_model(msu, *LOCUS_STANCE, stance)["model"]
         L = locus.root_locus(model, np.linspace(0.0, kmax, 401))
-        cr = locus.imaginary_axis_crossings(model, 0.0, kmax)
+        cr = locus.imaginary_axis_crossings(model, 0.0, kmax, locus=L)  # one sweep: bracketed on L
         loci[label] = (L, cr)
         bounds = ", ".join(f"k = {c['p']:.10g} (ω = {c['omega']:.4g} rad/s, {c['direction']})" for c in cr) or "none"
         edges = [0.0] + [c["p"] for c in cr] + [kmax]
@@ -432,8 +432,9 @@ def locus_report(kmax: float = 1000.0):
     text = (
         "## Hexapod: root locus over the force-feedback gain\n\n"
         f"MSU machine (τ = {msu.sensor_tau:g} s, knee up), every foot at reach {LOCUS_STANCE[0]} m, depth {LOCUS_STANCE[1]} m; "
-        f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus), crossings bracketed on the "
-        "adaptive sweep and refined by Newton to 1e-12 relative in k.\n\n"
+        f"k ∈ [0, {kmax:g}]: tracked branches on a 401-point grid (walker.locus: certified internal steps between "
+        "the grid points), crossings bracketed on that locus (a wide step with a sign change or a real-axis "
+        "collision swept again at the event width) and refined by Newton to 1e-12 relative in k.\n\n"
         "The last column: power laws |z| ≈ c k^e fitted per branch over k in [1e6, 1e7] (exponent within 0.05): "
         "the fast roots grow like √k (hexapod.md §3), and some decay like 1/√k.\n\n"
         "| stance | legs | roots | sweep points | stability boundaries | stable for k in | k → ∞ |\n|---|---|---|---|---|---|---|\n"
