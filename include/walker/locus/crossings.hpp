@@ -25,7 +25,8 @@
 //       derivative is unreliable — (near-)multiple roots crossing together — Illinois regula
 //       falsi on the end values of Re z takes Newton's place), until |Δp| of a Newton step or the
 //       bracket width <= crossing_rtol max(|p|, 1e-3 span).
-//  (C3) A crossing reports p, ω = |Im z| (0: a real root through z = 0), the branch, the
+//  (C3) A crossing reports p, ω = |Im z| (0: a real root through z = 0, Im z within the
+//       roots' accuracy taken as 0), the branch, the
 //       direction (Destabilising: Re z increases through 0 with p) and the multiplicity
 //       (crossings of coincident roots — e.g. the 3N − 6 redistribution copies of the isotropic
 //       model, hexapod.md §5.1 — are merged into one).
@@ -201,6 +202,12 @@ Crossing refine_crossing(PointSolver& solver, const Bracket& br, double pscale,
   c.p = xe;
   c.z = zx;
   c.omega = std::abs(zx.imag());
+  // a real root through z = 0 is real to the accuracy of the roots (kAbsFloor of the largest,
+  // step_rule.hpp): rounding splits coincident real copies into pairs with |Im z| ~ 1e-14
+  if (d.z.size() > 0 && is_real(zx, root_floor(d.z))) {
+    c.z = Complex(zx.real(), 0.0);
+    c.omega = 0;
+  }
   c.branch = br.branch;
   c.dre_dp = finite(sx) ? sx.real() : std::numeric_limits<double>::quiet_NaN();
   const bool up = std::isfinite(c.dre_dp) && c.dre_dp != 0 ? c.dre_dp > 0
