@@ -294,16 +294,23 @@ class _AffineQep:
         return sla.eig(A, self.Bp, right=vectors, check_finite=False, overwrite_a=True)
 
 
-def full_qep(mdl: dict, method: str = "companion") -> "_AffineQep":
-    """The full problem (1.6) in symmetric form (§3), K_s = K0 + k K1, ready per k."""
+def aggregates(mdl: dict) -> dict:
+    """The per-leg products L_i'X_i and the aggregates A_q, B_q, G_q, A_F of (2.10)."""
     A, L = mdl["A"], mdl["L"]
-    N = L.shape[0]
     Lt = tr(L)
-    A0, Al, As, G, B0, C, B = (mdl[x] for x in ("A0", "A_leg", "A_star", "G", "B0", "C", "B"))
-    LtA0, LtB0, LtG, LtC = Lt @ A0, Lt @ B0, Lt @ G, Lt @ C
-    Aq = A + (LtA0 @ L).sum(0)
-    Bq = (LtB0 @ L).sum(0)
-    Gq = (LtG @ L).sum(0)
+    g = {x: mdl[x] for x in ("A", "L", "A0", "A_leg", "A_star", "G", "B0", "C", "B")}
+    g.update(N=L.shape[0], Lt=Lt, LtA0=Lt @ mdl["A0"], LtB0=Lt @ mdl["B0"], LtG=Lt @ mdl["G"],
+             LtC=Lt @ mdl["C"])
+    g.update(Aq=A + (g["LtA0"] @ L).sum(0), Bq=(g["LtB0"] @ L).sum(0), Gq=(g["LtG"] @ L).sum(0),
+             AF=A + (Lt @ mdl["A_star"]).sum(0))
+    return g
+
+
+def full_qep(mdl: dict, method: str = "companion", agg: Optional[dict] = None) -> "_AffineQep":
+    """The full problem (1.6) in symmetric form (§3), K_s = K0 + k K1, ready per k."""
+    g = agg if agg is not None else aggregates(mdl)
+    N, L, A0, Al, As, G, B0, C, B = (g[x] for x in ("N", "L", "A0", "A_leg", "A_star", "G", "B0", "C", "B"))
+    LtA0, LtB0, LtG, LtC, Aq, Bq, Gq = (g[x] for x in ("LtA0", "LtB0", "LtG", "LtC", "Aq", "Bq", "Gq"))
     Ms = _blocks(Aq, tr(As) - LtA0, As - A0 @ L, Al + A0)
     Ds = _blocks(Bq, -LtB0, -B0 @ L, B + B0)
     K0 = _blocks(Gq, -LtG, -G @ L, C + G)
@@ -326,17 +333,11 @@ class NumpyPoint:
     method: "companion" (default, dgeev on the companion matrix) or "pencil" (QZ)."""
 
     def __init__(self, mdl: dict, ell: float = ELL, method: str = "companion"):
-        A, L = mdl["A"], mdl["L"]
-        N = L.shape[0]
+        g = aggregates(mdl)
+        N, A0, Al, As, C, B = (g[x] for x in ("N", "A0", "A_leg", "A_star", "C", "B"))
+        LtA0, LtC, Aq, Bq, Gq, AF = (g[x] for x in ("LtA0", "LtC", "Aq", "Bq", "Gq", "AF"))
         self.N = N
-        Lt = tr(L)
-        A0, Al, As, G, B0, C, B = (mdl[x] for x in ("A0", "A_leg", "A_star", "G", "B0", "C", "B"))
-        LtA0, LtB0, LtG, LtC = Lt @ A0, Lt @ B0, Lt @ G, Lt @ C
-        Aq = A + (LtA0 @ L).sum(0)
-        Bq = (LtB0 @ L).sum(0)
-        Gq = (LtG @ L).sum(0)
-        AF = A + (Lt @ As).sum(0)
-        self.full = full_qep(mdl, method)
+        self.full = full_qep(mdl, method, g)
         self.n = self.full.m
         # fast (2.4)/(2.5), C^1 = C, B^1 = B: 𝓝 = N0 + k N1
         m = 3 * N
