@@ -26,6 +26,7 @@
 #include <walker/hexapod/stability_workspace.hpp>
 #include <walker/instance.hpp>
 #include <walker/linalg/quadratic_eigen.hpp>
+#include <walker/linalg/symmetric.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -183,7 +184,7 @@ void BasicMapWorker<Lazy>::evaluate(const BasicSmallMotionMatrices<Lazy>& s, dou
       // λmin of S P_s S with S = diag(E3, E3/ℓ): the definiteness indicator in the units of (2.12)
       walker::detail::lazy_t<Eigen::Matrix<double, 6, 1>, Lazy> sd;
       sd << 1, 1, 1, 1 / ell, 1 / ell, 1 / ell;
-      const Matrix6 Ps = 0.5 * P_ + 0.5 * P_.transpose();  // linalg::sym
+      const Matrix6 Ps = linalg::sym(P_);
       const Matrix6 SPS = sd.asDiagonal() * Ps * sd.asDiagonal();
       m.Ps_min_eig[g](i, j) =
           Eigen::SelfAdjointEigenSolver<Matrix6>(SPS, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
