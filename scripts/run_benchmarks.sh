@@ -9,7 +9,7 @@ out=build/bench
 mkdir -p "$out"
 cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_TESTS=ON \
       -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
-cmake --build build/cpp -j "$JOBS" --target bench_poly bench_qep bench_hexapod bench_biped
+cmake --build build/cpp -j "$JOBS" --target bench_poly bench_qep bench_hexapod bench_biped bench_per_k
 echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 ./build/cpp/benchmarks/bench_poly --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_format=json --benchmark_out="$out/bench_poly.json" --benchmark_out_format=json \
@@ -29,6 +29,13 @@ done
 echo "load before Python benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 .venv/bin/python benchmarks/bench_hexapod.py --cpp-json "$out/bench_qep.json" \
   --cpp-json "$out/bench_hexapod.json" --out "$out/bench_hexapod.md" "$@"
+
+# the per-gain solve of a sweep and the two routes to a faster one (the block-arrow structure
+# with warm-started Ehrlich-Aberth; a small-matrix Hessenberg-QR): bench_per_k.cpp's header
+echo "load before C++ benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
+./build/cpp/benchmarks/bench_per_k --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$out/bench_per_k.json" --benchmark_out_format=json >/dev/null
+.venv/bin/python benchmarks/bench_per_k.py --cpp-json "$out/bench_per_k.json" --out "$out/bench_per_k.md"
 
 # the time domain: walker.hexapod.simulate against scipy.integrate.solve_ivp (BDF, RK45)
 .venv/bin/python benchmarks/bench_simulate.py --out "$out/bench_simulate.md"
