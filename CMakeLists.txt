@@ -34,6 +34,8 @@ option(WALKER_BUILD_INSTANCES "Build the compiled double instances (walker::comp
 option(WALKER_WITH_SUNDIALS "Build the CVODE layer (walker::walker, walker::compiled)" ON)
 
 include(GNUInstallDirs)
+# Eigen and SUNDIALS from package registries where they are not installed (build tree only)
+include(cmake/WalkerFallbackDependencies.cmake)
 include(cmake/WalkerDependencies.cmake)
 
 # ---------------------------------------------------------------- the library
@@ -159,6 +161,15 @@ if(WALKER_IS_TOP_LEVEL)
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} ${_walker_install_opts})
     install(EXPORT walkerOdeTargets NAMESPACE walker:: FILE walkerOdeTargets.cmake
             DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker ${_walker_install_opts})
+  endif()
+  # a SUNDIALS built by walker (cmake/WalkerFallbackDependencies.cmake) goes with the package,
+  # in a prefix of its own, and the installed config finds it there
+  set(WALKER_SUNDIALS_BUNDLED OFF)
+  if(WALKER_WITH_SUNDIALS AND WALKER_SUNDIALS_BUNDLED_PREFIX)
+    set(WALKER_SUNDIALS_BUNDLED ON)
+    install(DIRECTORY "${WALKER_SUNDIALS_BUNDLED_PREFIX}/"
+            DESTINATION ${CMAKE_INSTALL_LIBDIR}/walker-sundials ${_walker_install_opts}
+            PATTERN ".walker-*" EXCLUDE)
   endif()
   configure_package_config_file(cmake/walkerConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/walkerConfig.cmake

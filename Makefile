@@ -18,6 +18,9 @@ setup:
 demo: setup
 	$(VENV)/bin/walker reproduce --out build/report
 
+# the wheel set-up builds for a fresh clone takes Eigen and SUNDIALS from registries, as on a
+# machine without them (scripts/setup.sh); the python stage tests it as an unprivileged user
+test: export WALKER_WHEEL_DEPS = registry
 test: setup
 	@bash scripts/run_tests.sh
 

@@ -15,8 +15,11 @@
 #   sundials7 the CVODE-layer Catch2 tests (test_ode*) compiled header-only, linked and run against
 #             SUNDIALS 7.9 (the static libraries, headers and CMake package inside the PyPI wheel
 #             sundials4py)
-#   python    pytest on the package installed in .venv (incl. 10^4 hypothesis cases, the fuzz
-#             corpus replay, thread stress, the report in headless Chromium)
+#   python    pytest (incl. 10^4 hypothesis cases, the fuzz corpus replay, thread stress, the
+#             report in headless Chromium): on a fresh clone against set-up's wheel, installed
+#             by an unprivileged user into a fresh venv (scripts/python_nonroot.sh: for make test
+#             the wheel carries Eigen and SUNDIALS from registries, and links nothing but the
+#             C/C++ runtime); in a developer's tree on the package installed in .venv
 #   pysan     pytest on walker._core built with ASan + UBSan (scripts/sanitize_python.sh; the
 #             sanitize stage's build tree): the error/edge/fuzz-corpus/property tests
 #             (PYSAN_TESTS; `make test-sanitize` runs all of tests/python)
@@ -132,7 +135,18 @@ run_stage() {
     section "Python tests (pytest)"
     # two worker processes (pytest-xdist; JOBS): most tests run on one core, so two processes
     # halve the stage on CI's two cores
-    .venv/bin/python -m pytest -q -n "$JOBS" tests/python
+    # shellcheck source=scripts/src_hash.sh
+    source scripts/src_hash.sh
+    wh=build/wheelhouse
+    if [ "$(id -u)" = 0 ] && [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
+       compgen -G "$wh/walker-*.whl" >/dev/null; then
+      # set-up's wheel of these sources (a fresh clone): installed by an unprivileged user into a
+      # fresh venv with its dependencies from PyPI, its linkage checked, the tests run as that user
+      echo "the wheel set-up built ($(cat "$wh/.walker-deps" 2>/dev/null || echo system) Eigen and SUNDIALS), as an unprivileged user"
+      bash scripts/python_nonroot.sh "$(ls "$wh"/walker-*.whl)"
+    else
+      .venv/bin/python -m pytest -q -n "$JOBS" tests/python
+    fi
     ;;
   pip)
     section "pip install . from a clean copy into a fresh venv"

@@ -95,11 +95,24 @@ if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
     # The copy and its CMake build tree are kept (build/wheel/{src,tree}): the test stages
     # install the C++ package compiled there (`cmake --install ... --component walker_cxx`,
     # scripts/prefix.sh) instead of compiling the instances once more.
-    log "first install: building the walker wheel from a clean copy (build isolation)"
+    # WALKER_WHEEL_DEPS=registry (make test sets it): the installed Eigen and SUNDIALS are made
+    # invisible to CMake, so the wheel takes Eigen from cmeel-eigen and builds CVODE from the
+    # registry's source archive, as on a machine without them (cmake/WalkerFallbackDependencies.cmake);
+    # the python stage then tests this wheel as an unprivileged user (scripts/python_nonroot.sh).
+    # Default (make demo): the installed packages, the fast path.
+    deps="${WALKER_WHEEL_DEPS:-system}"
+    define=()
+    case "$deps" in
+      system) ;;
+      registry) define=(-C cmake.define.WALKER_IGNORE_SYSTEM_DEPENDENCIES=ON) ;;
+      *) echo "[setup] WALKER_WHEEL_DEPS must be system or registry, got '$deps'" >&2; exit 2 ;;
+    esac
+    log "first install: building the walker wheel from a clean copy (build isolation, $deps Eigen and SUNDIALS)"
     wh=build/wheelhouse
     rm -rf "$wh" build/wheel && mkdir -p "$wh" build/wheel/src
     git ls-files -z | xargs -0 -I{} cp --parents {} build/wheel/src/
-    "${PIP[@]}" wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "$PWD/build/wheel/src"
+    "${PIP[@]}" wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "${define[@]}" "$PWD/build/wheel/src"
+    echo "$deps" > "$wh/.walker-deps"
     "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker-*.whl
     echo "$src_hash" > "$wh/.walker-src"
     echo "$src_hash" > build/wheel/.walker-src

@@ -102,9 +102,17 @@ def check_gait(g, call: Call) -> None:
 
 
 def check_floquet(out, call: Call) -> None:
+    # sharp and condition-free: each multiplier is an exact eigenvalue of a nearby matrix
+    # (sigma_min(A - z I) <= 1e-12 ||A||); then the multiset against numpy, to the accuracy a
+    # defective (Jordan) eigenvalue allows (eps^(1/m) for an m-fold one: a 3x3 matrix has m <= 3)
     from conftest import match_roots
-    ref = np.linalg.eigvals(np.asarray(call.args[0], dtype=float))
-    np.testing.assert_allclose(match_roots(ref, out), ref, rtol=1e-8, atol=1e-8 * max(1.0, np.abs(ref).max()))
+    A = np.asarray(call.args[0], dtype=float)
+    scale = max(1.0, np.linalg.norm(A, 2))
+    for z in np.atleast_1d(out):
+        smin = np.linalg.svd(A - z * np.eye(A.shape[0]), compute_uv=False)[-1]
+        assert smin <= 1e-12 * scale, (z, smin, scale)
+    ref = np.linalg.eigvals(A)
+    np.testing.assert_allclose(match_roots(ref, out), ref, rtol=0, atol=1e-4 * scale)
 
 
 def check_dimensionless(gp, call: Call) -> None:
