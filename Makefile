@@ -10,11 +10,13 @@ PY := $(VENV)/bin/python
 export OPENBLAS_NUM_THREADS ?= 1
 
 # test-<stage> goes through the pattern rule below (make skips implicit rules for .PHONY targets)
-.PHONY: setup demo test test-sanitize bench fuzz clean
+.PHONY: setup demo test test-sanitize bench fuzz docs clean
 
 setup:
 	@bash scripts/setup.sh
 
+# the demo installs only what it needs (scripts/setup.sh: WALKER_SETUP=demo)
+demo: export WALKER_SETUP = demo
 demo: setup
 	$(VENV)/bin/walker reproduce --out build/report
 
@@ -34,6 +36,10 @@ test-%: setup
 test-sanitize: setup
 	@bash scripts/run_tests.sh sanitize
 	@PYSAN_TESTS=tests/python bash scripts/run_tests.sh pysan
+
+# the documentation site into build/docs/html (scripts/docs.sh; warnings are errors)
+docs: setup
+	@bash scripts/docs.sh
 
 bench: setup
 	@bash scripts/run_benchmarks.sh

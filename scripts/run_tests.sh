@@ -28,6 +28,8 @@
 #             against the installed package (scripts/valgrind.sh)
 #   static    cppcheck on include/ and src/, clang-tidy on every header and every binding file
 #             (scripts/static_analysis.sh)
+#   docs      the documentation site (scripts/docs.sh: Doxygen XML of the headers, the report on
+#             small grids, sphinx-build -W into build/docs/html)
 #   pip       `pip install .` from a clean copy into a fresh venv (build isolation,
 #             pybind11 and scikit-build-core from PyPI); import walker.poly works. When
 #             setup.sh built that wheel for the current sources (a fresh clone), the stage
@@ -44,7 +46,7 @@ stages=("$@")
 # one-core work (single-TU compiles, a serial valgrind run) that leaves the second core idle;
 # side by side they take 150 s where they took 300 s one after the other. Their output is
 # printed stage by stage when both are done.
-[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan+sundials7 valgrind+example python pip)
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan+sundials7 valgrind+example python pip+docs)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
@@ -139,11 +141,11 @@ run_stage() {
     source scripts/src_hash.sh
     wh=build/wheelhouse
     if [ "$(id -u)" = 0 ] && [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
-       compgen -G "$wh/walker-*.whl" >/dev/null; then
+       compgen -G "$wh/walker_dynamics-*.whl" >/dev/null; then
       # set-up's wheel of these sources (a fresh clone): installed by an unprivileged user into a
       # fresh venv with its dependencies from PyPI, its linkage checked, the tests run as that user
       echo "the wheel set-up built ($(cat "$wh/.walker-deps" 2>/dev/null || echo system) Eigen and SUNDIALS), as an unprivileged user"
-      bash scripts/python_nonroot.sh "$(ls "$wh"/walker-*.whl)"
+      bash scripts/python_nonroot.sh "$(ls "$wh"/walker_dynamics-*.whl)"
     else
       .venv/bin/python -m pytest -q -n "$JOBS" tests/python
     fi
@@ -157,11 +159,11 @@ run_stage() {
     source scripts/src_hash.sh
     wh=build/wheelhouse
     if [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
-       compgen -G "$wh/walker-*.whl" >/dev/null; then
+       compgen -G "$wh/walker_dynamics-*.whl" >/dev/null; then
       # setup.sh built this wheel for the current sources exactly as `pip install .` does
       # (`pip wheel` of a clean copy, build isolation): install that one, do not compile twice
-      echo "installing $(basename "$wh"/walker-*.whl), built by setup.sh from a clean copy with build isolation"
-      "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$wh"/walker-*.whl
+      echo "installing $(basename "$wh"/walker_dynamics-*.whl), built by setup.sh from a clean copy with build isolation"
+      "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$wh"/walker_dynamics-*.whl
     else
       git ls-files -z | xargs -0 -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
       # include uncommitted new files of a developer's tree as well
@@ -190,6 +192,10 @@ print('fresh venv: walker', walker.__version__, 'imports; roots(z^2-3z+2) =', so
   valgrind)
     section "valgrind memcheck: one C++ test binary"
     bash scripts/valgrind.sh
+    ;;
+  docs)
+    section "documentation site: Doxygen + Sphinx, warnings as errors"
+    bash scripts/docs.sh
     ;;
   static)
     section "static analysis: cppcheck + clang-tidy"

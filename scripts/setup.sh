@@ -4,6 +4,9 @@
 #   2. a Python with venv support and headers,
 #   3. .venv with the walker package and its test/plot extras (rebuilt only when the
 #      sources changed since the last install).
+# WALKER_SETUP=demo (make demo) installs only what `walker reproduce` needs: the compiler, Eigen,
+# SUNDIALS and the package's runtime dependencies; test (the default, make test) adds the test,
+# sanitizer, analysis, browser and benchmark tooling. The wheel build shows its progress.
 # Takes seconds when everything is present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,13 +19,19 @@ if [ "$(id -u)" -ne 0 ]; then
     echo "[setup] not root and no sudo: cannot install Debian packages" >&2; exit 1; fi
 fi
 
-DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git
-              libeigen3-dev libsundials-dev catch2 libbenchmark-dev
-              chromium       # headless: the report test loads report.html (tests/python/test_report.py)
-              valgrind clang-tidy cppcheck  # the hardening stages (scripts/run_tests.sh)
-              # clang builds the sanitizer/valgrind stages (scripts/sanitizer_env.sh): its ASan/TSan
-              # runtimes, and the OpenMP that Debian's SUNDIALSConfig.cmake requires of a compiler
-              clang-14 libclang-rt-14-dev libomp-14-dev)
+PROFILE="${WALKER_SETUP:-test}"
+case "$PROFILE" in demo|test) ;; *) echo "[setup] WALKER_SETUP must be demo or test, got '$PROFILE'" >&2; exit 2 ;; esac
+# the demo: compiler, build tools, Eigen and SUNDIALS
+DEB_PACKAGES=(build-essential cmake ninja-build pkg-config git libeigen3-dev libsundials-dev)
+if [ "$PROFILE" = test ]; then
+  DEB_PACKAGES+=(catch2 libbenchmark-dev
+                 chromium       # headless: the report test loads report.html (tests/python/test_report.py)
+                 valgrind clang-tidy cppcheck  # the hardening stages (scripts/run_tests.sh)
+                 # clang builds the sanitizer/valgrind stages (scripts/sanitizer_env.sh): its ASan/TSan
+                 # runtimes, and the OpenMP that Debian's SUNDIALSConfig.cmake requires of a compiler
+                 clang-14 libclang-rt-14-dev libomp-14-dev
+                 doxygen)       # the C++ API of the documentation site (scripts/docs.sh)
+fi
 
 PYTHON="${PYTHON:-python3}"
 python_ok() {
@@ -61,21 +70,48 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 
-# Tools the project installs from PyPI into .venv (build backend for the incremental
-# developer build; test, plot and benchmark extras).
-REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy pytest pytest-xdist pyyaml matplotlib threadpoolctl control pin distributed tqdm markdown pybind11-stubgen hypothesis atheris"
-req_stamp="$VENV/.walker-reqs"
-if [ ! -f "$req_stamp" ] || [ "$(cat "$req_stamp")" != "$REQS" ]; then
-  log "installing Python packages into $VENV: $REQS"
+# What the project installs from PyPI into .venv: the build backend (the incremental developer
+# build) and walker's runtime dependencies (pyproject.toml); for tests also the test, plot and
+# benchmark tools.
+REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy matplotlib tqdm markdown"
+if [ "$PROFILE" = test ]; then
+  REQS="$REQS pytest pytest-xdist pyyaml threadpoolctl control pin distributed pybind11-stubgen hypothesis atheris sphinx myst-parser breathe"
+fi
+req_stamp="$VENV/.walker-reqs"   # what is installed, one requirement per line
+missing_reqs=()
+for r in $REQS; do
+  grep -qxF -- "$r" "$req_stamp" 2>/dev/null || missing_reqs+=("$r")
+done
+if [ ${#missing_reqs[@]} -gt 0 ]; then
+  log "installing Python packages into $VENV: ${missing_reqs[*]}"
   "${PIP[@]}" install --upgrade pip
-  # shellcheck disable=SC2086
   # --no-compile: no byte-compilation of every installed module (CPU time in CI); Python
   # compiles what is imported, once
-  "${PIP[@]}" install --no-compile $REQS
-  echo "$REQS" > "$req_stamp"
+  "${PIP[@]}" install --no-compile "${missing_reqs[@]}"
+  printf '%s\n' "${missing_reqs[@]}" >> "$req_stamp"
 else
   log "Python packages present"
 fi
+# (the distribution was called "walker" before; that name on PyPI is another project's)
+if compgen -G "$VENV/lib/python3*/site-packages/walker-0.*.dist-info" >/dev/null; then
+  "${PIP[@]}" uninstall -y walker >/dev/null
+fi
+
+# pip's output of a walker build (-v: the CMake/Ninja lines) to a log file, and Ninja's
+# "[n/N] Building" lines as progress; on failure the end of the log
+build_with_progress() {
+  local logf=$1 line; shift
+  mkdir -p "$(dirname "$logf")"
+  if ! "$@" -v 2>&1 | tee "$logf" | while IFS= read -r line; do
+       if [[ "$line" =~ \[([0-9]+)/([0-9]+)\]\ (Building|Linking) ]]; then
+         log "  compiling: ${BASH_REMATCH[1]}/${BASH_REMATCH[2]}"
+       fi
+     done; then
+    echo "[setup] the walker build failed; the end of $logf:" >&2
+    tail -40 "$logf" >&2
+    return 1
+  fi
+}
 
 # The walker package itself: rebuilt when any tracked source changed. --no-build-isolation
 # reuses the persistent build directory (build/py/...), so rebuilds are incremental.
@@ -109,17 +145,31 @@ if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
     esac
     log "first install: building the walker wheel from a clean copy (build isolation, $deps Eigen and SUNDIALS)"
     wh=build/wheelhouse
-    rm -rf "$wh" build/wheel && mkdir -p "$wh" build/wheel/src
+    rm -rf "$wh" build/wheel build/sdist && mkdir -p "$wh" build/wheel/src
     git ls-files -z | xargs -0 -I{} cp --parents {} build/wheel/src/
-    "${PIP[@]}" wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "${define[@]}" "$PWD/build/wheel/src"
+    # the sdist first (what PyPI would serve), then the wheel from it: a file the build needs and
+    # the sdist lacks fails here
+    sdist=$("$VENV/bin/python" - "$PWD/build/wheel/src" "$PWD/build/sdist" <<'PY'
+import os, sys
+from scikit_build_core.build import build_sdist
+os.makedirs(sys.argv[2], exist_ok=True)
+os.chdir(sys.argv[1])
+print(os.path.join(sys.argv[2], build_sdist(sys.argv[2])))
+PY
+)
+    sdist=$(tail -1 <<< "$sdist")   # (scikit-build-core prints a banner first)
+    log "sdist: ${sdist#"$PWD"/}"
+    build_with_progress build/wheel/build.log "$VENV/bin/python" -m pip --disable-pip-version-check \
+      wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "${define[@]}" "$sdist"
     echo "$deps" > "$wh/.walker-deps"
-    "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker-*.whl
+    "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker_dynamics-*.whl
     echo "$src_hash" > "$wh/.walker-src"
     echo "$src_hash" > build/wheel/.walker-src
   else
     # Later builds: incremental, in the persistent build directory (build/py/...).
     log "building and installing walker into $VENV"
-    "${PIP[@]}" install --no-build-isolation --no-deps .
+    build_with_progress build/py/install.log "$VENV/bin/python" -m pip --disable-pip-version-check \
+      install --no-build-isolation --no-deps .
   fi
   echo "$src_hash" > "$pkg_stamp"
 else

@@ -1,4 +1,4 @@
-"""Model files: walking machines described in TOML (schema: ``docs/model-files.md``).
+"""Model files: walking machines described in TOML (schema: ``docs/guides/model-files.md``).
 
 A model file is a TOML document whose top-level ``kind`` selects one of three schemas:
 

@@ -1,4 +1,4 @@
-"""Small-motion hexapod data for any legged robot given as a URDF (optional extra ``walker[urdf]``).
+"""Small-motion hexapod data for any legged robot given as a URDF (optional extra ``walker-dynamics[urdf]``).
 
 The kinetic-energy decomposition of hexapod.md §6.3 — body matrix ``A`` and, per stance leg,
 ``A_i``, ``A_i^*``, ``A_i^0`` of (1.2) — computed from a URDF with Pinocchio (PyPI ``pin``)
@@ -27,7 +27,7 @@ URDF, :func:`msu_stance_configuration` gives its stance configuration from the I
 and :func:`msu_model` chains the two with :func:`model_from_urdf`.
 
 Pinocchio is imported lazily: importing this module works without it; the functions that
-need it raise :class:`ImportError` ("pip install walker[urdf]").
+need it raise :class:`ImportError` ("pip install walker-dynamics[urdf]").
 """
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ MSU_PARAMETERS: dict[str, float] = {
     "n1": 1e3, "n2": 2e3, "n3": 1.5e3, "J": 2.9e-6,
 }
 
-_INSTALL_HINT = "walker.urdf needs Pinocchio: pip install walker[urdf]  (PyPI package 'pin')"
+_INSTALL_HINT = "walker.urdf needs Pinocchio: pip install walker-dynamics[urdf]  (PyPI package 'pin')"
 
 
 def _pinocchio():
@@ -141,7 +141,7 @@ def msu_hexapod_urdf(*, l0_elevation: float = 0.0,
 
     * ``leg{i}_j1`` revolute at ``s_i`` about ``e_z`` → link ``leg{i}_l0`` (rod ``m_1``, length
       ``l_0``, along ``e_0 = cos ε e_o + sin ε e_z``, ``ε = l0_elevation``; ``ε = 0`` is the
-      spec's horizontal ``l_0``);
+      horizontal ``l_0`` of hexapod.md §6.1);
     * ``leg{i}_j2`` revolute at ``p_2 = s_i + l_0 e_0`` about ``n = (σ_i, 0, 0)`` → link
       ``leg{i}_l1`` (rod ``m_2``, length ``l_1``);
     * ``leg{i}_j3`` revolute at ``p_3`` about ``n`` → link ``leg{i}_l2`` (rod ``m_3``, length
@@ -196,7 +196,7 @@ def msu_leg_angles(reach: float, depth: float, knee: str = "up", *, l0_elevation
     (``reach = ρ``, ``depth = h``), in :func:`msu_hexapod_urdf`'s joint convention.
 
     ``knee='up'``: ``θ_2 = ψ + β`` (§6.2); ``knee='down'``: ``θ_2 = ψ − β`` (the mirror
-    branch, knee below the line joint 2 – foot; the spec names it but gives no formula).
+    branch, knee below the line joint 2 – foot, also hexapod.md §6.2).
     Raises ValueError outside the open workspace ``|l_1 − l_2| < s < l_1 + l_2``.
     """
     p = _params(params)
@@ -377,7 +377,7 @@ def msu_model(reach: float, depth: float, knee: str = "up", stance_legs: Sequenc
         params: Mapping[str, float] | None = None) -> dict[str, Any]:
     """:func:`model_from_urdf` on :func:`msu_hexapod_urdf` at
     :func:`msu_stance_configuration` with the §7 rotor data. ``stance_legs`` here are
-    **1-based** leg numbers as in the spec (tripod: ``(1, 4, 5)``)."""
+    **1-based** leg numbers as in hexapod.md §6.1 (tripod: ``(1, 4, 5)``, §6.4)."""
     p = _params(params)
     names = [msu_leg_names(i) for i in range(1, 7)]
     return model_from_urdf(

@@ -646,7 +646,7 @@ void bind_fast_slow(py::module_& m) {
       py::arg("model"), py::arg("k"), py::arg("ell"),
       "(2.12): metelitsyn(Gq, Bq, Aq + k AF) of the slow problem of the SmallMotionModel model\n"
       "at gain k in the w = 1/z form (2.11), every 6x6 matrix X\n"
-      "replaced by S X S, S = diag(E3, E3/ell) (ell: length unit; the spec uses l_d, §6.4).");
+      "replaced by S X S, S = diag(E3, E3/ell) (ell: length unit; hexapod.md §6.4 uses l_d).");
 }
 
 // ------------------------------------------------------------------ isotropic model, responses (§5)

@@ -50,24 +50,24 @@ struct ModelData {
 
 /// Random admissible model: SPD matrices via Q diag Q', feet on a rough rectangle
 /// (x in {a/2, 0, -a/2}, y = ±(b/2 + reach), z = -h, all jittered).
-inline ModelData random_model_data(std::mt19937& g, const RandomModelSpec& spec = {}) {
+inline ModelData random_model_data(std::mt19937& g, const RandomModelSpec& model_spec = {}) {
   std::normal_distribution<double> N;
   std::uniform_real_distribution<double> U(-1, 1);
   ModelData d;
-  d.A = random_spd(g, 6, 2 * spec.body_scale, 20 * spec.body_scale);
+  d.A = random_spd(g, 6, 2 * model_spec.body_scale, 20 * model_spec.body_scale);
   const double a = 0.7 * (1 + 0.3 * U(g)), b = 0.2 * (1 + 0.3 * U(g)),
                reach = 0.25 * (1 + 0.3 * U(g)), h = 0.2 * (1 + 0.3 * U(g));
   const int pattern6[6] = {0, 1, 2, 3, 4, 5};
   const int pattern3[3] = {0, 3, 4};
-  const int* pat = spec.legs == 3 ? pattern3 : pattern6;
-  for (int t = 0; t < spec.legs; ++t) {
+  const int* pat = model_spec.legs == 3 ? pattern3 : pattern6;
+  for (int t = 0; t < model_spec.legs; ++t) {
     const int i = pat[t];
     const double x0 = (i < 2 ? a / 2 : (i < 4 ? 0.0 : -a / 2));
     const double side = (i % 2 == 0) ? 1.0 : -1.0;
     walker::hexapod::Leg leg;
     leg.r << x0 + 0.05 * U(g), side * (b / 2 + reach) + 0.05 * U(g), -h + 0.05 * U(g);
     leg.A = random_spd3(g, 0.05, 0.5);
-    if (spec.psd_leg_mass && std::uniform_real_distribution<double>(0, 1)(g) < 0.2) {
+    if (model_spec.psd_leg_mass && std::uniform_real_distribution<double>(0, 1)(g) < 0.2) {
       Eigen::Vector3d v(N(g), N(g), N(g));
       v.normalize();
       // singular PSD: drop one direction
@@ -77,10 +77,10 @@ inline ModelData random_model_data(std::mt19937& g, const RandomModelSpec& spec 
     }
     leg.A0 = random_spd3(g, 1, 10);
     for (int c = 0; c < 6; ++c)
-      for (int r = 0; r < 3; ++r) leg.A_star(r, c) = spec.a_star_scale * N(g);
-    leg.B = spec.stiff * random_spd3(g, 0.5, 5);
+      for (int r = 0; r < 3; ++r) leg.A_star(r, c) = model_spec.a_star_scale * N(g);
+    leg.B = model_spec.stiff * random_spd3(g, 0.5, 5);
     leg.B0 = random_spd3(g, 1, 10);
-    leg.C = spec.stiff * spec.stiff * random_spd3(g, 10, 100);
+    leg.C = model_spec.stiff * model_spec.stiff * random_spd3(g, 10, 100);
     leg.G = random_spd3(g, 5, 50);
     d.legs.push_back(leg);
   }

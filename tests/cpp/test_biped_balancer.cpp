@@ -69,7 +69,7 @@ Matrix3d random_rotation(std::mt19937& g) {
 
 }  // namespace
 
-TEST_CASE("balancer: the 3-D model reproduces the Euler angles of the reduced model (4.7) over three periods (spec §10 link)",
+TEST_CASE("balancer: the 3-D model reproduces the Euler angles of the reduced model (4.7) over three periods (biped.md §10.6)",
           "[biped][balancer]") {
   for (const double theta0 : {0.0, 0.05}) {
     const LinkCase c(1, 1, 2);
@@ -92,7 +92,7 @@ TEST_CASE("balancer: the 3-D model reproduces the Euler angles of the reduced mo
   }
 }
 
-TEST_CASE("balancer: with rho = 0 L(t) follows (4.5) exactly and R = -P (closed forms, spec §5, §8)",
+TEST_CASE("balancer: with rho = 0 L(t) follows (4.5) exactly and R = -P (closed forms, biped.md §5, §8)",
           "[biped][balancer]") {
   const LinkCase c(0.7, 1.3, 1.5);
   const double ly0 = -0.01;
@@ -153,7 +153,7 @@ TEST_CASE("balancer: (4.4) Delta0 = -VT/4 keeps |L| bounded over 50 periods, any
   REQUIRE((X * fit - Ly).cwiseAbs().maxCoeff() <= 1e-7 * Ly.cwiseAbs().maxCoeff());
 }
 
-TEST_CASE("balancer: standing still spins up as L(0) + t (r0 - r_nu) x P for any inertia (closed form (3.1), spec §7)",
+TEST_CASE("balancer: standing still spins up as L(0) + t (r0 - r_nu) x P for any inertia (closed form (3.1), biped.md §7)",
           "[biped][balancer]") {
   std::mt19937 g(5);
   for (int trial = 0; trial < 5; ++trial) {
@@ -379,7 +379,7 @@ TEST_CASE("balancer: bad input raises (non-SPD inertia, track out of time order,
   REQUIRE_THROWS_AS(simulate_balancer(ok, bad, one, BalancerState{}, Eigen::Vector2d(0, 1)), NumericalError);
 }
 
-TEST_CASE("gait_feasibility: the comfortable gait with rho = 0 has friction margin K P and push 0 at every time and is feasible (closed form, spec §5)",
+TEST_CASE("gait_feasibility: the comfortable gait with rho = 0 has friction margin K P and push 0 at every time and is feasible (closed form, biped.md §5)",
           "[biped][feasibility]") {
   const LinkCase c(1, 1, 2);
   const VectorXd t = VectorXd::LinSpaced(97, 0, 2 * c.T);
@@ -415,7 +415,7 @@ TEST_CASE("gait_feasibility: the comfortable gait with rho = 0 has friction marg
   REQUIRE(r.friction.satisfied);
 }
 
-TEST_CASE("leg_motion: over a rho != 0 gait the hip torque is (r0 - r_nu) x R_nu for both knees and the knee torques differ by 2h b x R (spec §6)",
+TEST_CASE("leg_motion: over a rho != 0 gait the hip torque is (r0 - r_nu) x R_nu for both knees and the knee torques differ by 2h b x R (biped.md §6)",
           "[biped][legs]") {
   const Body body(60, 9.81, (Matrix3d() << 9, 0.3, -0.2, 0.3, 8, 0.1, -0.2, 0.1, 3).finished(), Vector3d(0.01, -0.02, 0.05));
   const SuspensionTrajectory traj = bobbing_line(Vector3d(0, 0, 0.85), Vector3d(1.0, 0, 0), Vector3d(0, 0, 0.02), 2 * M_PI / 0.6);
@@ -452,7 +452,7 @@ TEST_CASE("leg_motion: over a rho != 0 gait the hip torque is (r0 - r_nu) x R_nu
   REQUIRE(loaded > static_cast<int>(t.size()));  // double support loads both legs
 }
 
-TEST_CASE("find_periodic_motion: the 3-D periodic gait of the comfortable gait has the natural l_y0 of the reduced model and closes over a full period (link to spec §10)",
+TEST_CASE("find_periodic_motion: the 3-D periodic gait of the comfortable gait has the natural l_y0 of the reduced model and closes over a full period (biped.md §10.6)",
           "[biped][periodic]") {
   const LinkCase c(1, 1, 2);
   const PeriodicGait reduced = find_periodic_gait(1, 1, 2);
@@ -469,7 +469,7 @@ TEST_CASE("find_periodic_motion: the 3-D periodic gait of the comfortable gait h
   CAPTURE(ly0, reduced.ly0(), lx0);
   REQUIRE(std::abs(ly0 - reduced.ly0()) < 1e-8);
   REQUIRE(std::abs(lx0) < 1e-8);
-  REQUIRE(p.rank < 6);  // the natural gaits form a family (spec §10)
+  REQUIRE(p.rank < 6);  // the natural gaits form a family (biped.md §10.5)
   // a full period returns to the start
   const BalancerMotion m = simulate_balancer(c.body(), c.trajectory(), track, p.initial, Eigen::Vector2d(0, c.T),
                                              {walker::ode::Method::Adams, 1e-12, 1e-14});

@@ -62,7 +62,7 @@ constexpr int kLegsCases = 300;
 }  // namespace
 
 TEST_CASE("legs: two-link IK satisfies the link constraints (2.4) to 1e-12 relative and a^2 + "
-          "h^2 = l0^2 (spec §6)",
+          "h^2 = l0^2 (biped.md §6.2)",
           "[biped][legs]") {
   std::mt19937 rng(20240501);
   for (int i = 0; i < kLegsCases; ++i) {
@@ -87,7 +87,7 @@ TEST_CASE("legs: two-link IK satisfies the link constraints (2.4) to 1e-12 relat
 }
 
 TEST_CASE("legs: the knee lies in the leg plane spanned by e and the reference direction "
-          "(spec §6)",
+          "(biped.md §6.2)",
           "[biped][legs]") {
   std::mt19937 rng(11);
   for (int i = 0; i < kLegsCases; ++i) {
@@ -102,7 +102,7 @@ TEST_CASE("legs: the knee lies in the leg plane spanned by e and the reference d
 }
 
 TEST_CASE("legs: sigma = +1 (Forward, human) puts the knee on the +b side and sigma = -1 "
-          "(Backward, bird) on the -b side (spec §6)",
+          "(Backward, bird) on the -b side (biped.md §6.2)",
           "[biped][legs]") {
   std::mt19937 rng(12);
   for (int i = 0; i < kLegsCases; ++i) {
@@ -134,8 +134,8 @@ TEST_CASE("legs: sigma = +1 (Forward, human) puts the knee on the +b side and si
   CHECK(bird.knee.x() < mid.x());
 }
 
-TEST_CASE("legs: hip torque is identical for both knees and equals (r0 - r_nu) x R ((2.3), spec "
-          "§6)",
+TEST_CASE("legs: hip torque is identical for both knees and equals (r0 - r_nu) x R ((2.3), "
+          "biped.md §6.1, §6.2)",
           "[biped][legs]") {
   std::mt19937 rng(13);
   for (int i = 0; i < kLegsCases; ++i) {
@@ -153,7 +153,7 @@ TEST_CASE("legs: hip torque is identical for both knees and equals (r0 - r_nu) x
   }
 }
 
-TEST_CASE("legs: knee torque difference equals 2h b x R (closed form, spec §6)",
+TEST_CASE("legs: knee torque difference equals 2h b x R (closed form, biped.md §6.2)",
           "[biped][legs]") {
   std::mt19937 rng(14);
   for (int i = 0; i < kLegsCases; ++i) {
@@ -168,7 +168,7 @@ TEST_CASE("legs: knee torque difference equals 2h b x R (closed form, spec §6)"
 }
 
 TEST_CASE("legs: torque moment identity u^i - u^j = (r^i - r^j) x R for 2- and 3-link legs "
-          "((2.3), spec §6)",
+          "((2.3), biped.md §6.1)",
           "[biped][legs]") {
   std::mt19937 rng(15);
   std::uniform_real_distribution<double> L2(0.05, 0.3);
@@ -192,8 +192,8 @@ TEST_CASE("legs: torque moment identity u^i - u^j = (r^i - r^j) x R for 2- and 3
   }
 }
 
-TEST_CASE("legs: three-link IK puts the ankle at foot + l2 c and keeps every link exact (spec "
-          "§6)",
+TEST_CASE("legs: three-link IK puts the ankle at foot + l2 c and keeps every link exact "
+          "(biped.md §6.3)",
           "[biped][legs]") {
   std::mt19937 rng(16);
   std::uniform_real_distribution<double> L2(0.05, 0.3);
@@ -221,8 +221,8 @@ TEST_CASE("legs: three-link IK puts the ankle at foot + l2 c and keeps every lin
   }
 }
 
-TEST_CASE("legs: the fully stretched and fully folded legs are reachable with h = 0 (spec §5 "
-          "item 4 boundary)",
+TEST_CASE("legs: the fully stretched and fully folded legs are reachable with h = 0 "
+          "(biped.md §5 item 4 boundary)",
           "[biped][legs]") {
   const Eigen::Vector3d hip(0.25, -0.5, 1.0), ex = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
@@ -288,7 +288,7 @@ TEST_CASE("legs: the fully stretched and fully folded legs are reachable with h 
 }
 
 TEST_CASE("legs: reachability margin is min(D - |l0 - l1|, l0 + l1 - D) and is_reachable agrees "
-          "with two_link_ik (spec §5 item 4)",
+          "with two_link_ik (biped.md §5 item 4)",
           "[biped][legs]") {
   std::mt19937 rng(18);
   std::uniform_real_distribution<double> L(0.2, 1.5), Dd(0.0, 3.5);
@@ -403,7 +403,7 @@ TEST_CASE("feasibility (2.2): push quantity closed form |R| (e.tau)^2 for a reac
 }
 
 TEST_CASE("feasibility: contact_conditions reports each condition and require_push = false drops "
-          "(2.2) for suction cups and claws (spec §5 item 3)",
+          "(2.2) for suction cups and claws (biped.md §5 item 3)",
           "[biped][feasibility]") {
   const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d r0(0, 0, 1), rs(0.2, 0, 0), v(1, 0, 0);

@@ -37,7 +37,7 @@ bool same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 }  // namespace
 
-TEST_CASE("stability_map: the conditions (2.7), (2.12) hold only where the reduced problems are stable, and the exact test implies the reduced stability (invariant, spec §4.3)",
+TEST_CASE("stability_map: the conditions (2.7), (2.12) hold only where the reduced problems are stable, and the exact test implies the reduced stability (invariant, hexapod.md §4.3)",
           "[hexapod][map]") {
   for (const auto& stance : {std::vector<int>{}, std::vector<int>{0, 3, 4}}) {
     const StabilityMap m = small_map(2, stance);

@@ -245,7 +245,7 @@ TEST_CASE("physical hexapod leg_stance: J_f against central finite differences o
 }
 
 TEST_CASE("physical hexapod build_model: the kinetic energy (1.2) equals a finite-difference "
-          "kinetic energy of the discretised multibody model (spec §6.3)",
+          "kinetic energy of the discretised multibody model (hexapod.md §6.3)",
           "[hexapod][physical]") {
   std::mt19937 g(63);
   int checked = 0;
@@ -308,7 +308,7 @@ TEST_CASE("physical hexapod build_model: the kinetic energy (1.2) equals a finit
 }
 
 TEST_CASE("physical hexapod build_model: the foot-velocity identity y_dot = J_f theta_dot + L_i "
-          "q_dot against the finite-difference absolute foot velocity (spec §6.3)",
+          "q_dot against the finite-difference absolute foot velocity (hexapod.md §6.3)",
           "[hexapod][physical]") {
   std::mt19937 g(64);
   for (KneeBranch knee : {KneeBranch::Up, KneeBranch::Down}) {
@@ -496,7 +496,8 @@ TEST_CASE("physical hexapod validation: bad plain data (negative mass, NaN, zero
 }
 
 TEST_CASE("physical hexapod build_model: drives and sensor matrices against their joint-space "
-          "definitions (spec §6.4) and the assembly of A against its parts (spec §6.3)",
+          "definitions (hexapod.md §6.4) and the assembly of A against its parts "
+          "(hexapod.md §6.3)",
           "[hexapod][physical]") {
   for (SensorModel sm : {SensorModel::ShankDiagonal, SensorModel::JointCompliance}) {
     for (double ratio : {1.0, 0.25, 4.0}) {

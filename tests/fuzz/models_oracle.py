@@ -4,7 +4,7 @@ same way in CI as during fuzzing.
 
 An input is the raw bytes of a TOML document. ``check(data)`` decodes it as UTF-8 (invalid
 bytes become U+FFFD, as a text editor would show them) and calls
-``walker.models.loads(text, SOURCE)``. The contract (docs/model-files.md, "Errors"):
+``walker.models.loads(text, SOURCE)``. The contract (docs/guides/model-files.md, "Errors"):
 
 * it returns a :class:`walker.models.HexapodFile`, :class:`MatrixFile` or :class:`BipedFile`;
   then ``dumps`` of it must be valid TOML that loads back to a model whose ``dumps`` is the

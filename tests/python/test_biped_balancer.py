@@ -1,6 +1,6 @@
 """walker.biped, the 3-D balancer: against an independent SciPy DOP853 integration of (1.4)
-written here from the spec, the link to the reduced model (4.7), closed forms (3.1), (4.5),
-§5/§6 quantities, threads, and bad input."""
+written here from the theory page (biped.md §3.4), the link to the reduced model (4.7), closed
+forms (3.1), (4.5), §5/§6 quantities, threads, and bad input."""
 import threading
 
 import numpy as np

@@ -1,7 +1,7 @@
 """walker.biped, the reduced model of the comfortable gait (biped.md §8–§11, §14): the periodic
 gait against an independent SciPy DOP853 integration and shooting of the equations (4.7)
-written here from the spec, the paper's printed values, the closed forms of the
-approximations (4.10)–(4.13) against their expanded polynomials, and the error contract."""
+written here from the theory page (biped.md §9.1), the paper's printed values, the closed forms
+of the approximations (4.10)–(4.13) against their expanded polynomials, and the error contract."""
 from __future__ import annotations
 
 import math
@@ -14,8 +14,6 @@ import scipy.optimize
 
 import walker
 from walker import biped
-from walker.cli import reproduce as cli
-from walker.cli import main as cli_main
 
 SQRT3 = math.sqrt(3.0)
 RTOL, ATOL = 1e-12, 1e-14  # the SciPy reference integrations (DOP853)
@@ -157,7 +155,7 @@ def test_monodromy_is_the_identity_at_the_natural_ly0_and_the_axis_matrix_matche
     M = biped.monodromy_matrix(gait.params)
     assert np.max(np.abs(M - np.eye(3))) < 1e-12
     np.testing.assert_allclose(biped.floquet_multipliers(M), np.ones(3), atol=1e-12)
-    # Φ(2, 0) of e' = Ω × e against DOP853 on the linear system (Ω written from the spec)
+    # Φ(2, 0) of e' = Ω × e against DOP853 on the linear system (Ω written from biped.md §9.3)
     def axis_rhs(t, y):
         dx, dy = dl_spec(t, 0)
         Om = np.array([1.0 * dx, 1.0 * (gait.ly0 + dy), 0.0])
@@ -364,38 +362,3 @@ def test_searches_from_several_python_threads_give_the_serial_results() -> None:
         assert (a.ly0, a.psi0, a.delta_phi, a.residual) == (b.ly0, b.psi0, b.delta_phi, b.residual)
 
 
-# --------------------------------------------------------------------------- walker reproduce
-
-
-def test_reproduce_writes_the_biped_table_with_the_library_numbers(tmp_path, gait) -> None:
-    assert cli_main(["reproduce", "--no-section5", "--stance-grid", "0", "--out", str(tmp_path)]) == 0
-    out = (tmp_path / "report.md").read_text(encoding="utf-8")
-    start = out.index("## Biped")
-    assert out.index("## Hexapod") < start  # after the hexapod tables
-    table = out[start:]
-    rows = cli.biped_rows()
-    for row in rows:
-        assert f"| {cli._cell(row.quantity)} | {cli._cell(row.printed)} |" in table
-        assert f"| {cli._num(row.exact)} | {cli._cell(row.verdict)} |" in table
-    by = {r.key: r for r in rows}
-    t = cli.biped_grid()
-    exact = gait.sample(t)
-    assert by["psi1"].first == pytest.approx(0.5, rel=1e-15)
-    assert by["psi1"].exact == pytest.approx(np.max(np.abs(exact.psi)), rel=1e-12)
-    assert by["theta1"].first == pytest.approx(1 / (9 * SQRT3), rel=1e-6)
-    assert by["theta1"].second == pytest.approx(
-        np.max(np.abs(biped.theta_second(t, 1.0, 1.0))), rel=1e-12)
-    assert by["psi2"].second == pytest.approx(1 / 1728, rel=1e-9)
-    assert by["psi2"].exact == pytest.approx(
-        np.max(np.abs(exact.psi - biped.psi_first(t, 1.0))), rel=1e-12)
-    assert by["theta2"].second == pytest.approx(
-        np.max(np.abs(biped.theta_second_correction(t, 1.0, 1.0))), rel=1e-12)
-    assert by["delta_phi"].first == pytest.approx(-2 / 15, rel=1e-15)
-    assert by["delta_phi"].exact == pytest.approx(gait.delta_phi, rel=1e-12)
-    assert by["ly0"].first == pytest.approx(biped.ly0_first(1.0), rel=1e-15)
-    assert by["ly0"].exact == pytest.approx(gait.ly0, rel=1e-12)
-    # the printed numbers are the library's, and the verdicts are there
-    assert f"| {cli._num(gait.delta_phi)} |" in table
-    assert f"| {cli._num(gait.ly0)} |" in table
-    assert "reproduces (rounded to -0.136)" in table
-    assert "does not reproduce (-0.133 vs -0.136)" in table

@@ -83,12 +83,12 @@ def test_cli_missing_dependency_exits_2_naming_what_to_install(monkeypatch, caps
     from walker.cli import report  # `walker reproduce` runs report.cmd_reproduce
 
     def needs_pinocchio(args):
-        raise ImportError("walker.urdf needs Pinocchio: pip install walker[urdf]")
+        raise ImportError("walker.urdf needs Pinocchio: pip install walker-dynamics[urdf]")
 
     def needs_scipy(args):
         raise ModuleNotFoundError("No module named 'scipy'")
 
-    for fake, hint in ((needs_pinocchio, "pip install walker[urdf]"),
+    for fake, hint in ((needs_pinocchio, "pip install walker-dynamics[urdf]"),
                        (needs_scipy, "reinstall walker")):
         monkeypatch.setattr(report, "cmd_reproduce", fake)
         code = cli.main(["reproduce"])

@@ -1,5 +1,5 @@
-"""The guides in docs/ run as printed (documentation invariant): every Python code block of
-each docs/*.md guide is executed in order, in one namespace per guide, and every ``print``
+"""The guides in docs/guides/ run as printed (documentation invariant): every Python code block of
+each docs/guides/*.md guide is executed in order, in one namespace per guide, and every ``print``
 must print exactly what the ``# -> ...`` comment on its line states — text verbatim (up to
 spacing), every number equal to the stated one to the last digit shown (-0.0 equals 0.0).
 The numbers in the comments were produced by running the blocks; these tests keep them true.
@@ -17,7 +17,7 @@ import textwrap
 import numpy as np
 import pytest
 
-DOCS = pathlib.Path(__file__).resolve().parents[2] / "docs"
+DOCS = pathlib.Path(__file__).resolve().parents[2] / "docs" / "guides"
 GUIDES = ("biped.md", "hexapod.md", "sweeps.md")
 _FENCE = re.compile(r"```python\n(.*?)```", re.S)
 _NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?|[-+]?\b(?:nan|inf)\b")
@@ -74,7 +74,7 @@ def run_guide(name: str) -> dict:
         with contextlib.redirect_stdout(buf):
             exec(compile(block, f"{DOCS / name} (block {i + 1})", "exec"), ns)  # noqa: S102 - our docs
         got = buf.getvalue().splitlines()
-        if stated is None:          # prints without stated outputs (e.g. docs/model-files.md)
+        if stated is None:          # prints without stated outputs (e.g. docs/guides/model-files.md)
             continue
         assert len(got) == len(stated), (
             f"{name} block {i + 1}: {len(got)} printed lines for {len(stated)} prints "
@@ -102,12 +102,13 @@ def test_output_comparison_accepts_last_digit_and_rejects_real_differences() -> 
 # ----------------------------------------------------------------- the guides run as printed
 
 def test_docs_index_links_every_guide() -> None:
-    index = (DOCS / "README.md").read_text(encoding="utf-8")
+    index = (DOCS.parent / "README.md").read_text(encoding="utf-8")
+    site = (DOCS.parent / "index.md").read_text(encoding="utf-8")
+    readme = (DOCS.parents[1] / "README.md").read_text(encoding="utf-8")
     for name in GUIDES:
-        assert f"]({name})" in index
-    readme = (DOCS.parent / "README.md").read_text(encoding="utf-8")
-    for name in GUIDES:
-        assert f"docs/{name}" in readme
+        assert f"](guides/{name})" in index
+        assert f"guides/{name[:-3]}\n" in site          # the site's toctree
+        assert f"docs/guides/{name}" in readme
 
 
 @pytest.mark.parametrize("name", GUIDES)
@@ -135,7 +136,7 @@ def test_every_guide_has_code_and_is_run() -> None:
 @pytest.mark.parametrize("name", documents_with_code())
 def test_doc_examples_run_and_print_the_numbers_their_comments_state(
         name: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.chdir(DOCS.parent)          # examples name files relative to the repository
+    monkeypatch.chdir(DOCS.parents[1])          # examples name files relative to the repository
     run_guide(name)
 
 

@@ -103,7 +103,7 @@ def test_corpus_is_small_and_every_known_bug_has_its_file():
 @pytest.mark.parametrize("path", _params(MODEL_FILES, MODEL_BUGS))
 def test_models_corpus_meets_loader_contract(path):
     """loads either gives a model with an exact dumps/loads round trip or a ModelFileError
-    'fuzz.toml: KEY: REASON' (the contract of docs/model-files.md, "Errors")."""
+    'fuzz.toml: KEY: REASON' (the contract of docs/guides/model-files.md, "Errors")."""
     outcome = _replay(models_oracle.check, path, MODEL_BUGS, models_oracle.known_bug)
     if path.name.startswith("seed_") and path.stem.replace("seed_", "") in ("msu_hexapod", "msu_tripod",
                                                                              "beletsky_biped", "matrix_example"):

@@ -3,7 +3,7 @@ implementation of hexapod.md §6.3 written here (rods and point masses, the 9x9 
 matrix, the coordinate change, swing legs rigid), Pinocchio's own kinetic energy
 (computeKineticEnergy, forward kinematics, not the CRBA), Pinocchio's frame velocity and a
 central finite difference of the foot position (pinocchio.integrate), and the armature
-terms of pinocchio.crba. Skipped as a whole without Pinocchio (pip install walker[urdf]).
+terms of pinocchio.crba. Skipped as a whole without Pinocchio (pip install walker-dynamics[urdf]).
 """
 from __future__ import annotations
 
@@ -174,7 +174,7 @@ def test_urdf_matches_numpy_with_elevated_l0():
 @pytest.mark.parametrize("knee", ["up", "down"])
 def test_stance_ik_puts_feet_at_target(knee):
     """§6.2: the URDF foot frames at msu_stance_configuration are at s_i + rho e_o - h e_z,
-    all legs with the same angles, and theta_2 is the spec's femur elevation."""
+    all legs with the same angles, and theta_2 is the femur elevation of hexapod.md §6.2."""
     model, data = pin_model()
     for rho, h in STANCES:
         q = urdf.msu_stance_configuration(rho, h, knee)
@@ -348,7 +348,7 @@ def test_bad_input_raises():
 
 def test_missing_pinocchio_message(monkeypatch):
     monkeypatch.setitem(sys.modules, "pinocchio", None)
-    with pytest.raises(ImportError, match=r"pip install walker\[urdf\]"):
+    with pytest.raises(ImportError, match=r"pip install walker-dynamics\[urdf\]"):
         urdf.msu_model(0.2, 0.15)
 
 

@@ -1,6 +1,6 @@
 """walker.plot: the figures return pyplot-free matplotlib Figures whose plotted data equal
-independent computations (closed forms of the specs, numpy solves, the walker API at the same
-points); saved with walker.plot.save they are decodable images."""
+independent computations (closed forms of the theory pages, numpy solves, the walker API at the
+same points); saved with walker.plot.save they are decodable images."""
 from __future__ import annotations
 
 import ast

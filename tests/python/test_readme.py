@@ -31,3 +31,32 @@ def test_readme_python_examples_run_and_print_true_numbers() -> None:
     s = wp.stable_gain_intervals(ns["p0"], ns["p1"], 0.0, 1e6)   # "[0, 1e6]", no crossings
     assert len(s.intervals) == 1 and s.contains(0.0) and s.contains(1e6) and not s.crossings
     assert ns["cr"].stable and len(ns["cr"].values) == 48
+
+
+def test_readme_stage_table_is_the_default_run_of_run_tests_sh() -> None:
+    # the claims that drift: the stages `make test` runs (scripts/run_tests.sh's default list,
+    # "a+b" side by side) are exactly the README's stage table, plus `cpp` (make test-cpp)
+    root = README.parents[0]
+    script = (root / "scripts" / "run_tests.sh").read_text(encoding="utf-8")
+    m = re.search(r"\|\| stages=\(([^)]*)\)", script)
+    assert m, "the default stage list of scripts/run_tests.sh"
+    default = {s for item in m.group(1).split() for s in item.split("+")}
+    text = README.read_text(encoding="utf-8")
+    table = text.split("| stage | what |", 1)[1].split("\n\n", 1)[0]
+    listed = set(re.findall(r"^\| `([a-z0-9]+)` \|", table, flags=re.M))
+    assert listed == default, (sorted(listed), sorted(default))
+    for stage in default | {"cpp"}:
+        assert re.search(rf"^  {stage}\)", script, flags=re.M), f"run_tests.sh has no stage {stage}"
+
+
+def test_readme_install_commands_use_the_distribution_name() -> None:
+    # "pip install <name>" anywhere in the README names pyproject's distribution, never the
+    # unrelated PyPI project "walker"; `pip install .` is the source install
+    pyproject = (README.parents[0] / "pyproject.toml").read_text(encoding="utf-8")
+    name = re.search(r'^name = "([^"]+)"', pyproject, flags=re.M).group(1)
+    assert name != "walker"
+    text = README.read_text(encoding="utf-8")
+    installs = re.findall(r"pip install (?:-[-\w]+ )*\"?([\w.\-\[\]]+)", text)
+    assert installs, "the README shows pip install commands"
+    for target in installs:
+        assert target == "." or target.split("[")[0] == name, target

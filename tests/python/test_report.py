@@ -11,11 +11,19 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from walker import cli, hexapod
+from walker import biped, cli, hexapod
+from walker.cli import reproduce as R
 from walker.cli import verdicts as V
 from walker.cli.report import MANIFEST
+
+
+# One `walker reproduce` run serves the module (it is the slowest thing the suite does): into a
+# directory holding what an earlier run leaves — its manifest, a stale figure this run does not
+# draw, stale copies of files it does write — and a file of the user's.
+PREVIOUS = ["report.md", "report.html", "map_six_legs_k999.png", "fig2_momentum_parabola.png"]
 
 
 @pytest.fixture(scope="module")
@@ -24,6 +32,10 @@ def run(tmp_path_factory):
     import io
 
     out = tmp_path_factory.mktemp("report")
+    for name in PREVIOUS:
+        (out / name).write_bytes(b"stale")
+    (out / MANIFEST).write_text(json.dumps({"walker": "0", "files": PREVIOUS}))
+    (out / "mine.txt").write_text("the user's file")
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
         code = cli.main(["reproduce", "--out", str(out), "--grid", "10", "--stance-grid", "3"])
@@ -118,23 +130,16 @@ def test_report_files_tables_and_self_contained_html(report):
     assert set(manifest["files"]) == {"report.md", "report.html", *figures}
 
 
-def test_second_run_removes_stale_files_and_keeps_foreign_ones(tmp_path):
-    # the state a previous run leaves: its manifest lists what it wrote (here with the section-5
-    # maps, which this run does not draw); a file of the user's is not in the manifest
-    out = tmp_path / "r"
-    out.mkdir()
-    previous = ["report.md", "report.html", "map_six_legs_k40.png", "fig2_momentum_parabola.png"]
-    for name in previous:
-        (out / name).write_bytes(b"stale")
-    (out / MANIFEST).write_text(json.dumps({"walker": "0", "files": previous}))
-    (out / "mine.txt").write_text("the user's file")
-    assert cli.main(["reproduce", "--out", str(out), "--no-section5", "--stance-grid", "0"]) == 0
-    assert not (out / "map_six_legs_k40.png").exists()   # stale: removed, not reused
+def test_second_run_removes_stale_files_and_keeps_foreign_ones(report):
+    # the previous run's manifest listed a figure this run does not draw: removed, not reused;
+    # the files this run writes are written afresh; a file of the user's is kept
+    assert not (report / "map_six_legs_k999.png").exists()
     for name in ("report.md", "report.html", "fig2_momentum_parabola.png"):
-        assert (out / name).read_bytes() != b"stale"     # written afresh
-    assert (out / "mine.txt").read_text() == "the user's file"
-    files = json.loads((out / MANIFEST).read_text())["files"]
-    assert "map_six_legs_k40.png" not in files and all((out / f).exists() for f in files)
+        assert (report / name).read_bytes() != b"stale"
+    assert (report / "mine.txt").read_text() == "the user's file"
+    files = json.loads((report / MANIFEST).read_text())["files"]
+    assert "map_six_legs_k999.png" not in files and "mine.txt" not in files
+    assert all((report / f).exists() for f in files)
 
 
 def test_reproduce_bad_options_exit_2_naming_the_option(tmp_path, capsys):
@@ -219,3 +224,37 @@ def test_readme_reproduction_table_matches_the_computed_verdicts(verdicts):
         cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", r)[1:-1]]
         v = by_quantity[cells[1]]
         assert (cells[0], cells[4]) == (v.paper, v.verdict), r
+
+
+def test_reproduce_writes_the_biped_table_with_the_library_numbers(report) -> None:
+    gait = biped.find_periodic_gait(1.0, 1.0, 2.0)
+    out = (report / "report.md").read_text(encoding="utf-8")
+    start = out.index("## Biped")
+    assert out.index("## Hexapod") < start  # after the hexapod tables
+    table = out[start:]
+    rows = R.biped_rows()
+    for row in rows:
+        assert f"| {R._cell(row.quantity)} | {R._cell(row.printed)} |" in table
+        assert f"| {R._num(row.exact)} | {R._cell(row.verdict)} |" in table
+    by = {r.key: r for r in rows}
+    t = R.biped_grid()
+    exact = gait.sample(t)
+    assert by["psi1"].first == pytest.approx(0.5, rel=1e-15)
+    assert by["psi1"].exact == pytest.approx(np.max(np.abs(exact.psi)), rel=1e-12)
+    assert by["theta1"].first == pytest.approx(1 / (9 * math.sqrt(3.0)), rel=1e-6)
+    assert by["theta1"].second == pytest.approx(
+        np.max(np.abs(biped.theta_second(t, 1.0, 1.0))), rel=1e-12)
+    assert by["psi2"].second == pytest.approx(1 / 1728, rel=1e-9)
+    assert by["psi2"].exact == pytest.approx(
+        np.max(np.abs(exact.psi - biped.psi_first(t, 1.0))), rel=1e-12)
+    assert by["theta2"].second == pytest.approx(
+        np.max(np.abs(biped.theta_second_correction(t, 1.0, 1.0))), rel=1e-12)
+    assert by["delta_phi"].first == pytest.approx(-2 / 15, rel=1e-15)
+    assert by["delta_phi"].exact == pytest.approx(gait.delta_phi, rel=1e-12)
+    assert by["ly0"].first == pytest.approx(biped.ly0_first(1.0), rel=1e-15)
+    assert by["ly0"].exact == pytest.approx(gait.ly0, rel=1e-12)
+    # the printed numbers are the library's, and the verdicts are there
+    assert f"| {R._num(gait.delta_phi)} |" in table
+    assert f"| {R._num(gait.ly0)} |" in table
+    assert "reproduces (rounded to -0.136)" in table
+    assert "does not reproduce (-0.133 vs -0.136)" in table

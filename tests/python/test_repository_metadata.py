@@ -67,3 +67,64 @@ def test_no_source_comment_or_document_cites_an_issue_number() -> None:
             if pattern.search(line):
                 hits.append(f"{p.relative_to(ROOT)}:{i}: {line.strip()[:100]}")
     assert not hits, "issue numbers cited:\n" + "\n".join(hits[:20])
+
+
+def _tracked_text_files() -> list[pathlib.Path]:
+    """The repository's files (git ls-files in a clone; else every file outside build/ and the
+    venvs), text only."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True).stdout
+        paths = [ROOT / p for p in out.decode().split("\0") if p]
+    except (OSError, subprocess.CalledProcessError):
+        skip = {"build", ".venv", ".git", "__pycache__"}
+        paths = [p for p in ROOT.rglob("*") if p.is_file() and not (skip & set(p.relative_to(ROOT).parts))]
+    files = []
+    for p in paths:
+        if not p.is_file() or p.suffix in {".so", ".pyc", ".png", ".bin", ".gz", ".whl"}:
+            continue
+        try:
+            p.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
+            continue
+        files.append(p)
+    return files
+
+
+def test_no_file_refers_to_anything_outside_the_repository() -> None:
+    """Invariant: a clone is self-contained. No file points at the developers' reference
+    material outside it (a sibling directory, its specification or source files); the
+    mathematics is in docs/hexapod.md and docs/biped.md, which the section numbers cite."""
+    pattern = re.compile(r"\.\./shared|shared/(spec|seeds|notes)|\bseeds?/|spec file|"
+                         r"walker's specification|the project's spec\b|\bOCR\b|"
+                         r"\bspec(?:'s)? §|\(spec\b|\bthe spec\b|\bspecs\b|\bspec's\b", re.IGNORECASE)
+    hits = []
+    for p in _tracked_text_files():
+        if p.name == "test_repository_metadata.py":
+            continue
+        for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
+            if pattern.search(line):
+                hits.append(f"{p.relative_to(ROOT)}:{i}: {line.strip()[:110]}")
+    assert not hits, f"{len(hits)} references outside the repository:\n" + "\n".join(hits[:40])
+
+
+def test_section_references_resolve_to_the_theory_pages() -> None:
+    """Every "hexapod.md §n" / "biped.md §n" cited anywhere names a section heading of
+    docs/hexapod.md / docs/biped.md (## §n or ### §n.m), and so does a numbered item §n.m of
+    the print-error lists."""
+    heads = {}
+    for paper in ("hexapod", "biped"):
+        text = (ROOT / "docs" / f"{paper}.md").read_text(encoding="utf-8")
+        secs = set(re.findall(r"^#{2,4} §(\d+(?:\.\d+)*)\b", text, flags=re.M))
+        secs |= set(re.findall(r"^\s*(?:[-*] |\d+\. |\| )?\**§(\d+\.\d+)\b", text, flags=re.M))
+        heads[paper] = secs
+    ref = re.compile(r"\b(hexapod|biped)\.md`? ?§(\d+(?:\.\d+)*)")
+    missing = []
+    for p in _tracked_text_files():
+        for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
+            for paper, sec in ref.findall(line):
+                # "§11.14" may be an item of §11's list; "§6.4" a subsection: either resolves
+                if sec not in heads[paper] and sec.split(".")[0] not in heads[paper]:
+                    missing.append(f"{p.relative_to(ROOT)}:{i}: {paper}.md §{sec}")
+    assert not missing, "section references without a section:\n" + "\n".join(missing[:30])

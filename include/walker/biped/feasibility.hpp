@@ -119,7 +119,7 @@ double push_quantity(const Eigen::Vector3d& R, const Eigen::Vector3d& r0,
 /// All conditions of §5 at one contact. With require_push = false (suction cups, claws: §5
 /// item 3) (2.2) is not checked (push_ok = true); push is still reported when defined and is
 /// NaN when ṙ0 = 0 or r0 = r_ν (with require_push = true these raise InvalidArgument).
-/// Lift-off and (2.1) are always checked as stated (the spec gives no relaxed form).
+/// Lift-off and (2.1) are always checked as stated (biped.md §5 gives no relaxed form).
 template <class Lazy = void>
 ContactConditions contact_conditions(const Eigen::Vector3d& R, const Eigen::Vector3d& n,
                                      double K, const detail::lazy_t<Eigen::Vector3d, Lazy>& r0,

@@ -11,8 +11,8 @@
 // scalar ⇒ matrix ⇒ exact ⇒ stable.
 // Assignments: fast (2.7): (𝒜, ℬ, 𝒫) = (Λ, 𝓜, 𝓝); slow (2.12) in the w = 1/z form (2.11):
 // (𝒜, ℬ, 𝒫) = (G_q, B_q, A_q + k A_F), each 6x6 matrix X replaced by S X S,
-// S = diag(E3, E3/ℓ) (rotations measured as ℓφ; the spec's ℓ is l_d = l_0 + l_1 + a/2 of the
-// section-5 model, hexapod.md §6.4 — supplied by the caller, there is no default here).
+// S = diag(E3, E3/ℓ) (rotations measured as ℓφ; for the section-5 model hexapod.md §6.4 takes
+// ℓ = l_d = l_0 + l_1 + a/2 — supplied by the caller, there is no default here).
 #pragma once
 
 #include <walker/error.hpp>
@@ -326,8 +326,8 @@ MetelitsynMargins fast_metelitsyn(const SmallMotionModel& model, double k) {
 }
 
 /// Slow condition (2.12): metelitsyn(S G_q S, S B_q S, S (A_q + k A_F) S), S = diag(E3, E3/ℓ),
-/// for the slow problem in the w = 1/z form (2.11). ell: the length unit [m] (> 0); the spec's
-/// choice is l_d = l_0 + l_1 + a/2 of the section-5 model. The result records ell.
+/// for the slow problem in the w = 1/z form (2.11). ell: the length unit [m] (> 0);
+/// hexapod.md §6.4 takes l_d = l_0 + l_1 + a/2 for the section-5 model. The result records ell.
 template <class Lazy = void>
 MetelitsynMargins slow_metelitsyn(const walker::detail::lazy_t<SmallMotionModel, Lazy>& model,
                                   double k, double ell) {

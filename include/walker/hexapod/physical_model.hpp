@@ -56,7 +56,8 @@ struct PhysicalLeg {
 };
 
 /// Knee branch of the inverse kinematics (§6.2): Up = knee above the line joint 2 – foot
-/// (θ2 = ψ + β, the spec's assumption), Down = the mirrored branch θ2 = ψ − β.
+/// (θ2 = ψ + β, assumed by hexapod.md §6.2: the paper does not say), Down = the mirrored
+/// branch θ2 = ψ − β.
 enum class KneeBranch { Up, Down };
 
 /// Sensor stiffness model (§6.4): (a) diagonal in the shank frame, (b) compliance in the joints.

@@ -87,7 +87,7 @@ class SmallMotionModel {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   using Matrix36d = Eigen::Matrix<double, 3, 6>;
 
-  /// Validates (see above) and builds the model; a template only so that an #include compiles
+  /// Validates (see above) and builds the model; a template only so that an `#include` compiles
   /// nothing (walker/instance.hpp).
   template <class = void>
   SmallMotionModel(const Matrix6d& A, std::vector<Leg> legs, ModelTolerances tol = {});

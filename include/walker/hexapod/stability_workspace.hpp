@@ -313,10 +313,10 @@ class BasicStabilityWorkspace {
 
   Index num_legs() const { return N_; }
 
-  /// Evaluate at gain k with the slow condition's length unit ell [m] (> 0; the spec's l_d,
-  /// PhysicalHexapod::length_unit). No allocation. InvalidArgument for a non-finite k or a bad
-  /// ell, DimensionError for matrices of another number of legs, NumericalError from the
-  /// solvers.
+  /// Evaluate at gain k with the slow condition's length unit ell [m] (> 0; the l_d of
+  /// hexapod.md §6.4 is PhysicalHexapod::length_unit). No allocation. InvalidArgument for a
+  /// non-finite k or a bad ell, DimensionError for matrices of another number of legs,
+  /// NumericalError from the solvers.
   StabilityReport evaluate(const BasicSmallMotionMatrices<Lazy>& s, double k, double ell);
 
   /// evaluate() on a validated model of N legs (copied into the workspace's own storage).

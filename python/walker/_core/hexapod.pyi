@@ -1216,7 +1216,7 @@ def slow_metelitsyn(model: SmallMotionModel, k: typing.SupportsFloat | typing.Su
     """
     (2.12): metelitsyn(Gq, Bq, Aq + k AF) of the slow problem of the SmallMotionModel model
     at gain k in the w = 1/z form (2.11), every 6x6 matrix X
-    replaced by S X S, S = diag(E3, E3/ell) (ell: length unit; the spec uses l_d, §6.4).
+    replaced by S X S, S = diag(E3, E3/ell) (ell: length unit; hexapod.md §6.4 uses l_d).
     """
 def slow_reduced(model: SmallMotionModel, k: typing.SupportsFloat | typing.SupportsIndex) -> SlowReduced:
     """

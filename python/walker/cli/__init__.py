@@ -68,7 +68,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"walker: {kind}: {exc}", file=sys.stderr)
         return code
     except ImportError as exc:  # an optional dependency is missing: its message names the extra
-        hint = "" if "pip install" in str(exc) else " (reinstall walker: pip install walker)"
+        hint = "" if "pip install" in str(exc) else " (reinstall walker: pip install walker-dynamics)"
         print(f"walker: missing dependency: {exc}{hint}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except Exception as exc:  # a bug in walker: say so, exit 1 (WALKER_DEBUG=1 shows the traceback)

@@ -1,6 +1,6 @@
 """``walker biped {gait,periodic,torques}``: Beletsky's balancer on the comfortable gait for a
 built-in model (``--model beletsky``, the default) or a TOML model file (``--model FILE.toml``,
-``kind = "biped"``; schema in docs/model-files.md).
+``kind = "biped"``; schema in docs/guides/model-files.md).
 
 ``gait``      the comfortable gait of the model (biped.md §8–§10): n0, n1, K0 of (4.7), the
               feasibility condition (4.4) Δ0 = −VT/4, the natural periodic solution, and the
@@ -320,7 +320,7 @@ def cmd_torques(args: argparse.Namespace) -> int:
 def _add_model_option(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", default=DEFAULT_MODEL, metavar="NAME|FILE",
                    help="built-in 'beletsky' (default; n0 = n1 = 1, K0 = 2) or a TOML file with "
-                        "kind = \"biped\" (docs/model-files.md)")
+                        "kind = \"biped\" (docs/guides/model-files.md)")
 
 
 def register(sub) -> None:

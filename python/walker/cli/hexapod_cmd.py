@@ -1,7 +1,7 @@
 """``walker hexapod {roots,locus,map,freq,simulate}``: the small-motion analyses of
 Gorinevsky & Shneider (hexapod.md) for a built-in machine (``--model msu``,
 ``--model msu-tripod``) or a model file (``--model FILE.toml``, schema in
-docs/model-files.md).
+docs/guides/model-files.md).
 """
 from __future__ import annotations
 

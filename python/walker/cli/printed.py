@@ -4,7 +4,7 @@
 (:mod:`walker.cli.verdicts`) and the section-5 claims (:mod:`walker.cli.section5`) read every
 printed number from here. Each is a :class:`Printed`: the value, the text as the paper writes
 it (its notation: ``≈``, ``~``, the minus sign ``−``) and its source: the paper's equation,
-figure or section, and the section of the project's spec that lists it (``biped.md §14``,
+figure or section, and the section of the theory page that lists it (``biped.md §14``,
 ``hexapod.md §8``, ``§12``; misprints ``biped.md §13``, ``hexapod.md §11``).
 
 * ``biped``: Beletsky, *Dynamics of biped walking*: Fig. 2's momentum parabola (4.5), the
@@ -33,7 +33,7 @@ class Printed:
 
     value: Any                      # the number (a tuple for several; None for a formula or a statement)
     text: str                       # as printed, without the unit
-    source: str                     # where the paper prints it (and the spec section listing it)
+    source: str                     # where the paper prints it (and the theory-page section listing it)
     unit: str = ""
     decimals: Optional[int] = None  # decimals printed (for the rounding verdicts)
 
@@ -79,7 +79,7 @@ LY0_RESUMMED = Printed(None, "−(2/315) n1² / (1 − n1²/15)", "(4.8), (4.10)
 PSI0 = Printed(0.0, "ψ0 = 0", "(4.8): the initial tilt of the natural solution for θ0 = 0 (biped.md §14)")
 MAX_PSI1 = Printed(0.5, "0.5", "Fig. 4: max|ψ| of the first approximation (4.10) (biped.md §14)", decimals=1)
 MAX_THETA1 = Printed(0.0641, "≈ 0.0641", "Fig. 4: max|θ| of the first approximation (4.10) "
-                     "(the OCR has √(1/3), biped.md §13)", decimals=4)
+                     "(the paper prints √(1/3), biped.md §13.15)", decimals=4)
 MAX_PSI2 = Printed(0.0005, "~ 0.0005", "Fig. 4 text: max|ψ2| of the second approximation (4.11) (biped.md §14)")
 MAX_PSI2_SHARE = Printed(0.1, "~ 0.1 %", "Fig. 4 text: max|ψ2| in per cent of max|ψ1| (biped.md §14)")
 MAX_THETA2 = Printed(0.003, "~ 0.003", "Fig. 4 text: max|θ2| of the second approximation (4.11) (biped.md §14)")

@@ -378,7 +378,7 @@ def biped_report() -> str:
     lines.append(
         f"The paper's Δφ = {P.DELTA_PHI.text} is the exact periodic solution's, not its formula's "
         "(2/45)·n0·n1·(1 − 2K0) = −2/15 (biped.md §13); max|θ1| = 1/(9√3) = 0.064150 "
-        f"(printed {P.MAX_THETA1.value:g}; the OCR has √(1/3)).")
+        f"(printed {P.MAX_THETA1.value:g}; the paper prints √(1/3), biped.md §13.15).")
     return "\n".join(lines) + "\n"
 
 

@@ -116,7 +116,7 @@ def biped_verdicts(n0: float = PR.BIPED_CASE["n0"], n1: float = PR.BIPED_CASE["n
         v, why = ROUNDED, ""
     elif math.trunc(m * 10 ** d1) == round(t1 * 10 ** d1):
         v, why = ROUNDED, (f"truncated, not rounded: 1/(9√3) = {m:.6f} rounds to {round(m, d1):g} "
-                           "(the OCR has √(1/3))")
+                           "(the paper prints √(1/3), biped.md §13.15)")
     else:
         v, why = DOES_NOT, ""
     out.append(Verdict(P, "max_theta1", "max|θ1| (Fig. 4)", PR.MAX_THETA1.text, f"{m:.6f} = 1/(9√3)", "(4.10)", v, why))
