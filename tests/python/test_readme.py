@@ -8,12 +8,15 @@ import re
 README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
 
 
-def python_blocks() -> list[str]:
-    return re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), flags=re.S)
+TOUR = README.parent / "docs" / "guides" / "api-tour.md"
+
+
+def python_blocks(path: pathlib.Path = README) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(encoding="utf-8"), flags=re.S)
 
 
 def test_readme_has_python_examples() -> None:
-    assert len(python_blocks()) >= 2
+    assert len(python_blocks()) >= 1 and len(python_blocks(TOUR)) >= 5
 
 
 def test_readme_python_examples_run_and_print_true_numbers() -> None:
@@ -27,9 +30,18 @@ def test_readme_python_examples_run_and_print_true_numbers() -> None:
     z = wp.roots(p)                   # "-5.739 ± 4.980i, -11.218 ± 100.537i", dominant first
     assert [f"{v.real:.3f}{v.imag:+.3f}i" for v in z] == [
         "-5.739+4.980i", "-5.739-4.980i", "-11.218+100.537i", "-11.218-100.537i"]
-    assert list(wp.roots([1.0, -3.0, 2.0])) == [2.0, 1.0]     # the walker.poly example: [2, 1]
     s = wp.stable_gain_intervals(ns["p0"], ns["p1"], 0.0, 1e6)   # "[0, 1e6]", no crossings
     assert len(s.intervals) == 1 and s.contains(0.0) and s.contains(1e6) and not s.crossings
+
+
+def test_api_tour_examples_run_and_print_true_numbers(monkeypatch) -> None:
+    # the README's API tour, moved into docs/guides/api-tour.md: its blocks in order, one namespace
+    monkeypatch.chdir(README.parent)
+    ns: dict[str, object] = {}
+    for block in python_blocks(TOUR):
+        exec(compile(block, str(TOUR), "exec"), ns)  # noqa: S102 - our own documentation
+    wp = ns["wp"]
+    assert list(wp.roots([1.0, -3.0, 2.0])) == [2.0, 1.0]     # the walker.poly example: [2, 1]
     assert ns["cr"].stable and len(ns["cr"].values) == 48
 
 
