@@ -159,8 +159,13 @@ PY
 )
     sdist=$(tail -1 <<< "$sdist")   # (scikit-build-core prints a banner first)
     log "sdist: ${sdist#"$PWD"/}"
+    # unpacked where it stays (not pip's temporary directory): the build tree's install rules
+    # (scripts/prefix.sh) read the headers from the source directory
+    mkdir -p build/wheel/sdist
+    tar -xzf "$sdist" -C build/wheel/sdist
+    unpacked=$(ls -d "$PWD"/build/wheel/sdist/*/)
     build_with_progress build/wheel/build.log "$VENV/bin/python" -m pip --disable-pip-version-check \
-      wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "${define[@]}" "$sdist"
+      wheel --no-deps -w "$wh" -C build-dir="$PWD/build/wheel/tree" "${define[@]}" "${unpacked%/}"
     echo "$deps" > "$wh/.walker-deps"
     "${PIP[@]}" install --no-deps --force-reinstall "$wh"/walker_dynamics-*.whl
     echo "$src_hash" > "$wh/.walker-src"
