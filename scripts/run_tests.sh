@@ -46,7 +46,7 @@ stages=("$@")
 # one-core work (single-TU compiles, a serial valgrind run) that leaves the second core idle;
 # side by side they take 150 s where they took 300 s one after the other. Their output is
 # printed stage by stage when both are done.
-[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan+sundials7 valgrind+example python pip+docs)
+[ ${#stages[@]} -gt 0 ] || stages=(static sanitize pysan tsan+sundials7+docs valgrind+example python pip)
 
 t_all=$SECONDS
 section() { printf '\n==== %s ====\n' "$*"; }
@@ -145,7 +145,9 @@ run_stage() {
       # set-up's wheel of these sources (a fresh clone): installed by an unprivileged user into a
       # fresh venv with its dependencies from PyPI, its linkage checked, the tests run as that user
       echo "the wheel set-up built ($(cat "$wh/.walker-deps" 2>/dev/null || echo system) Eigen and SUNDIALS), as an unprivileged user"
+      rm -f build/logs/python-nonroot.ok
       bash scripts/python_nonroot.sh "$(ls "$wh"/walker_dynamics-*.whl)"
+      mkdir -p build/logs && walker_src_hash > build/logs/python-nonroot.ok
     else
       .venv/bin/python -m pytest -q -n "$JOBS" tests/python
     fi
@@ -158,7 +160,12 @@ run_stage() {
     # shellcheck source=scripts/src_hash.sh
     source scripts/src_hash.sh
     wh=build/wheelhouse
-    if [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
+    if [ -f build/logs/python-nonroot.ok ] && [ "$(cat build/logs/python-nonroot.ok)" = "$(walker_src_hash)" ]; then
+      # the python stage of this run installed set-up's wheel into a fresh venv (as an
+      # unprivileged user, with its dependencies from PyPI) and ran every test against it
+      echo "set-up's wheel of these sources: installed into a fresh venv and tested by the python stage (scripts/python_nonroot.sh)"
+      tested=1
+    elif [ -f "$wh/.walker-src" ] && [ "$(cat "$wh/.walker-src")" = "$(walker_src_hash)" ] &&
        compgen -G "$wh/walker_dynamics-*.whl" >/dev/null; then
       # setup.sh built this wheel for the current sources exactly as `pip install .` does
       # (`pip wheel` of a clean copy, build isolation): install that one, do not compile twice
@@ -170,7 +177,7 @@ run_stage() {
       git ls-files -z -o --exclude-standard | xargs -0 -r -I{} cp --parents {} "$tmp"/ 2>/dev/null || true
       "$tmp/venv/bin/python" -m pip --disable-pip-version-check -q install "$tmp"
     fi
-    (cd "$tmp" && "$tmp/venv/bin/python" -c "
+    [ "${tested:-0}" = 1 ] || (cd "$tmp" && "$tmp/venv/bin/python" -c "
 import walker, walker.poly, walker.ode
 r = walker.poly.roots([1.0, -3.0, 2.0])
 assert sorted(r.real.round(12)) == [1.0, 2.0], r

@@ -72,21 +72,27 @@ def test_no_source_comment_or_document_cites_an_issue_number() -> None:
 def _tracked_text_files() -> list[pathlib.Path]:
     """The repository's files (git ls-files in a clone; else every file outside build/ and the
     venvs), text only."""
+    import os
     import subprocess
 
     try:
-        out = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True).stdout
+        # (safe.directory: the tests also run as an unprivileged user on a clone owned by root)
+        out = subprocess.run(["git", "-c", "safe.directory=*", "ls-files", "-z"], cwd=ROOT,
+                             capture_output=True, check=True).stdout
         paths = [ROOT / p for p in out.decode().split("\0") if p]
     except (OSError, subprocess.CalledProcessError):
-        skip = {"build", ".venv", ".git", "__pycache__"}
-        paths = [p for p in ROOT.rglob("*") if p.is_file() and not (skip & set(p.relative_to(ROOT).parts))]
+        skip = {"build", ".git", "__pycache__", "node_modules"}
+        paths = []
+        for d, dirs, names in os.walk(ROOT):
+            dirs[:] = [x for x in dirs if x not in skip and not x.startswith(".venv") and x != "_generated"]
+            paths += [pathlib.Path(d) / n for n in names]
     files = []
     for p in paths:
-        if not p.is_file() or p.suffix in {".so", ".pyc", ".png", ".bin", ".gz", ".whl"}:
+        if p.suffix in {".so", ".pyc", ".png", ".bin", ".gz", ".whl"}:
             continue
         try:
             p.read_text(encoding="utf-8")
-        except UnicodeDecodeError:
+        except (UnicodeDecodeError, OSError):   # binary, unreadable or a dangling link
             continue
         files.append(p)
     return files
