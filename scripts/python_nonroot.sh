@@ -15,6 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 JOBS="${JOBS:-2}"
+[ $# -ge 1 ] && [ -f "$1" ] || { echo "usage: scripts/python_nonroot.sh WHEEL [pytest args...] (no wheel file '${1:-}')" >&2; exit 2; }
 wheel=$1; shift
 user="${WALKER_TEST_USER:-walker-ci}"
 [ "$(id -u)" = 0 ] || { echo "python_nonroot.sh: run as root (it creates the test user)" >&2; exit 2; }
@@ -24,6 +25,7 @@ tmp=$(mktemp -d /tmp/walker-nonroot.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 .venv/bin/python -c "import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" "$wheel" "$tmp/unpacked"
 so=$(find "$tmp/unpacked/walker" -name '_core*.so' | head -1)
+[ -n "$so" ] || { echo "python_nonroot.sh: $wheel holds no walker/_core extension" >&2; exit 1; }
 needed=$(readelf -d "$so" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' | sort)
 echo "walker/_core links: $(echo "$needed" | tr '\n' ' ')"
 bad=$(echo "$needed" | grep -v -E '^(libstdc\+\+\.so\.6|libm\.so\.6|libgcc_s\.so\.1|libc\.so\.6|libpthread\.so\.0|libdl\.so\.2|ld-linux-x86-64\.so\.2)$' || true)
