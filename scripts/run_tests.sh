@@ -5,7 +5,8 @@
 #             tree of the wheel, or a library-only build); examples/controller built and run
 #             against it with find_package(walker), precompiled (walker::compiled; header-only
 #             walker::walker too with EXAMPLE_HEADER_ONLY=1), and examples/core_consumer
-#             (find_package(walker COMPONENTS core), no SUNDIALS anywhere), both styles
+#             (find_package(walker COMPONENTS core), no SUNDIALS anywhere), both styles; the
+#             README's C++ quick start with the README's command line (scripts/readme_cpp.sh)
 #   sanitize  the Catch2 tests built with AddressSanitizer, the compiled instances they link with
 #             AddressSanitizer + UndefinedBehaviorSanitizer; the long randomised tests draw fewer
 #             inputs there (tests/cpp/instrumented.hpp) (in the
@@ -100,6 +101,8 @@ run_stage() {
     ./build/core_consumer/core_header_only
     echo "-- core_compiled (walker::core_compiled)"
     ./build/core_consumer/core_compiled
+    echo "-- the README's C++ quick start, with the README's command line (scripts/readme_cpp.sh)"
+    bash scripts/readme_cpp.sh
     ;;
   sanitize)
     section "C++ tests under AddressSanitizer + UndefinedBehaviorSanitizer"
