@@ -83,11 +83,14 @@ if(WALKER_SANITIZE)
 endif()
 
 if(WALKER_BUILD_INSTANCES)
-  # src/instances/*.cpp: each defines WALKER_INSTANTIATE_<key> for the headers it instantiates
-  # (one file per group of headers, so the library compiles in parallel). Never unity-built:
-  # a header included once under #pragma once cannot be instantiated by a second file.
-  set(_walker_core_instances poly linalg hexapod_model hexapod_physical biped locus)
-  set(_walker_ode_instances ode hexapod_simulate biped_simulate)
+  # src/instances/*.cpp: each defines WALKER_INSTANTIATE_<key> for the headers it instantiates,
+  # all keys before its first include. Three files: headers that share Eigen's kernels are
+  # compiled in one TU (one file per header group compiled the same kernels up to four times:
+  # -16 % CPU with gcc), and two core files of similar cost keep two cores busy. Never
+  # unity-built by CMake: a header included once under #pragma once cannot be instantiated by a
+  # second file of the same TU.
+  set(_walker_core_instances linalg_hexapod poly_locus_physical_biped)
+  set(_walker_ode_instances time_domain)
   list(TRANSFORM _walker_core_instances REPLACE "(.+)" "src/instances/\\1.cpp")
   list(TRANSFORM _walker_ode_instances REPLACE "(.+)" "src/instances/\\1.cpp")
   include(cmake/WalkerInstanceCheck.cmake)

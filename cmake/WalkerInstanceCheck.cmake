@@ -2,7 +2,7 @@
 # WALKER_INSTANCE(key, ...) line in include/walker is defined (#define WALKER_INSTANTIATE_<key> 1)
 # by exactly one of the given src/instances files, and those files define no other key. A key
 # that no file defines would leave its extern templates unresolved at link time; one defined
-# twice would be instantiated twice.
+# twice would be instantiated twice; one defined after an #include, never.
 function(walker_check_instances)
   file(GLOB_RECURSE _headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/walker/*.hpp")
   list(REMOVE_ITEM _headers "${PROJECT_SOURCE_DIR}/include/walker/instance.hpp")  # the macro itself
@@ -17,6 +17,18 @@ function(walker_check_instances)
   list(REMOVE_DUPLICATES _keys)
   set(_defined)
   foreach(f IN LISTS ARGN)
+    # every key before the first #include: the headers are #pragma once, so a key set after its
+    # header was included (by this file or by another header) would instantiate nothing
+    file(STRINGS "${PROJECT_SOURCE_DIR}/${f}" _order REGEX "^#(define WALKER_INSTANTIATE_|include)")
+    set(_seen_include OFF)
+    foreach(l IN LISTS _order)
+      if(l MATCHES "^#include")
+        set(_seen_include ON)
+      elseif(_seen_include)
+        message(FATAL_ERROR "walker instances: ${f} defines a key after an #include (${l}); "
+                            "define every WALKER_INSTANTIATE_ key before the first #include")
+      endif()
+    endforeach()
     file(STRINGS "${PROJECT_SOURCE_DIR}/${f}" _lines REGEX "^#define WALKER_INSTANTIATE_")
     foreach(l IN LISTS _lines)
       string(REGEX REPLACE "^#define WALKER_INSTANTIATE_([a-z0-9_]+) 1.*" "\\1" k "${l}")

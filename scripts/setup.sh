@@ -44,7 +44,8 @@ PY
 }
 if ! python_ok; then
   # Debian's own python3 needs venv and headers; a pyenv/conda Python normally has both.
-  DEB_PACKAGES+=(python3 python3-dev python3-venv python3-pip)
+  # (no python3-pip: the venv bootstraps its own pip)
+  DEB_PACKAGES+=(python3 python3-dev python3-venv)
 fi
 
 missing=()
@@ -121,9 +122,9 @@ src_hash=$(walker_src_hash)
 pkg_stamp="$VENV/.walker-src"
 if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
    ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null; then
-  if ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null &&
+  if [ "$PROFILE" = test ] && ! "$VENV/bin/python" -c "import walker._core" 2>/dev/null &&
      [ -z "$(git status --porcelain -- include src python pyproject.toml CMakeLists.txt cmake 2>/dev/null)" ]; then
-    # First install from a clean tree (a fresh clone, as in CI): build the wheel the way
+    # make test's first install from a clean tree (a fresh clone, as in CI): build the wheel the way
     # `pip install .` does for a user — from a clean copy of the tracked files, with build
     # isolation (pybind11 and scikit-build-core from PyPI) — install it here, and keep it with
     # its source hash for the `pip` test stage (which then installs this same wheel into a
@@ -135,7 +136,7 @@ if [ ! -f "$pkg_stamp" ] || [ "$(cat "$pkg_stamp")" != "$src_hash" ] ||
     # invisible to CMake, so the wheel takes Eigen from cmeel-eigen and builds CVODE from the
     # registry's source archive, as on a machine without them (cmake/WalkerFallbackDependencies.cmake);
     # the python stage then tests this wheel as an unprivileged user (scripts/python_nonroot.sh).
-    # Default (make demo): the installed packages, the fast path.
+    # Default: the installed packages, the fast path.
     deps="${WALKER_WHEEL_DEPS:-system}"
     define=()
     case "$deps" in
@@ -171,7 +172,10 @@ PY
     echo "$src_hash" > "$wh/.walker-src"
     echo "$src_hash" > build/wheel/.walker-src
   else
-    # Later builds: incremental, in the persistent build directory (build/py/...).
+    # The demo, and later builds: no build isolation (the venv's scikit-build-core and pybind11,
+    # the installed Eigen and SUNDIALS), incremental in the persistent build directory
+    # (build/py/...). The demo needs no wheel file: the pip test stage builds its own when
+    # set-up kept none.
     log "building and installing walker into $VENV"
     build_with_progress build/py/install.log "$VENV/bin/python" -m pip --disable-pip-version-check \
       install --no-build-isolation --no-deps .
