@@ -1,12 +1,6 @@
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
-# No link-time optimisation (pybind11's default): the analyses are in the compiled instances,
-# which LTO does not reach, and LTO's code generation ran serially at the end of the build
-# (a 20-25 s link on 2 cores). Defined here, pybind11 leaves LTO off and still strips.
-if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-endif()
 # One translation unit per domain, so the bindings compile in parallel.
 pybind11_add_module(_core MODULE
   module.cpp arrays.cpp errors.cpp poly.cpp ode.cpp linalg.cpp hexapod.cpp hexapod_simulate.cpp hexapod_physical.cpp
