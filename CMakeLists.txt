@@ -84,12 +84,12 @@ endif()
 
 if(WALKER_BUILD_INSTANCES)
   # src/instances/*.cpp: each defines WALKER_INSTANTIATE_<key> for the headers it instantiates,
-  # all keys before its first include. Three files: headers that share Eigen's kernels are
-  # compiled in one TU (one file per header group compiled the same kernels up to four times:
-  # -16 % CPU with gcc), and two core files of similar cost keep two cores busy. Never
-  # unity-built by CMake: a header included once under #pragma once cannot be instantiated by a
-  # second file of the same TU.
-  set(_walker_core_instances linalg_hexapod poly_locus_physical_biped)
+  # all keys before its first include. Four files of similar cost, so two or three cores stay
+  # busy and no file is the build's long pole; headers that share Eigen's kernels are grouped
+  # (the nine files of one group each compiled the same kernels again: 345 CPU-s with gcc -j2).
+  # Never unity-built by CMake: a header included once under #pragma once cannot be
+  # instantiated by a second file of the same TU.
+  set(_walker_core_instances linalg_poly hexapod_model physical_biped_locus)
   set(_walker_ode_instances time_domain)
   list(TRANSFORM _walker_core_instances REPLACE "(.+)" "src/instances/\\1.cpp")
   list(TRANSFORM _walker_ode_instances REPLACE "(.+)" "src/instances/\\1.cpp")

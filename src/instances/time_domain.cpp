@@ -1,8 +1,8 @@
 // walker's compiled instances (double): time-domain integration on SUNDIALS CVODE and the hexapod
 // and biped analyses on it (needs SUNDIALS).
-// One translation unit for these headers: they share most of Eigen's kernels, which a
-// single file compiles once. Every key is defined before the first include (the headers
-// are #pragma once: a header included before its key is set would instantiate nothing).
+// One translation unit: these headers share Eigen's kernels, which one file compiles
+// once. Every key is defined before the first include (the headers are #pragma once: a
+// header included before its key is set would instantiate nothing).
 #define WALKER_INSTANTIATE_ode_integrator 1
 #define WALKER_INSTANTIATE_ode_linear 1
 #define WALKER_INSTANTIATE_hexapod_simulate 1
