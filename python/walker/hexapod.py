@@ -57,10 +57,12 @@ several Python threads may analyse the same model at once.
 """
 import math
 import operator
+import dataclasses as _dataclasses
 
 import numpy as np
 
 from ._core import InvalidArgumentError as _InvalidArgumentError
+from ._core.hexapod import frequency_response as _frequency_response
 from ._core.hexapod import (  # noqa: F401
     CharacteristicRoots,
     FastReduced,
@@ -87,7 +89,6 @@ from ._core.hexapod import (  # noqa: F401
     dominant_roots,
     fast_metelitsyn,
     fast_reduced,
-    frequency_response,
     is_stable,
     isotropic_quartic,
     isotropic_quartic_affine,
@@ -140,6 +141,8 @@ __all__ = [
     "fast_metelitsyn",
     "slow_metelitsyn",
     "IsotropicModel",
+    "FrequencyResponse",
+    "coordinate_labels",
     "frequency_response",
     "mode_response",
     "rigid_leg_amplitude",
@@ -204,3 +207,196 @@ def workspace_grid(machine: "PhysicalHexapod", n_reach: int = 24, n_depth: int =
     reach = np.linspace(m * l2, l0 + l1 + l2, counts[0])
     depth = np.linspace(m * l2, l1 + l2, counts[1])
     return reach, depth
+
+
+_BODY_LABELS = ("q_x", "q_y", "q_z", "q_roll", "q_pitch", "q_yaw")
+_BODY_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+
+
+def coordinate_labels(model: "SmallMotionModel") -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Names and units of the coordinates z = (q, y_1, ..., y_N) of `model`, a
+    :class:`SmallMotionModel` (hexapod.md §1): the body's translation q_x, q_y, q_z [m] and small rotation q_roll, q_pitch,
+    q_yaw [rad] about the body axes, then the foot deflections y_{i,x}, y_{i,y}, y_{i,z} [m] of
+    legs i = 0 .. N-1 (labels ``y_0x`` ...). Returns ``(labels, units)``."""
+    if not isinstance(model, SmallMotionModel):
+        raise _InvalidArgumentError("coordinate_labels: argument 'model' must be a "
+                                    f"walker.hexapod.SmallMotionModel, got {type(model).__name__}")
+    n = model.num_legs
+    labels = _BODY_LABELS + tuple(f"y_{i}{a}" for i in range(n) for a in "xyz")
+    units = _BODY_UNITS + ("m",) * (3 * n)
+    return labels, units
+
+
+def _force_labels(n: int) -> tuple[str, ...]:
+    return tuple(f"f_{i}{a}" for i in range(n) for a in "xyz")
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+@_dataclasses.dataclass(frozen=True, repr=False, eq=False)
+class FrequencyResponse:
+    """The frequency response H(iω) = (−ω²M + iωD + K(k))⁻¹ B of a :class:`SmallMotionModel`
+    at gain k from the leg forces f = (f_0, ..., f_{N−1}) [N] to the coordinates
+    z = (q, y_1, ..., y_N) (hexapod.md §5.6), laid out as python-control's frequency responses:
+
+    - ``omega``: the angular frequencies ω [rad/s], shape (n_freq,);
+    - ``response``: complex H, shape (outputs, inputs, n_freq) = (6 + 3N, 3N, n_freq)
+      [m/N for translations and deflections, rad/N for rotations];
+    - ``magnitude``, ``phase``: |H| and its angle [rad] (numpy.angle, in (−π, π]), same shape;
+    - ``output_labels``/``output_units`` (:func:`coordinate_labels`), ``input_labels``
+      (``f_0x``, ``f_0y``, ``f_0z``, ...; unit N); ``k``: the gain.
+
+    ``fr.response[o, i, j]`` is output o per unit force i at ``omega[j]``; :meth:`to_control`
+    gives python-control's ``FrequencyResponseData`` (needs ``pip install walker-dynamics[control]``).
+    The arrays are read-only."""
+
+    omega: np.ndarray
+    response: np.ndarray
+    k: float
+    output_labels: tuple[str, ...]
+    output_units: tuple[str, ...]
+    input_labels: tuple[str, ...]
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        """|H(iω)|, shape (outputs, inputs, n_freq)."""
+        return np.abs(self.response)
+
+    @property
+    def phase(self) -> np.ndarray:
+        """arg H(iω) [rad] in (−π, π] (numpy.angle; numpy.unwrap along the last axis for a
+        continuous phase), shape (outputs, inputs, n_freq)."""
+        return np.angle(self.response)
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        """ω/2π [Hz]."""
+        return self.omega / (2.0 * np.pi)
+
+    def output_index(self, label: str) -> int:
+        """Index of the output named `label` (e.g. ``"q_z"``, ``"y_2x"``)."""
+        return _label_index(self.output_labels, label, "output")
+
+    def input_index(self, label: str) -> int:
+        """Index of the input named `label` (e.g. ``"f_0z"``)."""
+        return _label_index(self.input_labels, label, "input")
+
+    def to_control(self):
+        """python-control's ``FrequencyResponseData`` with the same response, frequencies and
+        signal names (needs the ``control`` package: ``pip install walker-dynamics[control]``)."""
+        control = _import_extra("control", "control", "FrequencyResponse.to_control")
+        return control.FrequencyResponseData(np.array(self.response), np.array(self.omega),
+                                             inputs=list(self.input_labels),
+                                             outputs=list(self.output_labels))
+
+    def __repr__(self) -> str:
+        n_out, n_in, n_f = self.response.shape
+        span = (f"[{self.omega[0]:.6g}, {self.omega[-1]:.6g}] rad/s" if n_f else "[]")
+        return (f"FrequencyResponse(k={self.k:.6g}, outputs={n_out}, inputs={n_in}, "
+                f"omega={n_f} values in {span})")
+
+
+def _label_index(labels: tuple[str, ...], label: str, what: str) -> int:
+    try:
+        return labels.index(label)
+    except ValueError:
+        raise _InvalidArgumentError(f"FrequencyResponse.{what}_index: no {what} named {label!r} "
+                                    f"(the {what}s are {', '.join(labels)})") from None
+
+
+def _import_extra(module: str, extra: str, where: str):
+    import importlib
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        raise ImportError(f"{where} needs the '{module}' package: "
+                          f"pip install walker-dynamics[{extra}]") from exc
+
+
+def frequency_response(model: "SmallMotionModel", k: float, omega) -> FrequencyResponse:
+    """H(iω) = (−ω²M + iωD + K(k))⁻¹ on the leg-force inputs of the :class:`SmallMotionModel`
+    `model` at gain k (hexapod.md §5.6) at the angular frequencies `omega` [rad/s] (a scalar or
+    a 1-D array, ω >= 0). Returns a :class:`FrequencyResponse` (response shape
+    (6 + 3N, 3N, len(omega))). Releases the GIL for the solves.
+
+    Bad arguments raise :class:`walker.InvalidArgumentError`, naming the argument."""
+    if not isinstance(model, SmallMotionModel):
+        raise _InvalidArgumentError("frequency_response: argument 'model' must be a "
+                                    f"walker.hexapod.SmallMotionModel, got {type(model).__name__}")
+    try:
+        kf = float(k)
+    except (TypeError, ValueError):
+        raise _InvalidArgumentError(f"frequency_response: argument 'k' must be a real number, "
+                                    f"got {k!r}") from None
+    try:
+        w = np.asarray(omega, dtype=float)
+    except (TypeError, ValueError):
+        raise _InvalidArgumentError(f"frequency_response: argument 'omega' must be a real number "
+                                    f"or a 1-D array of them, got {omega!r}") from None
+    if w.ndim > 1:
+        raise _InvalidArgumentError(f"frequency_response: argument 'omega' must be a scalar or "
+                                    f"1-D, got shape {w.shape}")
+    w = np.atleast_1d(w)
+    H = _frequency_response(model, kf, w)              # (n_freq, n, 3N)
+    labels, units = coordinate_labels(model)
+    return FrequencyResponse(_readonly(w), _readonly(np.moveaxis(H, 0, -1)), kf, labels, units,
+                             _force_labels(model.num_legs))
+
+
+def _state_space(self: "SmallMotionModel", k: float):
+    """The first-order form of (1.6) at gain k: x = (z, ż), input the leg forces f [N], output z:
+    ẋ = A x + B f, z = C x + D f with A = [[0, E], [−M⁻¹K(k), −M⁻¹D]], B = [[0], [M⁻¹B_f]],
+    C = [E, 0], D = 0 (M, D, K in the symmetric form of :meth:`matrices`, B_f =
+    :meth:`input_matrix`). Returns ``(A, B, C, D)`` as numpy arrays of shapes (2n, 2n),
+    (2n, 3N), (n, 2n), (n, 3N); C (iωE − A)⁻¹ B equals :func:`frequency_response`."""
+    try:
+        kf = float(k)
+    except (TypeError, ValueError):
+        raise _InvalidArgumentError(f"SmallMotionModel.state_space: argument 'k' must be a real "
+                                    f"number, got {k!r}") from None
+    if not math.isfinite(kf):
+        raise _InvalidArgumentError(f"SmallMotionModel.state_space: argument 'k' must be finite, "
+                                    f"got {kf!r}")
+    M, D, K = self.matrices(kf, "symmetric")
+    Bf = self.input_matrix("symmetric")
+    n, m = Bf.shape
+    Minv = np.linalg.solve(M, np.hstack([K, D, Bf]))  # M is SPD in the symmetric form
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -Minv[:, :n]
+    A[n:, n:] = -Minv[:, n:2 * n]
+    B = np.zeros((2 * n, m))
+    B[n:, :] = Minv[:, 2 * n:]
+    C = np.hstack([np.eye(n), np.zeros((n, n))])
+    return A, B, C, np.zeros((n, m))
+
+
+def _state_labels(model: "SmallMotionModel") -> tuple[str, ...]:
+    labels, _ = coordinate_labels(model)
+    return labels + tuple(f"d{l}" for l in labels)
+
+
+def _to_control(self: "SmallMotionModel", k: float):
+    """python-control's ``StateSpace`` of :meth:`state_space` at gain k, with named states
+    (z then ż as ``d<label>``), inputs (``f_0x`` ...) and outputs (:func:`coordinate_labels`);
+    needs ``pip install walker-dynamics[control]``."""
+    control = _import_extra("control", "control", "SmallMotionModel.to_control")
+    A, B, C, D = _state_space(self, k)
+    labels, _ = coordinate_labels(self)
+    return control.ss(A, B, C, D, states=list(_state_labels(self)),
+                      inputs=list(_force_labels(self.num_legs)), outputs=list(labels))
+
+
+def _to_scipy(self: "SmallMotionModel", k: float):
+    """scipy.signal's ``StateSpace`` of :meth:`state_space` at gain k (continuous time)."""
+    from scipy import signal
+    return signal.StateSpace(*_state_space(self, k))
+
+
+SmallMotionModel.state_space = _state_space
+SmallMotionModel.to_control = _to_control
+SmallMotionModel.to_scipy = _to_scipy

@@ -1,10 +1,32 @@
-"""The project's figures as functions that return :class:`matplotlib.figure.Figure` objects.
+"""The project's figures: functions that draw into matplotlib Axes or Figures.
 
-No pyplot and no global state: every function builds a ``matplotlib.figure.Figure``
-directly, draws inside one :func:`matplotlib.rc_context` of this module's private style (the
-same fonts, line widths, colour cycle and grid for every figure) and returns the figure;
-:func:`save` writes it (PNG/PDF/SVG by suffix — ``Figure.savefig`` needs no pyplot and no
-display). matplotlib is imported when a function is called, not when this module is.
+Conventions (the same for every function):
+
+* A function that draws one axes (:func:`theta_psi`, :func:`spin`, :func:`root_locus`) takes
+  ``ax=None``: it draws into the given :class:`matplotlib.axes.Axes` (adding a colour bar
+  beside it when it has one) and creates a new figure only when `ax` is None; it returns the
+  Axes (``ax.figure`` is its figure). A function that draws several axes
+  (:func:`momentum_parabola`, :func:`periodic_dependence`, :func:`frequency_responses`,
+  :func:`stability_maps`, :func:`stance_boundary`, :func:`transient`) takes ``fig=None``
+  (an empty :class:`matplotlib.figure.Figure` or SubFigure to draw into) and returns the Figure.
+* Every function takes ``xlim=`` and ``ylim=`` (a ``(low, high)`` pair; for several axes one
+  pair for all of them or one pair or None per axes) that override the default limits. The
+  defaults frame the data, except :func:`root_locus`, whose default frames the dominant
+  region (the roots nearest the imaginary axis), never a far real root.
+* The result objects of the computations are accepted directly: a
+  :class:`walker.hexapod.StabilityMap` (or a mapping label → map) for :func:`stability_maps`,
+  a :class:`walker.locus.RootLocus` and the crossings of
+  :func:`walker.locus.imaginary_axis_crossings` for :func:`root_locus`, a
+  :class:`walker.locus.StanceBoundaries` for :func:`stance_boundary`.
+
+No pyplot and no global state: a new figure is a ``matplotlib.figure.Figure`` built directly;
+drawing happens inside one :func:`matplotlib.rc_context` of this module's private style (the
+same fonts, line widths, colour cycle and grid for every figure). :func:`save` writes a Figure
+(or an Axes' figure; PNG/PDF/SVG by suffix — ``Figure.savefig`` needs no pyplot and no
+display) and marks the file as walker's in its metadata (PNG ``Software``, PDF/SVG
+``Creator``: ``"walker <version> (walker.plot.save)"``), which is how the ``walker`` command
+recognises a figure it may overwrite. matplotlib is imported when a function is called, not
+when this module is.
 
 Beletsky's biped (``biped.md``)
     :func:`momentum_parabola` — Fig. 2, the periodic part of the angular momentum (4.5);
@@ -24,7 +46,7 @@ Gorinevsky & Shneider's hexapod (``hexapod.md``)
 
 Every function computes with the walker API from the data or the model parameters it is
 given; lines carry a ``gid`` naming what they show (e.g. ``"exact"``, ``"first"``,
-``"full k=160"``), so the plotted numbers can be read back from the figure. Bad arguments
+``"full k=160"``), so the plotted numbers can be read back from the axes. Bad arguments
 raise :class:`walker.InvalidArgumentError` (a :class:`ValueError`) naming the function and
 the argument.
 """
@@ -37,7 +59,7 @@ from typing import Any, Callable, Dict, Mapping, Optional, Sequence, Tuple, Unio
 
 import numpy as np
 
-from . import InvalidArgumentError, biped, hexapod
+from . import InvalidArgumentError, __version__, biped, hexapod
 
 __all__ = [
     "momentum_parabola",
@@ -48,6 +70,7 @@ __all__ = [
     "stability_maps",
     "stability_map_outputs",
     "root_locus",
+    "locus_limits",
     "stance_boundary",
     "transient",
     "stiff_family",
@@ -100,19 +123,22 @@ def _styled(func: Callable) -> Callable:
 
         with matplotlib.rc_context(_STYLE):
             result = func(*args, **kwargs)
-            fig = result[0] if isinstance(result, tuple) else result
-            if fig is not None and hasattr(fig, "axes"):
-                _pin_style(fig)
+            drawn = result[0] if isinstance(result, tuple) else result
+            if drawn is not None and hasattr(drawn, "axes"):
+                _pin_style(drawn)
             return result
 
     return wrapper
 
 
-def _pin_style(fig: Any) -> None:
-    """Store on every axes the tick and grid properties that matplotlib reads from rcParams
-    only when it creates ticks at draw time, so that a figure looks the same whether it is
-    saved with :func:`save` or with a plain ``fig.savefig`` outside the style's context."""
-    for ax in fig.axes:
+def _pin_style(drawn: Any) -> None:
+    """Store on every axes of a Figure (or on one Axes) the tick and grid properties that
+    matplotlib reads from rcParams only when it creates ticks at draw time, so that a figure
+    looks the same whether it is saved with :func:`save` or with a plain ``fig.savefig``
+    outside the style's context."""
+    from matplotlib.axes import Axes
+
+    for ax in ([drawn] if isinstance(drawn, Axes) else drawn.axes):
         for axis, key in ((ax.xaxis, "xtick"), (ax.yaxis, "ytick")):
             axis.set_tick_params(which="both", labelsize=_STYLE[f"{key}.labelsize"],
                                  grid_alpha=_STYLE["grid.alpha"],
@@ -151,27 +177,123 @@ def _vector(function: str, argument: str, values: Any, *, positive: bool = False
 
 
 def _new_figure(figsize: Tuple[float, float], nrows: int = 1, ncols: int = 1,
-                **subplot_kw: Any) -> Tuple[Any, np.ndarray]:
-    """A pyplot-free Figure with constrained layout and an (nrows, ncols) array of axes."""
-    from matplotlib.figure import Figure
+                fig: Any = None, fn: str = "", **subplot_kw: Any) -> Tuple[Any, np.ndarray]:
+    """An (nrows, ncols) array of axes in `fig` (a given Figure or SubFigure), or in a new
+    pyplot-free Figure with constrained layout when `fig` is None."""
+    from matplotlib.figure import Figure, FigureBase
 
-    fig = Figure(figsize=figsize, layout="constrained")
+    if fig is None:
+        fig = Figure(figsize=figsize, layout="constrained")
+    elif not isinstance(fig, FigureBase):
+        raise _bad(fn, "fig", f"must be a matplotlib Figure or SubFigure, got {type(fig).__name__}")
     axes = fig.subplots(nrows, ncols, squeeze=False, **subplot_kw)
     return fig, axes
+
+
+def _one_axes(fn: str, ax: Any, figsize: Tuple[float, float]) -> Any:
+    """The given Axes, or the axes of a new pyplot-free Figure (constrained layout)."""
+    from matplotlib.axes import Axes
+
+    if ax is None:
+        return _new_figure(figsize)[1][0, 0]
+    if not isinstance(ax, Axes):
+        raise _bad(fn, "ax", f"must be a matplotlib Axes, got {type(ax).__name__}")
+    return ax
+
+
+def _pair(fn: str, argument: str, value: Any) -> Tuple[float, float]:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise _bad(fn, argument, f"must be a (low, high) pair of numbers, got {value!r}") from None
+    if a.shape != (2,):
+        raise _bad(fn, argument, f"must be a (low, high) pair of numbers, got {value!r}")
+    if not np.all(np.isfinite(a)):
+        raise _bad(fn, argument, f"must be finite, got {value!r}")
+    if not a[0] < a[1]:
+        raise _bad(fn, argument, f"needs low < high, got ({a[0]:g}, {a[1]:g})")
+    return float(a[0]), float(a[1])
+
+
+def _limits(fn: str, argument: str, value: Any, n: int) -> list:
+    """`value` (None, one (low, high) pair, or one pair or None per axes) as a list of `n`
+    entries, each None or a (low, high) pair."""
+    if value is None:
+        return [None] * n
+    try:
+        items = list(value)
+    except TypeError:
+        raise _bad(fn, argument, f"must be a (low, high) pair, got {value!r}") from None
+    if len(items) == 2 and all(isinstance(v, (int, float, np.integer, np.floating)) for v in items):
+        return [_pair(fn, argument, items)] * n
+    if len(items) != n:
+        raise _bad(fn, argument, f"must be one (low, high) pair, or {n} pairs (or None), one per "
+                                 f"axes; got {len(items)} entries")
+    return [None if v is None else _pair(fn, f"{argument}[{i}]", v) for i, v in enumerate(items)]
+
+
+def _set_limits(ax: Any, xl: Optional[Tuple[float, float]], yl: Optional[Tuple[float, float]],
+                y_inverted: bool = False) -> None:
+    if xl is not None:
+        ax.set_xlim(*xl)
+    if yl is not None:
+        ax.set_ylim(*(yl[::-1] if y_inverted else yl))
 
 
 def _fmt(values: Sequence[float]) -> str:
     return ", ".join(f"{v:g}" for v in values)
 
 
+# what save() writes into the file's metadata (PNG "Software", PDF/SVG "Creator") and how a
+# walker figure is recognised (the walker command overwrites only those without --force)
+_SIGNATURE = "(walker.plot.save)"
+
+
+def _metadata(suffix: str) -> Dict[str, str]:
+    text = f"walker {__version__} {_SIGNATURE}"
+    return {"Software": text} if suffix == ".png" else {"Creator": text}
+
+
+def _written_by_walker(path: Union[str, Path]) -> bool:
+    """Whether the file at `path` is a figure written by :func:`save` (its metadata carries
+    the signature: a PNG tEXt ``Software``, a PDF or SVG ``Creator``)."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError:
+        return False
+    sig = _SIGNATURE.strip("()").encode("ascii")   # PDF escapes the parentheses
+    if data.startswith(b"\x89PNG\r\n\x1a\n"):
+        pos = 8
+        while pos + 8 <= len(data):   # the PNG chunks: length, type, data, CRC
+            n = int.from_bytes(data[pos:pos + 4], "big")
+            kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + n]
+            if kind == b"tEXt" and body.startswith(b"Software\x00") and sig in body:
+                return True
+            if kind == b"IEND":
+                break
+            pos += 12 + n
+        return False
+    if data.startswith(b"%PDF"):
+        return b"/Creator (walker " in data and sig in data
+    if b"<svg" in data[:2000]:
+        return b"<dc:title>walker " in data and sig in data
+    return False
+
+
 @_styled
 def save(fig: Any, path: Union[str, Path], dpi: int = _DPI) -> Path:
-    """Write `fig` to `path` (format by suffix: .png, .pdf or .svg; parent folders are
-    created) with the module's style at `dpi` dots per inch; returns the path as a Path."""
+    """Write `fig` (a Figure, or an Axes: its figure) to `path` (format by suffix: .png, .pdf
+    or .svg; parent folders are created) with the module's style at `dpi` dots per inch,
+    marked as walker's in the file's metadata (PNG ``Software``, PDF/SVG ``Creator``:
+    ``"walker <version> (walker.plot.save)"``); returns the path as a Path."""
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
+    if isinstance(fig, Axes):
+        fig = fig.figure
     if not isinstance(fig, Figure):
-        raise _bad("save", "fig", f"must be a matplotlib.figure.Figure, got {type(fig).__name__}")
+        raise _bad("save", "fig", f"must be a matplotlib.figure.Figure or Axes, got {type(fig).__name__}")
     p = Path(path)
     if p.suffix.lower() not in _FORMATS:
         raise _bad("save", "path", f"suffix must be one of {', '.join(_FORMATS)}, got {p.name!r}")
@@ -179,7 +301,7 @@ def save(fig: Any, path: Union[str, Path], dpi: int = _DPI) -> Path:
     if d <= 0:
         raise _bad("save", "dpi", f"must be > 0, got {d:g}")
     p.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(p, dpi=d)
+    fig.savefig(p, dpi=d, metadata=_metadata(p.suffix.lower()))
     return p
 
 
@@ -189,7 +311,8 @@ _TAU_LABEL = "τ = (t − t_i)/T0, T0 = T/4 " + _DIMLESS
 
 
 @_styled
-def momentum_parabola(*, points: int = 801, title: Optional[str] = None) -> Any:
+def momentum_parabola(*, points: int = 801, title: Optional[str] = None, fig: Any = None,
+                      xlim: Any = None, ylim: Any = None) -> Any:
     """Fig. 2 of Beletsky: the periodic part (Δl_x, Δl_y) of the dimensionless angular
     momentum of the comfortable gait, (4.5) (biped.md §8, §14), from
     :func:`walker.biped.delta_l` over one period τ ∈ [0, 4] (`points` samples).
@@ -199,13 +322,16 @@ def momentum_parabola(*, points: int = 801, title: Optional[str] = None) -> Any:
     the ends (±1, 1/3), the minimum −1/6 at Δl_x = 0, the zeros Δl_x = ±1/√3. Right: Δl_x
     and Δl_y against τ (kinks at the support changes, even τ). Δl_x = ΔL_x/(P y0 T0),
     Δl_y = ΔL_y/(P V T0²) are dimensionless; τ = (t − t_i)/T0, T0 = T/4 (T the period of
-    the gait). Returns the Figure (line gids "delta_l", "delta_lx", "delta_ly",
-    "printed_ends", "printed_minimum", "printed_zeros")."""
+    the gait). `fig`: an empty Figure (or SubFigure) to draw into (default a new one);
+    `xlim`, `ylim`: one (low, high) pair for both panels, or one pair or None per panel. Returns the Figure (line gids
+    "delta_l", "delta_lx", "delta_ly", "printed_ends", "printed_minimum", "printed_zeros")."""
     if not isinstance(points, (int, np.integer)) or points < 5:
         raise _bad("momentum_parabola", "points", f"must be an integer >= 5, got {points!r}")
+    xls = _limits("momentum_parabola", "xlim", xlim, 2)
+    yls = _limits("momentum_parabola", "ylim", ylim, 2)
     tau = np.linspace(0.0, 4.0, int(points))
     dlx, dly = biped.delta_l(tau)
-    fig, ax = _new_figure((9.6, 4.0), 1, 2)
+    fig, ax = _new_figure((9.6, 4.0), 1, 2, fig=fig, fn="momentum_parabola")
     a, b = ax[0]
     a.plot(dlx, dly, color=_c(0), gid="delta_l",
            label="(4.5) over one period τ ∈ [0, 4] (there and back)")
@@ -234,13 +360,16 @@ def momentum_parabola(*, points: int = 801, title: Optional[str] = None) -> Any:
     b.set_ylabel("Δl " + _DIMLESS)
     b.set_title("(4.5) against τ; support changes at τ = 0, 2, 4")
     b.legend(loc="lower right")
+    for axes, xl, yl in zip((a, b), xls, yls):
+        _set_limits(axes, xl, yl)
     fig.suptitle(title or "Comfortable gait: periodic part of the angular momentum (4.5)")
     return fig
 
 
 @_styled
-def theta_psi(n0: float = 1.0, n1: float = 1.0, K0: float = 2.0, *, points: int = 801,
-              title: Optional[str] = None) -> Any:
+def theta_psi(n0: Any = 1.0, n1: float = 1.0, K0: float = 2.0, *, points: int = 801,
+              title: Optional[str] = None, ax: Any = None, xlim: Optional[Sequence[float]] = None,
+              ylim: Optional[Sequence[float]] = None) -> Any:
     """Fig. 4 of Beletsky: the pitch θ against the lateral tilt ψ over one period τ ∈ [0, 4]
     of the comfortable gait (biped.md §10, §11, §14), for
 
@@ -253,17 +382,24 @@ def theta_psi(n0: float = 1.0, n1: float = 1.0, K0: float = 2.0, *, points: int 
     with the closed-form extrema of (4.10) as reference lines: max|θ1| = n0/(9√3) (printed
     ≈ 0.0641 for n0 = 1) and max|ψ1| = n1/2 (printed 0.5). n0 = PVT0³/A, n1 = Py0T0²/A,
     K0 = A/C are the dimensionless parameters of (4.7) (K0 affects only φ); θ, ψ in rad;
-    sampled at τ = linspace(0, 4, `points`). Returns the Figure (line gids "first", "second", "exact")."""
+    sampled at τ = linspace(0, 4, `points`). `n0` may be a :class:`walker.biped.PeriodicGait`
+    (a result of ``find_periodic_gait``): its n0, n1, K0 are used (then leave `n1`, `K0` at
+    their defaults). `ax`: the Axes to draw into (default: a new figure); `xlim` (ψ),
+    `ylim` (θ): (low, high) [rad] overriding the data limits. Returns the Axes (line gids
+    "first", "second", "exact")."""
+    if isinstance(n0, biped.PeriodicGait):
+        n0, n1, K0 = n0.params.n0, n0.params.n1, n0.params.K0
     n0 = _finite("theta_psi", "n0", n0)
     n1 = _finite("theta_psi", "n1", n1)
     K0 = _finite("theta_psi", "K0", K0)
     if not isinstance(points, (int, np.integer)) or points < 5:
         raise _bad("theta_psi", "points", f"must be an integer >= 5, got {points!r}")
+    xl = None if xlim is None else _pair("theta_psi", "xlim", xlim)
+    yl = None if ylim is None else _pair("theta_psi", "ylim", ylim)
     tau = np.linspace(0.0, 4.0, int(points))
     gait = biped.find_periodic_gait(n0, n1, K0)
     ex = gait.sample(tau)
-    fig, ax = _new_figure((7.2, 6.0))
-    a = ax[0, 0]
+    a = _one_axes("theta_psi", ax, (7.2, 6.0))
     a.plot(biped.psi_first(tau, n1), biped.theta_first(tau, n0), "--", color=_c(0), gid="first",
            label="1: first approximation (4.10)", zorder=3)
     a.plot(ex.psi, ex.theta, "-", color=_c(1), lw=2.2, gid="exact",
@@ -286,7 +422,8 @@ def theta_psi(n0: float = 1.0, n1: float = 1.0, K0: float = 2.0, *, points: int 
              bbox_to_anchor=(0.5, -0.13), ncol=2)
     a.set_title(title or f"Fig. 4: θ(ψ) over one period τ ∈ [0, 4]; n0 = {n0:g}, n1 = {n1:g}, "
                          f"K0 = {K0:g}")
-    return fig
+    _set_limits(a, xl, yl)
+    return a
 
 
 def _step_grid(steps: int, per_step: int) -> np.ndarray:
@@ -298,7 +435,8 @@ def _step_grid(steps: int, per_step: int) -> np.ndarray:
 @_styled
 def spin(n0: float = 1.0, n1_values: Sequence[float] = (0.5, 1.0, 1.5, 2.0), K0: float = 2.0,
          steps: int = 3, *, points_per_step: int = 201, approximation: bool = True,
-         title: Optional[str] = None) -> Any:
+         title: Optional[str] = None, ax: Any = None, xlim: Optional[Sequence[float]] = None,
+         ylim: Optional[Sequence[float]] = None) -> Any:
     """Fig. 5 of Beletsky: the spin φ − φ0 about the body axis against τ over `steps` steps
     (one step = 2 units of τ) of the exact natural periodic solutions of (4.7)
     (``find_periodic_gait(n0, n1, K0).sample(tau)``, θ0 = 0) for each n1 in `n1_values`
@@ -307,8 +445,10 @@ def spin(n0: float = 1.0, n1_values: Sequence[float] = (0.5, 1.0, 1.5, 2.0), K0:
     (:func:`walker.biped.phi_approx`, Δφ ≈ (2/45) n0 n1 (1 − 2K0)) dashed. The paper prints
     Δφ = −0.136 for n0 = n1 = 1, K0 = 2 (K0 of Fig. 5 not stated; presumably 2). n0, n1, K0
     dimensionless; φ in rad; `points_per_step` samples per step (τ = 2j + linspace(0, 2,
-    points_per_step), the support changes exactly on the grid). Returns the Figure (line
-    gids "exact n1=<n1>", "approx n1=<n1>", "delta_phi n1=<n1>")."""
+    points_per_step), the support changes exactly on the grid). `ax`: the Axes to draw into
+    (default: a new figure); `xlim` (τ), `ylim` (φ − φ0 [rad]): (low, high) overriding the
+    data limits. Returns the Axes (line gids "exact n1=<n1>", "approx n1=<n1>",
+    "delta_phi n1=<n1>")."""
     n0 = _finite("spin", "n0", n0)
     K0 = _finite("spin", "K0", K0)
     n1s = _vector("spin", "n1_values", n1_values)
@@ -316,9 +456,10 @@ def spin(n0: float = 1.0, n1_values: Sequence[float] = (0.5, 1.0, 1.5, 2.0), K0:
         raise _bad("spin", "steps", f"must be an integer >= 1, got {steps!r}")
     if not isinstance(points_per_step, (int, np.integer)) or points_per_step < 3:
         raise _bad("spin", "points_per_step", f"must be an integer >= 3, got {points_per_step!r}")
+    xl = None if xlim is None else _pair("spin", "xlim", xlim)
+    yl = None if ylim is None else _pair("spin", "ylim", ylim)
     tau = _step_grid(int(steps), int(points_per_step))
-    fig, ax = _new_figure((8.0, 5.4))
-    a = ax[0, 0]
+    a = _one_axes("spin", ax, (8.0, 5.4))
     for i, n1 in enumerate(n1s):
         gait = biped.find_periodic_gait(n0, float(n1), K0)
         s = gait.sample(tau)
@@ -339,7 +480,8 @@ def spin(n0: float = 1.0, n1_values: Sequence[float] = (0.5, 1.0, 1.5, 2.0), K0:
     a.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
     a.set_title(title or f"Fig. 5: spin over {steps} steps, exact periodic solutions of (4.7); "
                          f"n0 = {n0:g}, K0 = {K0:g}")
-    return fig
+    _set_limits(a, xl, yl)
+    return a
 
 
 _DEPENDENCE_FIG = {"n0": "Fig. 6", "n1": "Fig. 7"}
@@ -348,7 +490,8 @@ _DEPENDENCE_FIG = {"n0": "Fig. 6", "n1": "Fig. 7"}
 @_styled
 def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]] = None,
                         fixed: float = 1.0, K0: float = 2.0, *, points: int = 1001,
-                        title: Optional[str] = None) -> Any:
+                        title: Optional[str] = None, fig: Any = None, xlim: Any = None,
+                        ylim: Any = None) -> Any:
     """Figs. 6, 7 of Beletsky: how the exact natural periodic solution of (4.7) (θ0 = 0,
     :func:`walker.biped.find_periodic_gait`) depends on n0 (``parameter="n0"``, at
     n1 = `fixed`; Fig. 6, printed at n1 = 1) or on n1 (``parameter="n1"``, at n0 = `fixed`;
@@ -360,7 +503,10 @@ def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]]
     approximations: l_y⁰ ≈ −(2/315) n1² (``ly0_first``), Δφ ≈ (2/45) n0 n1 (1 − 2K0) (4.12)
     (``delta_phi_approx``), max|θ1| = n0/(9√3), max|ψ1| = n1/2 (4.10); dotted,
     −(2/315) n1²/(1 − n1²/15) (``ly0_first_resummed``) and the maxima of the second
-    approximation (4.11). n0, n1, K0 dimensionless. Returns the Figure (line gids "ly0",
+    approximation (4.11). n0, n1, K0 dimensionless. `fig`: an empty Figure (or SubFigure)
+    to draw into (default a new one); `xlim`, `ylim`: one (low, high) pair for the four
+    panels, or one pair or None per panel (l_y⁰, Δφ, max|θ|, max|ψ|), overriding the data
+    limits. Returns the Figure (line gids "ly0",
     "delta_phi", "max_theta", "max_psi" for the exact values, with suffixes " first" and
     " second"/" resummed" for the approximations). A value where the periodic search fails
     raises its walker.SolverError / NumericalError."""
@@ -372,6 +518,8 @@ def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]]
     K0 = _finite("periodic_dependence", "K0", K0)
     if not isinstance(points, (int, np.integer)) or points < 5:
         raise _bad("periodic_dependence", "points", f"must be an integer >= 5, got {points!r}")
+    xls = _limits("periodic_dependence", "xlim", xlim, 4)
+    yls = _limits("periodic_dependence", "ylim", ylim, 4)
     s3 = 1.0 / math.sqrt(3.0)
     tau = np.unique(np.concatenate([np.linspace(0.0, 2.0, int(points)), [1.0 - s3, 1.0, 1.0 + s3]]))
     ly0, dphi, mth, mps = [], [], [], []
@@ -393,7 +541,7 @@ def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]]
         mps_2.append(float(np.max(np.abs(biped.psi_second(tau, n0, n1)))))
     other = "n1" if parameter == "n0" else "n0"
     xlabel = {"n0": "n0 = P V T0³/A " + _DIMLESS, "n1": "n1 = P y0 T0²/A " + _DIMLESS}[parameter]
-    fig, ax = _new_figure((9.6, 7.0), 2, 2)
+    fig, ax = _new_figure((9.6, 7.0), 2, 2, fig=fig, fn="periodic_dependence")
     panels = (
         (ax[0, 0], "ly0", ly0, ly0_1, "−(2/315) n1²", ("resummed", ly0_r, "−(2/315) n1²/(1 − n1²/15)"),
          "mean momentum l_y⁰ = L_y⁰/(P V T0²) " + _DIMLESS),
@@ -404,7 +552,7 @@ def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]]
         (ax[1, 1], "max_psi", mps, mps_1, "n1/2 (4.10)", ("second", mps_2, "second approx. (4.11)"),
          "max|ψ| (lateral tilt) [rad]"),
     )
-    for a, gid, exact, first, first_label, extra, ylabel in panels:
+    for (a, gid, exact, first, first_label, extra, ylabel), xl, yl in zip(panels, xls, yls):
         a.plot(vals, exact, "o-", color=_c(1), ms=3.5, gid=gid, label="exact periodic solution")
         a.plot(vals, first, "--", color=_c(0), gid=f"{gid} first", label=f"first approx.: {first_label}")
         if extra is not None:
@@ -412,6 +560,7 @@ def periodic_dependence(parameter: str = "n0", values: Optional[Sequence[float]]
         a.set_xlabel(xlabel)
         a.set_ylabel(ylabel)
         a.legend(loc="best")
+        _set_limits(a, xl, yl)
     fig.suptitle(title or f"{_DEPENDENCE_FIG[parameter]}: the natural periodic solution of (4.7) "
                           f"against {parameter} ({other} = {fixed:g}, K0 = {K0:g})")
     return fig
@@ -437,7 +586,8 @@ def frequency_responses(model: Union["hexapod.IsotropicModel", "hexapod.SmallMot
                         gains: Sequence[float] = (80.0, 160.0, 320.0),
                         freq_hz: Optional[Sequence[float]] = None, *,
                         forces: Optional[Any] = None, output: int = 2,
-                        mode: Optional[int] = None, title: Optional[str] = None) -> Any:
+                        mode: Optional[int] = None, title: Optional[str] = None,
+                        fig: Any = None, xlim: Any = None, ylim: Any = None) -> Any:
     """The frequency responses of the section-4 experiment (hexapod.md §5.6, §8, §12: "larger
     k lowers the high-frequency response amplitude") for each gain k in `gains`, log-log
     against the frequency f [Hz] (`freq_hz`, default 400 points log-spaced over 0.1–100 Hz;
@@ -459,7 +609,10 @@ def frequency_responses(model: Union["hexapod.IsotropicModel", "hexapod.SmallMot
     frequency ν_s = [γ/(m0 + kM_n)]^½/2π and the fast one ν_f = (kc/m0)^½/2π as dotted
     verticals (:meth:`IsotropicModel.section4_estimates`), [m/N] with R'LR = E.
 
-    Returns the Figure (line gids "full k=<k>", "mode k=<k>", "rigid k=<k>")."""
+    `fig`: an empty Figure (or SubFigure) to draw into (default a new one); `xlim` [Hz],
+    `ylim` [m/N]: one (low, high) pair for every panel, or one pair or None per panel,
+    overriding the data limits. Returns the Figure (line gids "full k=<k>", "mode k=<k>",
+    "rigid k=<k>")."""
     fn = "frequency_responses"
     iso = model if isinstance(model, hexapod.IsotropicModel) else None
     if iso is not None:
@@ -494,13 +647,15 @@ def frequency_responses(model: Union["hexapod.IsotropicModel", "hexapod.SmallMot
             raise _bad(fn, "mode", f"must be an integer in [0, 6), got {mode!r}")
     elif mode is not None:
         raise _bad(fn, "mode", "needs an IsotropicModel (normal modes of §5.2)")
+    npanels = 2 if iso is not None else 1
+    xls, yls = _limits(fn, "xlim", xlim, npanels), _limits(fn, "ylim", ylim, npanels)
     omega = 2.0 * np.pi * f
     name, unit = _coordinate(sm, int(output))
-    fig, ax = _new_figure((11.0 if iso is not None else 6.4, 4.6), 1, 2 if iso is not None else 1)
+    fig, ax = _new_figure((11.0 if iso is not None else 6.4, 4.6), 1, npanels, fig=fig, fn=fn)
     a = ax[0, 0]
     for j, k in enumerate(ks):
-        H = hexapod.frequency_response(sm, float(k), omega)
-        amp = np.abs(H[:, int(output), :] @ fvec)
+        H = hexapod.frequency_response(sm, float(k), omega).response  # (outputs, inputs, freq)
+        amp = np.abs(fvec @ H[int(output)])
         a.loglog(f, amp, color=_c(j), gid=f"full k={k:g}", label=f"k = {k:g}")
     a.set_xlabel("frequency f = ω/2π [Hz]")
     a.set_ylabel(f"|{name}| per unit forcing [{unit}/N]")
@@ -527,6 +682,8 @@ def frequency_responses(model: Union["hexapod.IsotropicModel", "hexapod.SmallMot
         b.set_ylabel(f"|ξ_n/Φ_n| of mode n = {mode} [m/N] (R'LR = E)")
         b.set_title(f"(b) normal mode n = {mode}, M_n = {Mmode:.4g} kg", fontsize=9)
         b.legend(loc="lower left")
+    for axes, xl, yl in zip(ax[0], xls, yls):
+        _set_limits(axes, xl, yl)
     fig.suptitle(title or f"Frequency responses for k = {_fmt(ks)} (hexapod.md §5.6, §12)")
     return fig
 
@@ -560,12 +717,32 @@ def stability_map_outputs(color: str = "fast_degree") -> Tuple[str, ...]:
     return tuple(dict.fromkeys((color,) + tuple(c[0] for c in _MAP_CONTOURS)))
 
 
+def _as_maps(fn: str, maps: Any) -> Dict[str, Any]:
+    """label → StabilityMap from one map, a mapping label → map, or a sequence of maps."""
+    if isinstance(maps, hexapod.StabilityMap):
+        return {"stability map": maps}
+    if isinstance(maps, Mapping):
+        out = dict(maps)
+    elif isinstance(maps, (list, tuple)):
+        out = {f"map {i}": m for i, m in enumerate(maps)}
+    else:
+        raise _bad(fn, "maps", "must be a walker.hexapod.StabilityMap, a mapping label -> "
+                               f"StabilityMap or a sequence of them, got {type(maps).__name__}")
+    for label, m in out.items():
+        if not isinstance(m, hexapod.StabilityMap):
+            raise _bad(fn, "maps", f"entry {label!r} must be a walker.hexapod.StabilityMap, "
+                                   f"got {type(m).__name__}")
+    return out
+
+
 @_styled
-def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "fast_degree",
-                   l2: Optional[float] = None, title: Optional[str] = None) -> Any:
+def stability_maps(maps: Any, gain_index: int = 0, color: str = "fast_degree",
+                   l2: Optional[float] = None, title: Optional[str] = None, *, fig: Any = None,
+                   xlim: Any = None, ylim: Any = None) -> Any:
     """Filled stability maps of the physical hexapod (hexapod.md §6, §12), one panel per
-    entry of `maps` (label → :class:`walker.hexapod.StabilityMap`, e.g. one per elasticity
-    model): colour = the stability degree δ at gains[`gain_index`] of the full system
+    map: `maps` is one :class:`walker.hexapod.StabilityMap` (the result of
+    :func:`walker.hexapod.stability_map`), a mapping label → StabilityMap (e.g. one per
+    elasticity model) or a sequence of them (labels "map 0", ...). Colour = the stability degree δ at gains[`gain_index`] of the full system
     (``color="stability_degree"`` [1/s]; with τ = 0.6 s it is pinned near 1/τ by the sensor
     relaxation roots, §11.14), of the fast reduced problem (2.4) (``"fast_degree"``, in the
     scaled time of (2.2)) or of the slow problem (2.10) (``"slow_degree"`` [1/s]), masked
@@ -574,22 +751,27 @@ def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "f
     stable (δ = 0). Axes: reach ρ and depth h of the foot in units of `l2` (default each
     map's shank length l2). The colour range runs from the 3rd percentile (a root of (2.10)
     through infinity, §4.2, gives huge negative δ). The maps need the outputs
-    :func:`stability_map_outputs` (`color`) names. Returns the Figure (the filled values:
-    each axes' first QuadMesh)."""
+    :func:`stability_map_outputs` (`color`) names. `fig`: an empty Figure (or SubFigure) to
+    draw into (default a new one); `xlim` (reach), `ylim` (depth; the depth axis stays
+    inverted), in the axes' units: one (low, high) pair for every panel, or one pair or None
+    per panel, overriding the map's extent. Returns the Figure (the filled values: each axes'
+    first QuadMesh)."""
     from matplotlib.lines import Line2D
 
     fn = "stability_maps"
+    maps = _as_maps(fn, maps)
     if not maps:
         raise _bad(fn, "maps", "must hold at least one StabilityMap")
     labels = list(maps)
+    xls, yls = _limits(fn, "xlim", xlim, len(labels)), _limits(fn, "ylim", ylim, len(labels))
     fields = {label: _map_field(fn, maps[label], gain_index, color) for label in labels}
     if l2 is not None:
         l2 = _finite(fn, "l2", l2)
         if l2 <= 0:
             raise _bad(fn, "l2", f"must be > 0, got {l2:g}")
-    fig, axes = _new_figure((4.4 * len(labels), 4.3), 1, len(labels))
+    fig, axes = _new_figure((4.4 * len(labels), 4.3), 1, len(labels), fig=fig, fn=fn)
     what, unit = _MAP_COLOURS[color]
-    for ax, label in zip(axes[0], labels):
+    for ax, label, xl, yl in zip(axes[0], labels, xls, yls):
         m = maps[label]
         unit_len = l2 if l2 is not None else m.l2
         R, H = np.meshgrid(np.asarray(m.reach) / unit_len, np.asarray(m.depth) / unit_len)
@@ -609,38 +791,108 @@ def stability_maps(maps: Mapping[str, Any], gain_index: int = 0, color: str = "f
         ax.set_xlabel("reach ρ / l2 " + _DIMLESS)
         ax.set_ylabel("depth h / l2 " + _DIMLESS)
         ax.invert_yaxis()
+        _set_limits(ax, xl, yl, y_inverted=True)
         ax.set_title(f"{label}\nk = {m.gains[gain_index]:g}", fontsize=9)
         ax.legend(handles=handles, fontsize=7, loc="lower right")
     fig.suptitle(title or f"Stability maps: δ of the {what} over the foot position")
     return fig
 
 
-@_styled
-def root_locus(locus: Any, crossings: Optional[Sequence[Mapping[str, Any]]] = None,
-               xlim: Optional[Sequence[float]] = None, title: Optional[str] = None, *,
-               parameter: str = "k") -> Any:
-    """Root locus (hexapod.md §3; :func:`walker.locus.root_locus`): each tracked branch (a
-    column of ``locus.roots`` over ``locus.p``) drawn in the complex plane as one line
-    collection coloured by the parameter (colour bar), the roots at the first parameter
-    value marked ×, the imaginary-axis crossings (:func:`walker.locus.imaginary_axis_crossings`
-    dicts with key "omega" [rad/s]) marked at ±iω. `xlim` (Re z range [1/s]) zooms and sets
-    a symmetric Im range over the visible roots. Axes Re z [1/s], Im z [rad/s]. Returns the
-    Figure (the branches are the axes' LineCollections, in branch order)."""
-    from matplotlib.collections import LineCollection
-    from matplotlib.colors import Normalize
+# the default Re range of root_locus(): down to _LOCUS_SPAN times the median distance of
+# the branches' rightmost points from the imaginary axis
+_LOCUS_SPAN = 5.0
 
+
+def locus_limits(locus: Any, crossings: Optional[Sequence[Mapping[str, Any]]] = None
+                 ) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+    """The default ``(xlim, ylim)`` of :func:`root_locus`: the dominant region of the locus.
+
+    Each branch (a column of ``locus.roots``) has a rightmost point b_j = max Re z over the
+    parameter; with s the median of |b_j| over the branches (robust: far real roots, e.g. of
+    stiff sensors at Re z ≈ −10⁴, are a minority and do not move it), the Re range is
+    [min(−5 s, 1.5 max_j b_j), max(0, max Re z)] plus a 5 % margin on the right, so it always
+    contains the imaginary axis and the dominant (rightmost) roots and never stretches to a far
+    real root; the Im range is symmetric, 1.1 × the largest |Im z| of the roots inside the Re
+    range and of the crossings ±ω."""
     fn = "root_locus"
+    z, p = _locus_arrays(fn, locus)
+    finite = np.isfinite(z)
+    if not finite.any():
+        return (-1.0, 1.0), (-1.0, 1.0)
+    re = np.where(finite, z.real, -np.inf)
+    b = re.max(axis=0)
+    b = b[np.isfinite(b)]
+    s = float(np.median(np.abs(b)))
+    b1 = float(b.max())
+    if s == 0.0:
+        s = max(float(np.abs(b).max()), 1.0)
+    lo = min(-_LOCUS_SPAN * s, 1.5 * b1)
+    hi = max(0.0, float(z.real[finite].max()))
+    hi += 0.05 * (hi - lo)
+    top = _visible_top(z, lo, hi, crossings)
+    return (lo, hi), (-top, top)
+
+
+def _visible_top(z: np.ndarray, lo: float, hi: float,
+                 crossings: Optional[Sequence[Mapping[str, Any]]]) -> float:
+    vis = z[np.isfinite(z) & (z.real >= lo) & (z.real <= hi)]
+    om = [abs(float(c["omega"])) for c in (crossings or [])]
+    top = max([float(np.abs(vis.imag).max()) if vis.size else 0.0] + om)
+    return 1.1 * top if top > 0 else 1.0
+
+
+def _locus_arrays(fn: str, locus: Any) -> Tuple[np.ndarray, np.ndarray]:
+    if not (hasattr(locus, "roots") and hasattr(locus, "p")):
+        raise _bad(fn, "locus", "must be a walker.locus.RootLocus (the result of "
+                                f"walker.locus.root_locus), got {type(locus).__name__}")
     z = np.asarray(locus.roots)
     p = np.asarray(locus.p, dtype=float)
     if z.ndim != 2 or z.shape[0] != p.size or p.size < 2:
         raise _bad(fn, "locus", f"roots must be (len(p), branches) with len(p) >= 2, got roots "
                                 f"{z.shape} and p {p.shape}")
-    if xlim is not None:
-        xl = _vector(fn, "xlim", xlim, increasing=True)
-        if xl.size != 2:
-            raise _bad(fn, "xlim", f"must be (low, high), got {len(xl)} numbers")
-    fig, ax = _new_figure((7.0, 5.0))
-    a = ax[0, 0]
+    return z, p
+
+
+def _crossing_list(fn: str, crossings: Any) -> list:
+    if crossings is None:
+        return []
+    try:
+        cr = list(crossings)
+    except TypeError:
+        raise _bad(fn, "crossings", "must be the list of walker.locus.imaginary_axis_crossings "
+                                    f"(dicts with 'omega'), got {type(crossings).__name__}") from None
+    for c in cr:
+        if not (isinstance(c, Mapping) and "omega" in c):
+            raise _bad(fn, "crossings", "every crossing must be a dict with key 'omega' (as "
+                                        f"walker.locus.imaginary_axis_crossings returns), got {c!r}")
+    return cr
+
+
+@_styled
+def root_locus(locus: Any, crossings: Optional[Sequence[Mapping[str, Any]]] = None,
+               xlim: Optional[Sequence[float]] = None, title: Optional[str] = None, *,
+               parameter: str = "k", ax: Any = None,
+               ylim: Optional[Sequence[float]] = None) -> Any:
+    """Root locus (hexapod.md §3): each tracked branch of `locus` (a
+    :class:`walker.locus.RootLocus` from :func:`walker.locus.root_locus`: a column of
+    ``locus.roots`` over ``locus.p``) drawn in the complex plane as one line collection
+    coloured by the parameter (colour bar), the roots at the first parameter value marked ×,
+    the imaginary-axis crossings (the list :func:`walker.locus.imaginary_axis_crossings`
+    returns, dicts with key "omega" [rad/s]) marked at ±iω. `ax`: the Axes to draw into
+    (default: a new figure). Default limits: the dominant region (:func:`locus_limits`: the
+    roots nearest the imaginary axis, never a far real root); `xlim` (Re z [1/s]) overrides the
+    Re range (the Im range then is symmetric over the roots inside it), `ylim` (Im z [rad/s])
+    the Im range. Axes Re z [1/s], Im z [rad/s]. Returns the Axes (the branches are its
+    LineCollections, in branch order)."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.colors import Normalize
+
+    fn = "root_locus"
+    z, p = _locus_arrays(fn, locus)
+    cr = _crossing_list(fn, crossings)
+    xl = None if xlim is None else _pair(fn, "xlim", xlim)
+    yl = None if ylim is None else _pair(fn, "ylim", ylim)
+    a = _one_axes(fn, ax, (7.0, 5.0))
     norm = Normalize(float(p.min()), float(p.max()))
     lc = None
     for br in range(z.shape[1]):
@@ -652,41 +904,49 @@ def root_locus(locus: Any, crossings: Optional[Sequence[Mapping[str, Any]]] = No
         lc.set_array(p[:-1][keep])
         a.add_collection(lc)
     a.plot(z[0].real, z[0].imag, "kx", ms=4, gid="start", label=f"{parameter} = {p[0]:g}")
-    cr = list(crossings or [])
     if cr:
         om = np.array([float(c["omega"]) for c in cr])
         a.plot(np.zeros(2 * om.size), np.concatenate([om, -om]), "o", color="tab:red", ms=6,
                mfc="none", gid="crossings", label="imaginary-axis crossing")
     a.axvline(0.0, color="k", lw=0.6)
-    a.autoscale_view()
-    if xlim is not None:
-        a.set_xlim(xl[0], xl[1])
-        vis = z[np.isfinite(z) & (z.real >= xl[0]) & (z.real <= xl[1])]
-        if vis.size:
-            top = 1.1 * max(1.0, float(np.abs(vis.imag).max()))
-            a.set_ylim(-top, top)
+    (x0, x1), (y0, y1) = locus_limits(locus, cr)
+    if xl is not None:
+        x0, x1 = xl
+        top = _visible_top(z, x0, x1, cr)
+        y0, y1 = -top, top
+    if yl is not None:
+        y0, y1 = yl
+    a.set_xlim(x0, x1)
+    a.set_ylim(y0, y1)
     if lc is not None:
-        fig.colorbar(lc, ax=a, label=parameter)
+        a.figure.colorbar(lc, ax=a, label=parameter)
     a.set_xlabel("Re z [1/s]")
     a.set_ylabel("Im z [rad/s]")
     a.set_title(title or "root locus (tracked branches)")
     a.legend(fontsize=8, loc="best")
-    return fig
+    return a
 
 
 @_styled
-def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = None) -> Any:
+def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = None, *,
+                    fig: Any = None, xlim: Any = None, ylim: Any = None) -> Any:
     """The stability boundary in the gain k over a stance grid
     (:func:`walker.locus.stance_boundaries`, a :class:`walker.locus.StanceBoundaries`): left
     the nearest imaginary-axis crossing below k_ref (the positive-feedback gain margin),
     right the nearest above, each masked outside the workspace; dotted hatching where no
     crossing lies in [kmin, kmax], slanted where the model is unstable at k_ref. Axes: reach
-    and depth of the feet [m], or in units of `l2` when given. Returns the Figure (the drawn
-    boundaries: each axes' QuadMesh)."""
+    and depth of the feet [m], or in units of `l2` when given. `fig`: an empty Figure (or
+    SubFigure) to draw into (default a new one); `xlim` (reach), `ylim` (depth), in the axes'
+    units: one (low, high) pair for both panels, or one pair or None per panel, overriding
+    the grid's extent. Returns the Figure (the drawn boundaries: each axes' QuadMesh)."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Rectangle
 
     fn = "stance_boundary"
+    if not all(hasattr(sb, a) for a in ("reaches", "depths", "lower_boundary", "upper_boundary")):
+        raise _bad(fn, "sb", "must be a walker.locus.StanceBoundaries (the result of "
+                             f"walker.locus.stance_boundaries), got {type(sb).__name__}")
+    xls, yls = _limits(fn, "xlim", xlim, 2), _limits(fn, "ylim", ylim, 2)
     if l2 is not None:
         l2 = _finite(fn, "l2", l2)
         if l2 <= 0:
@@ -695,7 +955,7 @@ def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = 
     R, H = np.meshgrid(np.asarray(sb.reaches) / unit, np.asarray(sb.depths) / unit)
     ws = np.asarray(sb.workspace, dtype=bool)
     stable = np.asarray(sb.stable_at_ref, dtype=bool)
-    fig, axes = _new_figure((10.0, 4.4), 1, 2)
+    fig, axes = _new_figure((10.0, 4.4), 1, 2, fig=fig, fn=fn)
     for ax, name, data, label in (
             (axes[0, 0], "lower", sb.lower_boundary, f"nearest crossing below k = {sb.k_ref:g}"),
             (axes[0, 1], "upper", sb.upper_boundary, f"nearest crossing above k = {sb.k_ref:g}")):
@@ -719,6 +979,8 @@ def stance_boundary(sb: Any, l2: Optional[float] = None, title: Optional[str] = 
                      fontsize=9)
         ax.set_xlabel("reach / l2 " + _DIMLESS if l2 is not None else "reach [m]")
         ax.set_ylabel("depth / l2 " + _DIMLESS if l2 is not None else "depth [m]")
+    for ax, xl, yl in zip(axes[0], xls, yls):
+        _set_limits(ax, xl, yl)
     handles = [Line2D([], [], color="k", lw=1.5, label="workspace"),
                Rectangle((0, 0), 1, 1, fill=False, hatch="..",
                          label=f"no crossing in [{sb.kmin:g}, {sb.kmax:g}]"),
@@ -743,7 +1005,8 @@ def stiff_family(iso: "hexapod.IsotropicModel", lam: float) -> "hexapod.SmallMot
 def transient(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
               t_end: float = 3.0, progress: Optional[Callable[[str], None]] = None, *,
               lambdas: Sequence[float] = (1, 3, 10, 30, 100), boundary_layer: float = 0.3,
-              samples: int = 1501) -> Tuple[Any, Dict[str, Any]]:
+              samples: int = 1501, fig: Any = None, xlim: Any = None,
+              ylim: Any = None) -> Tuple[Any, Dict[str, Any]]:
     """A step drive force f_0 = `force` [N] (3 components) on leg 0 ((1.5): added to Q_0) at
     t = 0 from rest, gain `k`, over [0, `t_end`] s (`samples` points) (hexapod.md §3, §4):
 
@@ -754,7 +1017,10 @@ def transient(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
       stiff family (2.1) (:func:`stiff_family`, C = λ²C¹, B = λB¹) against λ in `lambdas`,
       log-log with the fitted slope and the 1/λ reference.
 
-    `progress(message)` is called once per λ. Returns (Figure, info) with info = {"t", "q_full",
+    `progress(message)` is called once per λ. `fig`: an empty Figure (or SubFigure) to draw
+    into (default a new one); `xlim`, `ylim`: one (low, high) pair for the three panels, or
+    one pair or None per panel (top: t [s], q_z [mm]; middle: t [s], F_z [N]; bottom: λ,
+    error), overriding the data limits. Returns (Figure, info) with info = {"t", "q_full",
     "q_slow", "F", "lambdas", "errors", "slope", "steps"} (the plotted numbers; "steps" the
     CVODE steps of the full model)."""
     fn = "transient"
@@ -775,6 +1041,7 @@ def transient(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
         raise _bad(fn, "boundary_layer", f"must lie in [0, t_end = {t_end:g}), got {boundary_layer:g}")
     if not isinstance(samples, (int, np.integer)) or samples < 3:
         raise _bad(fn, "samples", f"must be an integer >= 3, got {samples!r}")
+    xls, yls = _limits(fn, "xlim", xlim, 3), _limits(fn, "ylim", ylim, 3)
     t = np.linspace(0.0, t_end, int(samples))
     f = [hexapod.Forcing.step(0, fvec, 0.0)]
     model = iso.to_small_motion_model()
@@ -791,7 +1058,7 @@ def transient(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
         errors.append(float(np.max(np.abs(a.q[late] - b.q[late]))))
     slope = float(np.polyfit(np.log(lams), np.log(errors), 1)[0])
 
-    fig, ax = _new_figure((7.5, 9.0), 3, 1)
+    fig, ax = _new_figure((7.5, 9.0), 3, 1, fig=fig, fn=fn)
     a0, a1, a2 = ax[:, 0]
     a0.plot(t, 1e3 * full.q[:, 2], color=_c(0), gid="q_full", label="full model (1.6)")
     a0.plot(t, 1e3 * slow.q[:, 2], "--", color=_c(1), gid="q_slow", label="slow model (2.10), forced")
@@ -810,6 +1077,8 @@ def transient(iso: "hexapod.IsotropicModel", k: float, force: Sequence[float],
     a2.set_xlabel("λ (C = λ²C¹, B = λB¹) " + _DIMLESS)
     a2.set_ylabel("Tikhonov error [m, rad]")
     a2.legend()
+    for axes, xl, yl in zip((a0, a1, a2), xls, yls):
+        _set_limits(axes, xl, yl)
     fig.suptitle("Full model against the forced slow model (hexapod.md §4.2)")
     info = {"t": t, "q_full": full.q, "q_slow": slow.q, "F": full.F, "lambdas": list(lambdas),
             "errors": errors, "slope": slope, "steps": full.stats.steps}

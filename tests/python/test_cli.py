@@ -64,7 +64,7 @@ def test_plot_transient_writes_the_figure_and_the_tikhonov_slope_is_about_minus_
     from walker import plot
 
     out = tmp_path / "tr.png"
-    assert cli.main(["plot", "transient", "--out", str(out), "--t-end", "2"]) == 0
+    assert cli.main(["plot", "transient", "--plot", str(out), "--t-end", "2"]) == 0
     assert out.exists() and out.stat().st_size > 10_000
     assert "Tikhonov error slope" in capsys.readouterr().out
     iso = hexapod.IsotropicModel(np.diag([10.0, 10.0, 10.0, 1.0, 1.5, 2.0]),

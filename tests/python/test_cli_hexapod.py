@@ -94,13 +94,13 @@ def test_freq_equals_frequency_response(capsys):
     model = msu_model()
     f = np.geomspace(1, 100, 5)
     for g, k in enumerate((80.0, 320.0)):
-        H = hexapod.frequency_response(model, k, 2 * np.pi * f)[:, 4, 3 * 2 + 0]
+        H = hexapod.frequency_response(model, k, 2 * np.pi * f).response[4, 3 * 2 + 0]
         rows = doc["rows"][5 * g:5 * (g + 1)]
         assert [r[2] for r in rows] == pytest.approx(np.abs(H), rel=1e-12)
 
 
 def test_simulate_equals_hexapod_simulate(capsys):
-    doc = run_json(capsys, "simulate", "--k", "160", "--t-end", "0.2", "--samples", "5", "--force", "-100")
+    doc = run_json(capsys, "simulate", "--k", "160", "--t-end", "0.2", "--samples", "5", "--step-force", "-100")
     tr = hexapod.simulate(msu_model(), 160.0, np.linspace(0, 0.2, 5),
                           forces=[hexapod.Forcing.step(0, [0.0, 0.0, -100.0])], rtol=1e-8)
     got = np.array([r[1:] for r in doc["rows"]])

@@ -246,7 +246,7 @@ def test_frequency_response_residual_identity_against_numpy_solve() -> None:
     for N in (3, 6):
         model = make_model(random_model_data(rng, N))
         k = 30.0
-        H = hexapod.frequency_response(model, k, omega)
+        H = np.moveaxis(hexapod.frequency_response(model, k, omega).response, -1, 0)  # (freq, out, in)
         n = model.dimension
         assert H.shape == (len(omega), n, 3 * N)
         M, D, K = model.matrices(k, form="paper")
@@ -276,7 +276,7 @@ def test_concurrent_python_threads_give_bit_identical_results() -> None:
     def job(i: int):
         k = ks[i % len(ks)]
         cr = hexapod.characteristic_roots(model, k, eigenvectors=True)
-        H = hexapod.frequency_response(model, k, omega)
+        H = hexapod.frequency_response(model, k, omega).response
         F = hexapod.mode_response_full(iso, k, omega)
         return (np.array(cr.values), np.array(cr.right), H, F, iso.roots(k))
 

@@ -89,7 +89,7 @@ def test_section5_report_lists_the_five_claims_with_verdicts():
 
 def test_cli_plot_maps_writes_a_png(tmp_path):
     out = tmp_path / "maps.png"
-    r = subprocess.run([sys.executable, "-m", "walker", "plot", "maps", "--grid", "8", "--out", str(out)],
+    r = subprocess.run([sys.executable, "-m", "walker", "plot", "maps", "--grid", "8", "--plot", str(out)],
                        capture_output=True, text=True, check=True)
     assert out.stat().st_size > 10_000
     assert "figure written" in r.stderr and "fast_degree from" in r.stdout   # (no progress bar off a terminal)

@@ -89,7 +89,7 @@ def test_harmonic_steady_state_matches_frequency_response() -> None:
                           forces=hexapod.Forcing.harmonic(1, a, w), rtol=1e-11, atol=1e-15)
     f = np.zeros(9, dtype=complex)
     f[3:6] = a  # f = Re(a e^{iwt})
-    H = hexapod.frequency_response(model, k, [w])[0]  # paper form == symmetric form response
+    H = hexapod.frequency_response(model, k, w).response[:, :, 0]  # paper form == symmetric form response
     z = np.real(np.outer(np.exp(1j * w * t), H @ f))
     got = np.hstack([tr.q, tr.y])[1:]
     assert np.max(np.abs(got - z)) < 1e-6 * np.max(np.abs(z))

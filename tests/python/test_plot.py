@@ -16,6 +16,7 @@ matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.collections import LineCollection, QuadMesh  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
@@ -29,10 +30,10 @@ P = walker.plot
 # --------------------------------------------------------------------------- helpers
 
 
-def lines(fig: Figure) -> dict:
-    """gid -> Line2D over every axes of the figure."""
+def lines(fig) -> dict:
+    """gid -> Line2D over every axes of the figure (or of one Axes)."""
     out = {}
-    for ax in fig.axes:
+    for ax in ([fig] if isinstance(fig, Axes) else fig.axes):
         for ln in ax.get_lines():
             if ln.get_gid():
                 out[ln.get_gid()] = ln
@@ -169,8 +170,10 @@ def test_momentum_parabola_rejects_too_few_points():
 
 @pytest.mark.parametrize("n0,n1,K0", [(1.0, 1.0, 2.0), (0.7, 1.3, 1.5)])
 def test_theta_psi_curves_equal_closed_forms_4_10_4_11_and_the_exact_periodic_solution(n0, n1, K0):
-    fig = P.theta_psi(n0, n1, K0, points=401)
-    assert_labelled(fig, "[rad]")
+    ax = P.theta_psi(n0, n1, K0, points=401)
+    assert isinstance(ax, Axes)
+    assert_labelled(ax.figure, "[rad]")
+    fig = ax
     tau = np.linspace(0.0, 4.0, 401)
     ln = lines(fig)
     th1, ps1 = first_approx_closed_form(tau, n0, n1)
@@ -200,7 +203,8 @@ def test_theta_psi_curves_equal_closed_forms_4_10_4_11_and_the_exact_periodic_so
 def test_spin_at_tau_2_is_gait_delta_phi_and_curves_equal_sample_and_closed_form_4_12():
     n0, K0, n1s = 1.0, 2.0, (0.5, 1.0)
     fig = P.spin(n0, n1s, K0, steps=2, points_per_step=101)
-    assert_labelled(fig, "[rad]")
+    assert isinstance(fig, Axes)
+    assert_labelled(fig.figure, "[rad]")
     ln = lines(fig)
     for n1 in n1s:
         gait = biped.find_periodic_gait(n0, n1, K0)
@@ -298,8 +302,8 @@ def test_frequency_responses_equal_numpy_solves_3_8_3_10_and_high_frequency_ampl
         x, y = ln[f"full k={k:g}"].get_data()
         np.testing.assert_allclose(x, f)
         # the walker API at the same frequencies
-        H = hexapod.frequency_response(sm, k, w)
-        np.testing.assert_allclose(y, np.abs(H[:, 2, :] @ fvec), rtol=1e-12)
+        H = hexapod.frequency_response(sm, k, w).response  # (outputs, inputs, freq)
+        np.testing.assert_allclose(y, np.abs(fvec @ H[2]), rtol=1e-12)
         # an independent numpy solve of the symmetric form (−ω²M + iωD + K) z = B f, B = (−ΣL'f, f)
         M, D, K = sm.matrices(k)
         B = sm.input_matrix()
@@ -340,8 +344,8 @@ def test_frequency_responses_of_a_small_motion_model_have_one_panel_and_other_ou
     fig = P.frequency_responses(sm, (100.0,), f, forces=forces, output=6 + 2)  # foot 0, y_0,z
     assert len(main_axes(fig)) == 1
     assert_labelled(fig, "[Hz]", "[m/N]")
-    H = hexapod.frequency_response(sm, 100.0, 2 * np.pi * f)
-    np.testing.assert_allclose(lines(fig)["full k=100"].get_ydata(), np.abs(H[:, 8, :] @ forces.ravel()),
+    H = hexapod.frequency_response(sm, 100.0, 2 * np.pi * f).response
+    np.testing.assert_allclose(lines(fig)["full k=100"].get_ydata(), np.abs(forces.ravel() @ H[8]),
                                rtol=1e-12)
 
 
@@ -382,8 +386,9 @@ def test_root_locus_segments_are_the_tracked_roots_and_crossings_are_marked(six_
     model, L, cr = six_leg_locus
     assert cr, "the six-leg stance must cross the imaginary axis in [-50, 100]"
     fig = P.root_locus(L, cr, xlim=(-60.0, 5.0), title="six legs")
-    assert_labelled(fig, "[1/s]", "[rad/s]")
-    ax = main_axes(fig)[0]
+    assert isinstance(fig, Axes)
+    assert_labelled(fig.figure, "[1/s]", "[rad/s]")
+    ax = fig
     branches = [c for c in ax.collections if isinstance(c, LineCollection)]
     assert len(branches) == L.roots.shape[1]
     for b, lc in enumerate(branches):
@@ -483,7 +488,8 @@ def test_figures_use_one_style_and_leave_global_rc_untouched():
     figs = [P.momentum_parabola(points=51), P.theta_psi(points=51), P.spin(n1_values=(1.0,), steps=1),
             P.periodic_dependence("n1", [0.5, 1.0])]
     assert dict(matplotlib.rcParams) == before
-    sizes = {ax.xaxis.label.get_fontsize() for fig in figs for ax in main_axes(fig)}
+    sizes = {ax.xaxis.label.get_fontsize() for fig in figs
+             for ax in main_axes(fig.figure if isinstance(fig, Axes) else fig)}
     assert sizes == {P._STYLE["axes.labelsize"]}
 
 
@@ -498,7 +504,8 @@ def test_plain_savefig_outside_the_style_gives_the_same_pixels_as_save(tmp_path,
     for i, make in enumerate(makers):
         a, b = tmp_path / f"a{i}.png", tmp_path / f"b{i}.png"
         P.save(make(), a, dpi=80)
-        make().savefig(b, dpi=80)
+        made = make()
+        (made.figure if isinstance(made, Axes) else made).savefig(b, dpi=80)
         np.testing.assert_array_equal(matplotlib.image.imread(str(a)), matplotlib.image.imread(str(b)))
 
 
@@ -531,3 +538,106 @@ def test_plot_stub_matches_the_runtime_module():
         run_kw = [p.name for p in sig.parameters.values() if p.kind == p.KEYWORD_ONLY]
         assert (stub_pos, stub_kw) == (run_pos, run_kw), name
         assert getattr(P, name).__doc__, name
+
+
+# --------------------------------------------------------------------------- ax=, fig=, limits, results
+
+
+def test_one_axes_functions_draw_into_the_given_axes_and_return_it(six_leg_locus):
+    _, L, cr = six_leg_locus
+    fig = Figure()
+    a, b, c = fig.subplots(1, 3)
+    assert P.theta_psi(points=51, ax=a) is a
+    assert P.spin(n1_values=(1.0,), steps=1, points_per_step=21, ax=b) is b
+    assert P.root_locus(L, cr, ax=c) is c
+    # the artists are in the given axes: θ(ψ)'s curves, the spin's curve, one collection per branch
+    assert {"first", "second", "exact"} <= set(lines(a))
+    assert "exact n1=1" in lines(b)
+    assert len([x for x in c.collections if isinstance(x, LineCollection)]) == L.roots.shape[1]
+    # nothing else was created but the locus' colour bar beside c
+    assert len(main_axes(fig)) == 3 and len(fig.axes) == 4
+    with pytest.raises(walker.InvalidArgumentError, match="'ax'"):
+        P.spin(ax=fig)
+
+
+def test_several_axes_functions_draw_into_the_given_figure_and_return_it(maps, stances, iso):
+    fig = Figure()
+    assert P.stability_maps(maps, fig=fig) is fig
+    assert len(main_axes(fig)) == len(maps)
+    fig2 = Figure()
+    assert P.momentum_parabola(points=51, fig=fig2) is fig2 and "delta_l" in lines(fig2)
+    with pytest.raises(walker.InvalidArgumentError, match="'fig'"):
+        P.stance_boundary(stances, fig="figure")
+
+
+def test_stability_maps_accept_one_stability_map_and_a_list(maps):
+    m = maps["shank"]
+    fig = P.stability_maps(m, color="fast_degree")
+    (ax,) = main_axes(fig)
+    mesh = [c for c in ax.collections if isinstance(c, QuadMesh)][0]
+    ref = np.where(m.workspace == 1, m.fast_degree[0], np.nan)
+    got = np.ma.filled(np.ma.asarray(mesh.get_array()).astype(float), np.nan).reshape(ref.shape)
+    np.testing.assert_array_equal(got, ref)
+    assert len(main_axes(P.stability_maps([maps["shank"], maps["joints"]]))) == 2
+    with pytest.raises(walker.InvalidArgumentError, match="'maps'"):
+        P.stability_maps(42)
+
+
+def test_root_locus_default_limits_exclude_the_far_real_roots_and_contain_the_dominant_ones():
+    """The MSU six-leg model has real roots near Re z = -1e4 (stiff sensors): the default frame
+    excludes them, yet contains the rightmost roots at every k and the crossings."""
+    model = hexapod.build_model(hexapod.msu_hexapod(), 0.162, 0.15)["model"]
+    ks = np.linspace(0.0, 1000.0, 41)
+    L = locus.root_locus(model, ks, threads=1)
+    cr = locus.imaginary_axis_crossings(model, 0.0, 1000.0, locus=L)
+    far = float(np.nanmin(L.roots.real))
+    assert far < -1e3
+    ax = P.root_locus(L, cr)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    assert far < 100 * x0 < 0 < x1                  # the far real root is 100x further left
+    # the dominant root at each k (independently: numpy's max real part of the characteristic roots)
+    for k in ks[::10]:
+        z = hexapod.characteristic_roots(model, float(k)).values
+        d = z[np.argmax(z.real)]
+        assert x0 < d.real < x1 and y0 < d.imag < y1
+    for c in cr:
+        assert y0 < c["omega"] < y1
+    assert ((x0, x1), (y0, y1)) == P.locus_limits(L, cr)
+    # explicit limits override the default
+    ax = P.root_locus(L, cr, xlim=(-30.0, 2.0), ylim=(-50.0, 50.0))
+    assert ax.get_xlim() == (-30.0, 2.0) and ax.get_ylim() == (-50.0, 50.0)
+
+
+def test_xlim_ylim_reach_every_function_and_bad_limits_are_rejected(maps, stances):
+    ax = P.spin(n1_values=(1.0,), steps=1, points_per_step=21, xlim=(0.5, 1.5), ylim=(-1, 1))
+    assert ax.get_xlim() == (0.5, 1.5) and ax.get_ylim() == (-1.0, 1.0)
+    fig = P.stability_maps(maps, xlim=(0.5, 1.0), ylim=[(0.2, 0.9), None])
+    a, b = main_axes(fig)
+    assert a.get_xlim() == b.get_xlim() == (0.5, 1.0)
+    assert a.get_ylim() == (0.9, 0.2)                 # depth stays inverted
+    assert b.get_ylim() != (0.9, 0.2)
+    fig = P.periodic_dependence("n1", [0.5, 1.0], xlim=(0.4, 1.1))
+    assert all(x.get_xlim() == (0.4, 1.1) for x in main_axes(fig))
+    fig = P.stance_boundary(stances, ylim=(0.05, 0.2))
+    assert all(x.get_ylim() == (0.05, 0.2) for x in main_axes(fig))
+    with pytest.raises(walker.InvalidArgumentError, match="'xlim'"):
+        P.spin(xlim=(2.0, 1.0))
+    with pytest.raises(walker.InvalidArgumentError, match="'ylim'"):
+        P.stability_maps(maps, ylim=[(0, 1)] * 3)
+
+
+def test_theta_psi_accepts_a_periodic_gait():
+    g = biped.find_periodic_gait(0.7, 1.3, 1.5)
+    a = P.theta_psi(g, points=51)
+    b = P.theta_psi(0.7, 1.3, 1.5, points=51)
+    np.testing.assert_array_equal(lines(a)["exact"].get_ydata(), lines(b)["exact"].get_ydata())
+
+
+@pytest.mark.parametrize("suffix", [".png", ".pdf", ".svg"])
+def test_save_marks_the_file_as_walkers_and_a_plain_savefig_is_not(tmp_path, suffix):
+    fig = P.momentum_parabola(points=51)
+    assert P._written_by_walker(P.save(fig, tmp_path / f"w{suffix}"))
+    fig.savefig(tmp_path / f"m{suffix}")
+    assert not P._written_by_walker(tmp_path / f"m{suffix}")
+    (tmp_path / "t.png").write_text("not a figure")
+    assert not P._written_by_walker(tmp_path / "t.png")

@@ -107,7 +107,7 @@ def test_hf_amplitudes_equal_frequency_response_peaks_independent_grid():
     L = hexapod.IsotropicModel(np.eye(6), feet, leg).Lsum
     model = hexapod.IsotropicModel(10.0 * L, feet, leg).to_small_motion_model()
     w = 2 * math.pi * np.geomspace(5.0, 100.0, 4000)   # a 10x finer grid: peaks agree to 1e-3
-    fine = [float(np.max(np.abs(hexapod.frequency_response(model, k, w)[:, 2, 2]))) for k in (80.0, 160.0, 320.0)]
+    fine = [float(np.max(np.abs(hexapod.frequency_response(model, k, w).response[2, 2]))) for k in (80.0, 160.0, 320.0)]
     assert np.allclose(a, fine, rtol=1e-3)
 
 

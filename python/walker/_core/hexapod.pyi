@@ -200,9 +200,27 @@ class SmallMotionModel:
         (M, D, K) at gain k, n x n (hexapod.md §3 tables): form='symmetric' (M, D SPD,
         K = K0 + k K1) or 'paper' (the rows as printed in (1.6)).
         """
+    def state_space(self, k: float):
+        """
+        The first-order form of (1.6) at gain k: x = (z, ż), input the leg forces f [N], output z:
+            ẋ = A x + B f, z = C x + D f with A = [[0, E], [−M⁻¹K(k), −M⁻¹D]], B = [[0], [M⁻¹B_f]],
+            C = [E, 0], D = 0 (M, D, K in the symmetric form of :meth:`matrices`, B_f =
+            :meth:`input_matrix`). Returns ``(A, B, C, D)`` as numpy arrays of shapes (2n, 2n),
+            (2n, 3N), (n, 2n), (n, 3N); C (iωE − A)⁻¹ B equals :func:`frequency_response`.
+        """
     def stiffness(self, form: str = 'symmetric') -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
         """
         (K0, K1) with K(k) = K0 + k K1 (n x n), form 'symmetric' or 'paper' as matrices().
+        """
+    def to_control(self, k: float):
+        """
+        python-control's ``StateSpace`` of :meth:`state_space` at gain k, with named states
+            (z then ż as ``d<label>``), inputs (``f_0x`` ...) and outputs (:func:`coordinate_labels`);
+            needs ``pip install walker-dynamics[control]``.
+        """
+    def to_scipy(self, k: float):
+        """
+        scipy.signal's ``StateSpace`` of :meth:`state_space` at gain k (continuous time).
         """
     def transform(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """

@@ -48,6 +48,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _message(exc: BaseException) -> str:
+    """The error text: a model file error about the whole file (no key) reads
+    "FILE: reason", not "FILE: : reason"."""
+    from ..models import ModelFileError
+
+    if isinstance(exc, ModelFileError) and not exc.key:
+        return f"{exc.file}: {exc.reason}" if exc.file else exc.reason
+    return str(exc)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Run the command line `argv` (default sys.argv[1:]); returns the exit code."""
     parser = build_parser()
@@ -57,7 +67,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return int(exc.code or 0)
     try:
         if getattr(args, "plot", None):
-            check_figure_path(args.plot)
+            check_figure_path(args.plot, force=getattr(args, "force", False))
         return int(args.func(args))
     except KeyboardInterrupt:
         print("walker: interrupted", file=sys.stderr)
@@ -65,7 +75,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except (ValueError, RuntimeError) as exc:
         code = EXIT_BAD_INPUT if is_bad_input(exc) else EXIT_FAILED
         kind = "bad input" if code == EXIT_BAD_INPUT else "computation failed"
-        print(f"walker: {kind}: {exc}", file=sys.stderr)
+        print(f"walker: {kind}: {_message(exc)}", file=sys.stderr)
         return code
     except ImportError as exc:  # an optional dependency is missing: its message names the extra
         hint = "" if "pip install" in str(exc) else " (reinstall walker: pip install walker-dynamics)"

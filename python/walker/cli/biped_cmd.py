@@ -26,7 +26,16 @@ from typing import Any, Dict, List
 import numpy as np
 
 from .. import NumericalError, SolverError, biped
-from .common import CliError, Progress, Table, add_output_options, emit, parse_range, save_figure
+from .common import (
+    CliError,
+    Progress,
+    Table,
+    add_output_options,
+    apply_limits,
+    emit,
+    parse_range,
+    save_figure,
+)
 
 DEFAULT_MODEL = "beletsky"
 
@@ -145,6 +154,7 @@ def cmd_gait(args: argparse.Namespace) -> int:
         ax2.set_ylabel("[N]")
         ax2.legend(fontsize="small")
         ax2.grid(alpha=0.3)
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -254,6 +264,7 @@ def cmd_periodic(args: argparse.Namespace) -> int:
             ax2.grid(alpha=0.3)
             if len(swept) > 1:
                 fig.suptitle(f"rows in sweep order; x axis {key} (several parameters swept)")
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -311,6 +322,7 @@ def cmd_torques(args: argparse.Namespace) -> int:
             ax.set_xlabel("t [s]")
             ax.legend(fontsize="small")
             ax.grid(alpha=0.3)
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -337,11 +349,14 @@ def register(sub) -> None:
 
     q = bs.add_parser("periodic", help="the natural periodic solution of (4.7); ranges sweep it")
     _add_model_option(q)
-    for k, what in (("n0", "n0 = P V T0³ / A"), ("n1", "n1 = P y0 T0² / A"), ("K0", "K0 = A / C"),
-                    ("theta0", "initial pitch θ0 [rad]")):
+    for k, what, example in (("n0", "n0 = P V T0³ / A (>= 0)", "--n0 0.5:2:4"),
+                             ("n1", "n1 = P y0 T0² / A (>= 0)", "--n1 0.5:2:4"),
+                             ("K0", "K0 = A / C (> 0)", "--K0 1,2,3"),
+                             ("theta0", "initial pitch θ0 [rad], |θ0| < π/2",
+                              "--theta0=-0.2:0.2:3 (a value starting with '-' needs the = form)")):
         q.add_argument(f"--{k}", default=None, metavar="VALUES",
                        help=f"{what}: a value, a list x,y,z or a range a:b:n (default: the model's; "
-                            f"write --{k}=-1:1:5 for a value starting with '-')")
+                            f"e.g. {example})")
     q.add_argument("--method", default="newton", choices=("newton", "fixed_point"),
                    help="Newton with the exact Jacobian (default) or the paper's fixed-point iteration (4.8)")
     add_output_options(q)

@@ -1,5 +1,10 @@
 """What every ``walker`` subcommand shares: exit codes, option parsing (ranges, lists),
-the ``--json`` / ``--csv`` / ``--plot`` outputs, the model option and the progress bar.
+the ``--json`` / ``--csv`` outputs, the figure options (``--plot FILE``, ``--force``,
+``--xlim a:b``, ``--ylim a:b``), the model option and the progress bar.
+
+Figures are written with :func:`walker.plot.save`, which marks the file as walker's in its
+metadata (PNG ``Software``, PDF/SVG ``Creator``: ``walker <version> (walker.plot.save)``).
+An existing file without that mark is not overwritten unless ``--force`` is given.
 
 Exit codes: 0 ok, 1 the computation failed (:class:`walker.NumericalError`,
 :class:`walker.SolverError`), 2 bad input (an option, a model file key or an argument the
@@ -132,13 +137,54 @@ def _text_cell(x: Any) -> str:
     return str(x)
 
 
+FIGURE_NOTE = ("An existing FILE is overwritten only if walker wrote it (walker.plot.save marks "
+               "its figures in the file's metadata: PNG Software, PDF/SVG Creator 'walker "
+               "<version> (walker.plot.save)') or with --force.")
+
+
+def add_figure_options(p: argparse.ArgumentParser, what: str = "also draw the result into FILE",
+                       limits: bool = True) -> None:
+    """--plot FILE, --force and (with `limits`) --xlim a:b, --ylim a:b."""
+    p.add_argument("--plot", metavar="FILE", default=None,
+                   help=f"{what} (.png, .pdf or .svg). " + FIGURE_NOTE)
+    p.add_argument("--force", action="store_true",
+                   help="let --plot overwrite an existing file that walker did not write")
+    if limits:
+        p.add_argument("--xlim", metavar="A:B", default=None,
+                       help="x-axis range of the figure's axes (a negative start needs the = form: "
+                            "--xlim=-60:5)")
+        p.add_argument("--ylim", metavar="A:B", default=None, help="y-axis range of the figure's axes")
+
+
 def add_output_options(p: argparse.ArgumentParser, plot: bool = True) -> None:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--json", action="store_true", help="print the result as JSON (for scripts)")
     g.add_argument("--csv", action="store_true", help="print the result rows as CSV (for scripts)")
     if plot:
-        p.add_argument("--plot", metavar="FILE", default=None,
-                       help="also draw the result into FILE (.png, .pdf or .svg)")
+        add_figure_options(p)
+
+
+def figure_limits(args: argparse.Namespace) -> tuple:
+    """(xlim, ylim) from --xlim/--ylim: each None or a (low, high) pair."""
+    out = []
+    for opt in ("xlim", "ylim"):
+        text = getattr(args, opt, None)
+        out.append(None if text is None else parse_interval(text, f"--{opt}"))
+    return tuple(out)
+
+
+def apply_limits(fig, args: argparse.Namespace) -> None:
+    """Set --xlim/--ylim on every axes of `fig` (a Figure or an Axes) but its colour bars."""
+    from matplotlib.axes import Axes
+
+    xl, yl = figure_limits(args)
+    for ax in ([fig] if isinstance(fig, Axes) else fig.axes):
+        if ax.get_label() == "<colorbar>":
+            continue
+        if xl is not None:
+            ax.set_xlim(*xl)
+        if yl is not None:
+            ax.set_ylim(*yl)
 
 
 def emit(table: Table, args: argparse.Namespace, out=None) -> None:
@@ -171,8 +217,10 @@ def emit(table: Table, args: argparse.Namespace, out=None) -> None:
                 out.write("  ".join("-" * w for w in widths) + "\n")
 
 
-def check_figure_path(path: str, option: str = "--plot") -> Path:
-    """A figure file name walker can write (checked before the computation starts)."""
+def check_figure_path(path: str, option: str = "--plot", force: bool = True) -> Path:
+    """A figure file name walker can write (checked before the computation starts); unless
+    `force`, an existing file must be a figure walker wrote (:func:`walker.plot.save`'s
+    metadata mark)."""
     p = Path(path)
     if p.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise CliError(f"{option}: '{path}' must end in .png, .pdf or .svg")
@@ -186,13 +234,36 @@ def check_figure_path(path: str, option: str = "--plot") -> Path:
 
     if not os.access(p.parent, os.W_OK):
         raise CliError(f"{option}: directory '{p.parent}' is not writable")
+    try:
+        if p.is_dir():
+            raise CliError(f"{option}: '{path}' is a directory")
+        if not force and p.exists():
+            from ..plot import _written_by_walker
+
+            if not _written_by_walker(p):
+                raise CliError(f"{option}: '{path}' exists and was not written by walker; "
+                               "give --force to overwrite it (or choose another file name)")
+    except OSError as exc:  # e.g. a file name too long for the file system
+        raise CliError(f"{option}: cannot use '{path}': {exc.strerror or exc}") from None
     return p
 
 
+def require_figure_path(args: argparse.Namespace) -> Path:
+    """--plot of a command whose only output is the figure: required, checked like any --plot."""
+    if not args.plot:
+        raise CliError("--plot: required: the figure file to write (.png, .pdf or .svg), "
+                       "e.g. --plot maps.png")
+    return check_figure_path(args.plot, "--plot", force=args.force)
+
+
 def save_figure(fig, path: str, option: str = "--plot") -> Path:
+    """Write `fig` (a Figure or an Axes' figure) with :func:`walker.plot.save` (marked as
+    walker's). The overwrite check (--force) happened before the computation."""
+    from .. import plot
+
     p = check_figure_path(path, option)
     try:
-        fig.savefig(p, dpi=120)
+        plot.save(fig, p, dpi=120)
     except OSError as exc:  # the file itself: name too long, permission, disk full
         raise CliError(f"{option}: cannot write '{path}': {exc.strerror or exc}") from None
     print(f"figure written to {p}", file=sys.stderr)

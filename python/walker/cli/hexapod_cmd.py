@@ -17,7 +17,9 @@ from .common import (
     Progress,
     Table,
     add_output_options,
+    apply_limits,
     emit,
+    figure_limits,
     increasing,
     parse_range,
     save_figure,
@@ -96,8 +98,9 @@ def cmd_roots(args: argparse.Namespace) -> int:
             meta=dict(_model_meta(loaded), k=k, legs=model.num_legs, roots=len(cr),
                       stable=bool(cr.stable), stability_degree_per_s=cr.stability_degree,
                       method=cr.method))
-        order = np.lexsort((cr.values.imag, -cr.values.real))
-        for i in order:
+        # the API's order (walker.poly): real part descending, a conjugate pair adjacent with
+        # the positive imaginary part first
+        for i in range(len(cr.values)):
             z = cr.values[i]
             a = abs(z)
             table.rows.append([z.real, z.imag, a / (2 * math.pi), (-z.real / a) if a > 0 else float("nan"),
@@ -114,6 +117,7 @@ def cmd_roots(args: argparse.Namespace) -> int:
     emit(table, args)
     if args.plot:
         fig = _roots_figure(table, ks)
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -176,8 +180,10 @@ def cmd_locus(args: argparse.Namespace) -> int:
     if args.plot:
         from .. import plot
 
-        fig = plot.root_locus(L, crossings=crossings, title=f"{loaded.name}: k in [{ks[0]:g}, {ks[-1]:g}]")
-        save_figure(fig, args.plot)
+        xlim, ylim = figure_limits(args)
+        ax = plot.root_locus(L, crossings=crossings, xlim=xlim, ylim=ylim,
+                             title=f"{loaded.name}: k in [{ks[0]:g}, {ks[-1]:g}]")
+        save_figure(ax, args.plot)
     return 0
 
 
@@ -219,7 +225,9 @@ def cmd_map(args: argparse.Namespace) -> int:
     if args.plot:
         from .. import plot
 
-        fig = plot.stability_maps({loaded.name: maps}, color=args.color, title=f"{loaded.name}, k = {ks[0]:g}")
+        xlim, ylim = figure_limits(args)
+        fig = plot.stability_maps({loaded.name: maps}, color=args.color, title=f"{loaded.name}, k = {ks[0]:g}",
+                                  xlim=xlim, ylim=ylim)
         save_figure(fig, args.plot)
     return 0
 
@@ -268,7 +276,7 @@ def cmd_freq(args: argparse.Namespace) -> int:
                   meta=dict(_model_meta(loaded), input=args.input, output=args.output))
     curves = []
     for k in ks:
-        H = hexapod.frequency_response(model, float(k), 2 * math.pi * f)[:, out, col]
+        H = hexapod.frequency_response(model, float(k), 2 * math.pi * f).response[out, col]
         curves.append(H)
         for fi, h in zip(f, H):
             table.rows.append([float(k), float(fi), abs(h), math.degrees(np.angle(h))])
@@ -285,6 +293,7 @@ def cmd_freq(args: argparse.Namespace) -> int:
         ax.set_title(f"{loaded.name}: leg {leg} {'xyz'[axis]}-force -> {args.output}")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend()
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -303,15 +312,15 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.samples < 2:
         raise CliError(f"--samples: at least 2, got {args.samples}")
     leg, axis = _leg_axis(args.force_on, model.num_legs, "--force-on")
-    if not math.isfinite(args.force):
-        raise CliError("--force: must be finite")
+    if not math.isfinite(args.step_force):
+        raise CliError("--step-force: must be finite")
     F = np.zeros(3)
-    F[axis] = args.force
+    F[axis] = args.step_force
     times = np.linspace(0.0, args.t_end, args.samples)
     tr = hexapod.simulate(model, k, times, forces=[hexapod.Forcing.step(leg, F)], rtol=args.rtol)
     q = np.asarray(tr.q)
     table = Table(["t_s"] + [f"body_{c}" for c in BODY_COORDS],
-                  title=f"step force {args.force:g} N on leg {leg} along {'xyz'[axis]} at t = 0, k = {k:g} "
+                  title=f"step force {args.step_force:g} N on leg {leg} along {'xyz'[axis]} at t = 0, k = {k:g} "
                         "(the (1.6) system on CVODE BDF)",
                   meta=dict(_model_meta(loaded), k=k, cvode_steps=int(tr.stats.steps),
                             final_body=[float(v) for v in q[-1, :6]]))
@@ -330,6 +339,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         ax.set_title(f"{loaded.name}: step force on leg {leg}, k = {k:g}")
         ax.grid(True, alpha=0.3)
         ax.legend()
+        apply_limits(fig, args)
         save_figure(fig, args.plot)
     return 0
 
@@ -380,7 +390,8 @@ def register(sub) -> None:
     _add_model_options(p)
     p.add_argument("--k", default=None, help="gain (default 160)")
     p.add_argument("--force-on", default="0:z", help="LEG:AXIS of the step force (default 0:z)")
-    p.add_argument("--force", type=float, default=-500.0, help="step force [N] (default -500)")
+    p.add_argument("--step-force", type=float, default=-500.0, metavar="N",
+                   help="step force [N] (default -500)")
     p.add_argument("--t-end", type=float, default=3.0, help="duration [s] (default 3)")
     p.add_argument("--samples", type=int, default=301, help="output times (default 301)")
     p.add_argument("--rtol", type=float, default=1e-8, help="CVODE relative tolerance (default 1e-8)")

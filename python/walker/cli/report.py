@@ -155,7 +155,10 @@ def build_report(args: argparse.Namespace, out: Optional[Path], bar: Optional[Pr
 
 
 def _save(rep: Report, out: Path, name: str, fig, caption: str, section: bool = False) -> None:
-    fig.savefig(out / name, dpi=110)
+    """Write `fig` (a Figure or, from a one-axes plot function, an Axes) with walker.plot.save."""
+    from .. import plot
+
+    plot.save(fig, out / name, dpi=110)
     rep.figures.append(Figure(name, caption))
     if section:
         rep.blocks.append(f"![{caption}]({name})\n\n*{caption}*\n")

@@ -251,7 +251,7 @@ def hf_amplitudes(leg: "hexapod.IsotropicLeg", M: float,
 
     model = section4_model(leg, M).to_small_motion_model()
     w = 2 * math.pi * np.geomspace(5.0, 100.0, 400)
-    return [float(np.max(np.abs(hexapod.frequency_response(model, k, w)[:, 2, 2]))) for k in gains]
+    return [float(np.max(np.abs(hexapod.frequency_response(model, k, w).response[2, 2]))) for k in gains]
 
 
 def hf_band(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float] = PR.EXPERIMENT_GAINS.value):
@@ -261,7 +261,7 @@ def hf_band(leg: "hexapod.IsotropicLeg", M: float, gains: Sequence[float] = PR.E
 
     model = section4_model(leg, M).to_small_motion_model()
     f = np.geomspace(0.5, 100.0, 2000)
-    a = np.array([np.abs(hexapod.frequency_response(model, k, 2 * math.pi * f)[:, 2, 2]) for k in gains])
+    a = np.array([np.abs(hexapod.frequency_response(model, k, 2 * math.pi * f).response[2, 2]) for k in gains])
     ok = np.all(np.diff(a, axis=0) < 0, axis=0)
     i0 = int(np.searchsorted(f, 5.0))
     lo = hi = i0
