@@ -63,6 +63,9 @@ import numpy as np
 
 from ._core import InvalidArgumentError as _InvalidArgumentError
 from ._core.hexapod import frequency_response as _frequency_response
+from ._core.hexapod import is_stable as _is_stable
+from ._core.hexapod import stability_degree as _stability_degree
+from ._core.hexapod import stability_map as _stability_map
 from ._core.hexapod import (  # noqa: F401
     CharacteristicRoots,
     FastReduced,
@@ -77,7 +80,6 @@ from ._core.hexapod import (  # noqa: F401
     build_model,
     leg_stance,
     msu_hexapod,
-    stability_map,
     ModePair,
     RootSplit,
     Section4Estimates,
@@ -89,7 +91,6 @@ from ._core.hexapod import (  # noqa: F401
     dominant_roots,
     fast_metelitsyn,
     fast_reduced,
-    is_stable,
     isotropic_quartic,
     isotropic_quartic_affine,
     metelitsyn,
@@ -107,7 +108,6 @@ from ._core.hexapod import (  # noqa: F401
     slow_metelitsyn,
     slow_reduced,
     split_roots,
-    stability_degree,
     stability_degree_asymptote,
 )
 
@@ -400,3 +400,74 @@ def _to_scipy(self: "SmallMotionModel", k: float):
 SmallMotionModel.state_space = _state_space
 SmallMotionModel.to_control = _to_control
 SmallMotionModel.to_scipy = _to_scipy
+
+
+def _real_array(fn: str, name: str, value) -> np.ndarray:
+    """`value` as a float array (a 0-d array for a scalar); strings, booleans, complex numbers and
+    other objects raise InvalidArgumentError naming the argument."""
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.dtype.kind not in "iuf":
+        raise _InvalidArgumentError(f"{fn}: argument '{name}' must be a real number or an array of "
+                                    f"real numbers, got {value!r}")
+    return a.astype(float, copy=False)
+
+
+def _model_arg(fn: str, model) -> None:
+    if not isinstance(model, SmallMotionModel):
+        raise _InvalidArgumentError(f"{fn}: argument 'model' must be a walker.hexapod.SmallMotionModel, "
+                                    f"got {type(model).__name__}")
+
+
+def _over_gains(fn: str, func, model, k, dtype):
+    _model_arg(fn, model)
+    a = _real_array(fn, "k", k)
+    if a.ndim == 0:
+        return func(model, float(a))
+    out = np.empty(a.shape, dtype=dtype)
+    for idx, v in np.ndenumerate(a):
+        out[idx] = func(model, float(v))
+    return out
+
+
+def stability_degree(model: "SmallMotionModel", k):
+    """The stability degree δ = −max Re z [1/s] over the roots of the :class:`SmallMotionModel`
+    `model` (1.6) at gain `k`: a float for a scalar k, an array of k's shape for an array of
+    gains (one eigenproblem per gain, the GIL released for each). Bad arguments raise
+    :class:`walker.InvalidArgumentError` naming the argument."""
+    return _over_gains("stability_degree", _stability_degree, model, k, float)
+
+
+def is_stable(model: "SmallMotionModel", k):
+    """True where every root of the :class:`SmallMotionModel` `model` (1.6) at gain `k` has
+    Re z < 0 (stability degree > 0): a bool for a scalar k, a bool array of k's shape for an
+    array of gains. Bad arguments raise :class:`walker.InvalidArgumentError` naming the
+    argument."""
+    return _over_gains("is_stable", _is_stable, model, k, bool)
+
+
+def stability_map(machine: "PhysicalHexapod", reach, depth, *, gains=(40.0,), stance_legs=None,
+                  threads: int = 0, length_unit=None, outputs=None, progress=None) -> "StabilityMap":
+    """Stability map (§6.5) of `machine` over the grid `reach` × `depth` [m] (1-D axes) for each
+    gain in `gains` (a scalar or a 1-D array): the full system's stability degree, the reduced
+    fast/slow degrees, the Metelitsyn margins (2.7), (2.12) (matrix and scalar forms, and the
+    exact per-eigenvector tests), λmin sym(A_q + k A_F), the distances to the singular sets.
+    Runs in C++ threads with the GIL released; progress(done, total) is called from the calling
+    thread (Ctrl-C cancels).
+
+    stance_legs: 0-based legs on the ground (None: all); threads: worker threads (0: all cores);
+    length_unit, outputs: as the C++ map (see :class:`StabilityMap`). Returns a
+    :class:`StabilityMap`; bad arguments raise :class:`walker.InvalidArgumentError` naming the
+    argument."""
+    fn = "stability_map"
+    if not isinstance(machine, PhysicalHexapod):
+        raise _InvalidArgumentError(f"{fn}: argument 'machine' must be a walker.hexapod.PhysicalHexapod, "
+                                    f"got {type(machine).__name__}")
+    r = _real_array(fn, "reach", reach)
+    h = _real_array(fn, "depth", depth)
+    g = _real_array(fn, "gains", gains)
+    return _stability_map(machine, np.atleast_1d(r), np.atleast_1d(h), gains=np.atleast_1d(g),
+                          stance_legs=stance_legs, threads=threads, length_unit=length_unit,
+                          outputs=outputs, progress=progress)

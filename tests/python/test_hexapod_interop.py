@@ -117,3 +117,37 @@ def test_bad_arguments_name_the_argument(models):
         model.state_space(float("nan"))
     with pytest.raises(walker.InvalidArgumentError, match="'model'"):
         hexapod.coordinate_labels(3)
+
+
+def test_gain_arguments_accept_scalars_and_arrays_and_equal_elementwise_calls(models):
+    model = models[1]
+    ks = np.array([[0.0, 40.0], [160.0, 900.0]])
+    deg = hexapod.stability_degree(model, ks)
+    st = hexapod.is_stable(model, ks)
+    assert deg.shape == (2, 2) and st.shape == (2, 2) and st.dtype == bool
+    for idx, k in np.ndenumerate(ks):
+        assert deg[idx] == hexapod.stability_degree(model, float(k))   # the scalar call (same code path)
+        assert st[idx] == hexapod.is_stable(model, k)
+        assert st[idx] == (deg[idx] > 0)                               # definition (invariant)
+    assert isinstance(hexapod.stability_degree(model, 80), float)
+    assert isinstance(hexapod.is_stable(model, np.float32(80.0)), bool)
+    assert hexapod.stability_degree(model, [80.0]).shape == (1,)
+    for bad in ("80", [1.0, "x"], 1 + 2j, None, True):
+        with pytest.raises(walker.InvalidArgumentError, match="stability_degree: argument 'k'"):
+            hexapod.stability_degree(model, bad)
+    with pytest.raises(walker.InvalidArgumentError, match="is_stable: argument 'model'"):
+        hexapod.is_stable("msu", 1.0)
+
+
+def test_stability_map_takes_a_scalar_gain_like_a_one_element_list():
+    machine = hexapod.msu_hexapod()
+    reach, depth = np.linspace(0.12, 0.2, 3), np.linspace(0.08, 0.16, 2)
+    one = hexapod.stability_map(machine, reach, depth, gains=40.0, threads=1)
+    zero_d = hexapod.stability_map(machine, reach, depth, gains=np.array(40.0), threads=1)
+    np.testing.assert_array_equal(zero_d.stability_degree, one.stability_degree)
+    ref = hexapod.stability_map(machine, reach, depth, gains=[40.0], threads=1)
+    np.testing.assert_array_equal(one.stability_degree, ref.stability_degree)
+    with pytest.raises(walker.InvalidArgumentError, match="stability_map: argument 'gains'"):
+        hexapod.stability_map(machine, reach, depth, gains="40")
+    with pytest.raises(walker.InvalidArgumentError, match="stability_map: argument 'reach'"):
+        hexapod.stability_map(machine, ["a"], depth)

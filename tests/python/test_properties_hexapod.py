@@ -577,12 +577,12 @@ def test_regression_msu_hexapod_joint_stiffness_validated(value):
 
 @pytest.mark.parametrize("fn", [
     lambda m: hexapod.simulate(m, 40.0, [0.0, 0.01], forces=np.array(np.nan)),
-    lambda m: hexapod.simulate_slow(m, 40.0, [0.0, 0.01], forces=np.array(np.nan)),
-    lambda m: hexapod.stability_map(MSU, [0.16], [0.15], gains=np.array(40.0))],
-    ids=["simulate-forces", "simulate_slow-forces", "stability_map-gains"])
+    lambda m: hexapod.simulate_slow(m, 40.0, [0.0, 0.01], forces=np.array(np.nan))],
+    ids=["simulate-forces", "simulate_slow-forces"])
 def test_regression_simulate_forces_0d_array_names_argument(fn):
+    # (stability_map's gains now take a scalar, a 0-d array too: test_hexapod_interop.py)
     model = hexapod.build_model(MSU, *MSU_STANCE)["model"]
-    with pytest.raises((TypeError, walker.InvalidArgumentError), match="forces|gains"):
+    with pytest.raises((TypeError, walker.InvalidArgumentError), match="forces"):
         fn(model)
 
 
