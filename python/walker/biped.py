@@ -13,11 +13,16 @@ The 3-D balancer (biped.md §3–§7, §10)
     :func:`comfortable_line` (4.1), :func:`bobbing_line`, :func:`spline_trajectory` through
     sampled points), :class:`SuspensionTrajectory`; the footprint track and phase schedule
     (:class:`FootprintTrack`: footholds, switch times or a state-dependent switch distance
-    located by CVODE's events, double support with the load-transfer weights Λ(t) of (1.5);
+    located by CVODE's events, double support with the load-transfer weights Λ(t) of (1.5):
+    built-in shapes or any user law, a callable or a sampled table (:class:`LoadTransfer`);
     :func:`comfortable_gait_track` (4.2) with (4.4) by default; :class:`Phase`);
     :func:`simulate_balancer` — (1.4) in its weighted form, quaternion attitude, integrated
-    phase by phase on CVODE (:class:`BalancerState`, :class:`BalancerMotion`: q, Q, ψ θ φ, ω,
-    L, r0, the reactions (1.1) per leg); :func:`gait_feasibility` — no lift-off, friction
+    phase by phase on CVODE from t0 (outputs may start later) (:class:`BalancerState`,
+    :class:`BalancerMotion`: q, Q, ψ θ φ, ω, L, r0, the reactions (1.1) per leg);
+    :func:`balancer_acceleration` — (1.1), (1.2) at one state, time and support set: ω̇ and
+    the reactions (:class:`BalancerAcceleration`); the Euler-rate maps of (4.6)
+    :func:`body_rate_from_euler_rates`, :func:`euler_rates_from_body_rate`;
+    :func:`gait_feasibility` — no lift-off, friction
     cone (2.1), push condition (2.2), reachability, first violation times and the verdict;
     legs (§6): :func:`two_link_ik`, :func:`three_link_ik` (knee "forward"/"human" or
     "backward"/"bird"), :func:`leg_motion` (joints and joint torques (2.3) over a motion),
@@ -35,7 +40,8 @@ The comfortable gait (biped.md §8)
 
 The reduced Euler-angle equations (4.7) (§9)
     :class:`ReducedParams` (n0, n1, K0 and the mean momenta l_x⁰, l_y⁰, l_z);
-    :func:`reduced_rhs` — (θ', ψ', φ') with ψ the lateral tilt about x, θ the pitch about the
+    :func:`reduced_rhs` — (θ', ψ', φ') (with the comfortable gait's momenta, or with given
+    full momenta ``momentum=(l_x, l_y, l_z)``, biped.md §9.2) with ψ the lateral tilt about x, θ the pitch about the
     intermediate y axis, φ the spin about the body axis z'; the exact linear form of the
     motion of the symmetry axis e = (sin θ, −cos θ sin ψ, cos θ cos ψ), e' = Ω(τ) × e,
     Ω = (n1 l_x, n0 l_y, n0 l_z) (:func:`axis_omega`, :func:`axis_from_angles`,
@@ -76,12 +82,17 @@ converge :class:`walker.SolverError`. Integrations, searches and vectorised eval
 release the GIL; every object is an immutable value, so Python threads may share them.
 """
 from ._core.biped import (  # noqa: F401
+    BalancerAcceleration,
     BalancerMotion,
     BalancerState,
     Body,
     FootprintTrack,
+    LoadTransfer,
     Phase,
     SuspensionTrajectory,
+    balancer_acceleration,
+    body_rate_from_euler_rates,
+    euler_rates_from_body_rate,
     bobbing_line,
     comfortable_gait_track,
     comfortable_line,
@@ -144,11 +155,16 @@ __all__ = [
     "bobbing_line",
     "spline_trajectory",
     "Phase",
+    "LoadTransfer",
     "FootprintTrack",
     "comfortable_gait_track",
     "BalancerState",
     "BalancerMotion",
     "simulate_balancer",
+    "BalancerAcceleration",
+    "balancer_acceleration",
+    "body_rate_from_euler_rates",
+    "euler_rates_from_body_rate",
     "standing_still_momentum",
     "gait_feasibility",
     "friction_margin",

@@ -62,6 +62,7 @@ import dataclasses as _dataclasses
 import numpy as np
 
 from ._core import InvalidArgumentError as _InvalidArgumentError
+from ._core.hexapod import build_model as _build_model
 from ._core.hexapod import frequency_response as _frequency_response
 from ._core.hexapod import is_stable as _is_stable
 from ._core.hexapod import stability_degree as _stability_degree
@@ -77,7 +78,6 @@ from ._core.hexapod import (  # noqa: F401
     PhysicalHexapod,
     PhysicalLeg,
     StabilityMap,
-    build_model,
     leg_stance,
     msu_hexapod,
     ModePair,
@@ -471,3 +471,25 @@ def stability_map(machine: "PhysicalHexapod", reach, depth, *, gains=(40.0,), st
     return _stability_map(machine, np.atleast_1d(r), np.atleast_1d(h), gains=np.atleast_1d(g),
                           stance_legs=stance_legs, threads=threads, length_unit=length_unit,
                           outputs=outputs, progress=progress)
+
+
+def build_model(machine: "PhysicalHexapod", reach: float, depth: float, stance_legs=None) -> dict:
+    """The small-motion model (1.6) of `machine` with every leg at (`reach`, `depth`) [m] (§6.2;
+    left/right mirror images) and the given `stance_legs` (0-based indices of the legs on the
+    ground; None: all; swing legs rigid with the body): a dict with 'model'
+    (:class:`SmallMotionModel`), 'A', 'stances' (per machine leg), 'd_axis', 'd_out', 'd_in'
+    (minima). The matrices follow §6.3–§6.4. Bad arguments raise
+    :class:`walker.InvalidArgumentError` naming the argument (unreachable or near-singular
+    stances too, with the distance)."""
+    fn = "build_model"
+    if not isinstance(machine, PhysicalHexapod):
+        raise _InvalidArgumentError(f"{fn}: argument 'machine' must be a walker.hexapod.PhysicalHexapod, "
+                                    f"got {type(machine).__name__}")
+    vals = []
+    for name, v in (("reach", reach), ("depth", depth)):
+        a = _real_array(fn, name, v)
+        if a.ndim != 0:
+            raise _InvalidArgumentError(f"{fn}: argument '{name}' must be a real number, got an array "
+                                        f"of shape {a.shape}")
+        vals.append(float(a))
+    return _build_model(machine, vals[0], vals[1], stance_legs)

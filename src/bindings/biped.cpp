@@ -356,12 +356,18 @@ void bind_biped_reduced(py::module_& m) {
       "ψ = atan2(−e_y, e_z) ∈ (−π, π].");
   m.def(
       "reduced_rhs",
-      [](double tau, py::handle y, const wb::ReducedParams& p) {
-        return wb::reduced_rhs(tau, as_vector3(y, "reduced_rhs", "y"), p);
+      [](double tau, py::handle y, const wb::ReducedParams& p, py::handle l) {
+        const Eigen::Vector3d yv = as_vector3(y, "reduced_rhs", "y");
+        if (l.is_none()) return wb::reduced_rhs(tau, yv, p);
+        require(std::isfinite(tau), arg_context("reduced_rhs", "tau"), "is not finite (", tau, ")");
+        return wb::reduced_rhs_momentum(yv, as_vector3(l, "reduced_rhs", "momentum"), p, tau);
       },
-      py::arg("tau"), py::arg("y"), py::arg("params"),
+      py::arg("tau"), py::arg("y"), py::arg("params"), py::kw_only(), py::arg("momentum") = py::none(),
       "(θ', ψ', φ') of the reduced equations (4.7), general form with l_z, at y = (θ, ψ, φ):\n"
-      "(tau: dimensionless time; params: ReducedParams)\n"
+      "(tau: dimensionless time; params: ReducedParams; momentum: None for the comfortable gait's\n"
+      "l = (lx0 + Δl_x(τ), ly0 + Δl_y(τ), lz) (4.5), or the full dimensionless momenta (l_x, l_y, l_z)\n"
+      "at this instant, any values (biped.md §9.2), which replace them: then only n0, n1, K0 of\n"
+      "params are used)\n"
       "θ' = n0 (l_y cos ψ + l_z sin ψ), ψ' = n1 l_x + n0 (l_y sin ψ − l_z cos ψ) tan θ,\n"
       "φ' = n1 (K0 − 1) l_x sin θ + n0 (l_z cos ψ − l_y sin ψ)(sin²θ + K0 cos²θ)/cos θ.\n"
       "Raises NumericalError when |θ| reaches π/2 (the Euler angles are singular there).");

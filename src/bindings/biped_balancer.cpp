@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -42,16 +44,79 @@ wb::TransferShape transfer_shape(const std::string& s, const char* where) {
                         "sequence of three of them for a diagonal Λ), got '", s, "'");
 }
 
+/// A Python callable s ↦ λ (a number: scalar law) or (λ1, λ2, λ3) (diagonal law) as a
+/// LoadTransfer. The callable is held through a shared_ptr whose deleter takes the GIL, so the
+/// C++ side copies and destroys it without the GIL; each call takes the GIL (the simulation
+/// runs with it released).
+wb::LoadTransfer python_transfer(const py::object& f, const char* where) {
+  require(PyCallable_Check(f.ptr()) != 0, arg_context(where, "transfer"), "must be callable");
+  const py::object probe = f(0.0);
+  const py::array a = as_numeric_array(probe, where, "transfer");
+  require<DimensionError>(a.ndim() == 0 || (a.ndim() == 1 && a.size() == 3), arg_context(where, "transfer"),
+                          "must return a number (scalar lambda) or 3 numbers (diagonal Lambda), got shape ",
+                          a.ndim() == 1 ? std::to_string(a.size()) : "of rank " + std::to_string(a.ndim()));
+  const bool scalar = a.ndim() == 0;
+  std::shared_ptr<py::object> held(new py::object(f), [](py::object* o) {
+    py::gil_scoped_acquire gil;
+    delete o;
+  });
+  auto law = [held, scalar](double x) -> Eigen::Vector3d {
+    py::gil_scoped_acquire gil;
+    const py::object r = (*held)(x);
+    if (scalar) return Eigen::Vector3d::Constant(cast_arg<double>(r, "LoadTransfer", "f", "a number"));
+    return as_vector3(r, "LoadTransfer", "f");
+  };
+  return wb::LoadTransfer::function(law, scalar, "Python callable " + std::string(py::repr(f)));
+}
+
+/// (s, values) → LoadTransfer.table: values (n,) (scalar λ) or (n, 3) (diagonal Λ).
+wb::LoadTransfer table_transfer(py::handle s, py::handle values, const char* where) {
+  const Eigen::VectorXd sv = as_vector(s, where, "s");
+  const py::array a = as_numeric_array(values, where, "values");
+  if (a.ndim() == 1) return wb::LoadTransfer::table(sv, as_vector(values, where, "values").transpose());
+  require<DimensionError>(a.ndim() == 2, arg_context(where, "values"), "must have shape (n,) or (n, 3)");
+  return wb::LoadTransfer::table(sv, as_matrix(values, where, "values", -1, 3).transpose());
+}
+
 wb::LoadTransfer load_transfer(py::handle obj, const char* where) {
   if (obj.is_none()) return {};
+  if (py::isinstance<wb::LoadTransfer>(obj)) return obj.cast<wb::LoadTransfer>();
   if (py::isinstance<py::str>(obj)) return wb::LoadTransfer::scalar(transfer_shape(obj.cast<std::string>(), where));
+  if (PyCallable_Check(obj.ptr()) != 0) return python_transfer(py::reinterpret_borrow<py::object>(obj), where);
   if (!py::isinstance<py::sequence>(obj))
-    fail<InvalidArgument>(arg_context(where, "transfer"), "must be a shape name or a sequence of three");
+    fail<InvalidArgument>(arg_context(where, "transfer"),
+                          "must be a shape name, a sequence of three, a callable or a LoadTransfer");
   const auto seq = py::reinterpret_borrow<py::sequence>(obj);
   if (seq.size() != 3)
     fail<DimensionError>(arg_context(where, "transfer"), "needs 3 shapes (Λ = diag(λ1, λ2, λ3)), got ", seq.size());
   return wb::LoadTransfer::diagonal(transfer_shape(py::str(seq[0]), where), transfer_shape(py::str(seq[1]), where),
                                     transfer_shape(py::str(seq[2]), where));
+}
+
+/// balancer_acceleration's result with the number of loaded contacts.
+struct AccelerationResult {
+  wb::BalancerAcceleration acc;
+  int count = 1;
+};
+
+/// A (4,) unit quaternion or a (3, 3) rotation matrix → Q.
+Eigen::Matrix3d attitude_matrix(py::handle obj, const char* where) {
+  const py::array a = as_numeric_array(obj, where, "attitude");
+  if (a.ndim() == 1) {
+    const Eigen::Vector4d q = as_vector(obj, where, "attitude", 4);
+    require_finite(q, where, "attitude");
+    require(std::abs(q.norm() - 1.0) <= 1e-8, arg_context(where, "attitude"),
+            "must be a unit quaternion (w, x, y, z) (|q| = ", q.norm(), ")");
+    return wb::rotation_from_quaternion(q);
+  }
+  require<DimensionError>(a.ndim() == 2, arg_context(where, "attitude"),
+                          "must be a quaternion (4,) or a rotation matrix (3, 3)");
+  const Eigen::Matrix3d Q = as_matrix(obj, where, "attitude", 3, 3);
+  require_finite(Q, where, "attitude");
+  const double err = (Q.transpose() * Q - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  require(err <= 1e-10 && Q.determinant() > 0, arg_context(where, "attitude"),
+          "must be a rotation matrix (max |Q^T Q - E| = ", err, ", det = ", Q.determinant(), ")");
+  return Q;
 }
 
 const char* shape_name(wb::TransferShape s) {
@@ -175,6 +240,53 @@ void bind_biped_balancer(py::module_& m) {
                ", double_support=" + repr_bool(p.double_support()) + ")";
       });
 
+  py::class_<wb::LoadTransfer>(m, "LoadTransfer",
+                               "The load-transfer weights Λ = diag(λ1, λ2, λ3) of double support (1.5) as a "
+                               "function of the phase fraction s = (t - t_i)/τ_ds in [0, 1] (the same law in "
+                               "every double-support phase): R_front = Λ R, R_rear = (E - Λ) R. Built-in shapes "
+                               "(LoadTransfer.shape, LoadTransfer.diagonal) or a user law (LoadTransfer.function, "
+                               "LoadTransfer.table), validated once: Λ(0) = 0 and Λ(1) = E to 1e-12 and finite "
+                               "values ((1.5) asks nothing else; monotonicity and 0 <= λ <= 1 are not imposed).")
+      .def_static(
+          "shape", [](const std::string& name) { return wb::LoadTransfer::scalar(transfer_shape(name, "LoadTransfer.shape")); },
+          py::arg("name"), "One built-in shape for all three weights, name: 'linear' (λ = s), 'smoothstep' "
+          "(3s² - 2s³) or 'cosine' ((1 - cos πs)/2).")
+      .def_static(
+          "diagonal",
+          [](const std::string& x, const std::string& y, const std::string& z) {
+            constexpr const char* w = "LoadTransfer.diagonal";
+            return wb::LoadTransfer::diagonal(transfer_shape(x, w), transfer_shape(y, w), transfer_shape(z, w));
+          },
+          py::arg("x"), py::arg("y"), py::arg("z"), "A built-in shape per fixed axis: x, y, z are the shape names of λ1, λ2, λ3 (as LoadTransfer.shape).")
+      .def_static(
+          "function", [](const py::object& f) { return python_transfer(f, "LoadTransfer.function"); }, py::arg("f"),
+          "Any law: f(s) for s in [0, 1] returns a number (scalar λ) or three numbers (λ1, λ2, λ3). f is "
+          "called with the GIL held (the simulation takes it for each call); f(0) = 0 and f(1) = 1 are "
+          "checked here, later non-finite values raise NumericalError.")
+      .def_static(
+          "table", [](py::handle s, py::handle values) { return table_transfer(s, values, "LoadTransfer.table"); },
+          py::arg("s"), py::arg("values"),
+          "A sampled law, linearly interpolated between the samples: s (n,) strictly increasing from 0 to 1 "
+          "(both included), values (n,) (scalar λ) or (n, 3) (λ1, λ2, λ3), finite, with values[0] = 0 and "
+          "values[-1] = 1.")
+      .def(
+          "__call__", [](const wb::LoadTransfer& t, double x) { return Eigen::Vector3d(t.weights(x)); }, py::arg("s"),
+          "(λ1, λ2, λ3) at the phase fraction s (clamped to [0, 1]).")
+      .def_property_readonly("is_scalar", &wb::LoadTransfer::is_scalar, "λ1 = λ2 = λ3 (the virtual support point (1.6)).")
+      .def_property_readonly("is_custom", &wb::LoadTransfer::is_custom, "A user law (function or table).")
+      .def_property_readonly(
+          "shapes",
+          [](const wb::LoadTransfer& t) -> py::object {
+            if (t.is_custom()) return py::none();
+            return py::make_tuple(shape_name(t.shapes[0]), shape_name(t.shapes[1]), shape_name(t.shapes[2]));
+          },
+          "The built-in shapes of (λ1, λ2, λ3), or None for a user law.")
+      .def("__repr__", [](const wb::LoadTransfer& t) {
+        if (t.is_custom()) return "LoadTransfer(" + t.name + (t.custom_scalar ? ", scalar" : ", diagonal") + ")";
+        return std::string("LoadTransfer(") + shape_name(t.shapes[0]) + ", " + shape_name(t.shapes[1]) + ", " +
+               shape_name(t.shapes[2]) + ")";
+      });
+
   py::class_<wb::FootprintTrack>(m, "FootprintTrack",
                                  "The footprint track and phase schedule (biped.md §3, §4): footholds "
                                  "(K, 3), the leg (0/1) of each, the start and the K - 1 switch times "
@@ -185,7 +297,9 @@ void bind_biped_balancer(py::module_& m) {
                                  "footholds: (K, 3) [m]; legs: K integers 0/1 (None: alternating from 0); "
                                  "start [s]; switch_times: K - 1 increasing times [s] (timed track); "
                                  "double_support: duration [s]; transfer: 'linear', 'smoothstep', 'cosine' or "
-                                 "three of them (diagonal Λ); switch_distance [m] with the unit "
+                                 "three of them (diagonal Λ), a callable s -> λ or (λ1, λ2, λ3) of the phase "
+                                 "fraction s = (t - t_i)/τ_ds, or a LoadTransfer (e.g. LoadTransfer.table); "
+                                 "switch_distance [m] with the unit "
                                  "switch_direction (state-dependent switching instead of switch_times).")
       .def(py::init([](py::handle footholds, py::handle legs, double start, py::handle switch_times,
                        double double_support, py::handle transfer, py::handle switch_distance,
@@ -222,11 +336,16 @@ void bind_biped_balancer(py::module_& m) {
                              "The K - 1 switch times [s] (empty for a distance-switched track).")
       .def_readonly("double_support", &wb::FootprintTrack::double_support, "Double-support duration [s].")
       .def_property_readonly("transfer",
-                             [](const wb::FootprintTrack& t) {
+                             [](const wb::FootprintTrack& t) -> py::tuple {
+                               if (t.transfer.is_custom())
+                                 return py::make_tuple(t.transfer.name, t.transfer.name, t.transfer.name);
                                return py::make_tuple(shape_name(t.transfer.shapes[0]), shape_name(t.transfer.shapes[1]),
                                                      shape_name(t.transfer.shapes[2]));
                              },
-                             "The load-transfer shapes of (λ1, λ2, λ3) (1.5).")
+                             "The load-transfer shapes of (λ1, λ2, λ3) (1.5) (a user law: its description, "
+                             "three times).")
+      .def_property_readonly("load_transfer", [](const wb::FootprintTrack& t) { return t.transfer; },
+                             "The load-transfer law Λ(s) (LoadTransfer).")
       .def_property_readonly("timed", &wb::FootprintTrack::timed, "True when the switches are at given times.")
       .def("phases", &wb::FootprintTrack::phases, py::arg("t_end"),
            "The phases (Phase list) of a timed track over [start, t_end] (t_end [s]).")
@@ -264,7 +383,7 @@ void bind_biped_balancer(py::module_& m) {
       "Δ0 = -VT/4 (4.4) unless given.\n\n"
       "V: speed [m/s]; T: gait period (two steps) [s]; y0: half track width [m]; x0 [m]; steps: number of "
       "footholds; Delta0: the offset Δ0 [m] (None: the feasible -VT/4); start [s]; double_support: duration "
-      "[s]; transfer: load-transfer shape(s) as FootprintTrack.");
+      "[s]; transfer: load-transfer law as FootprintTrack.");
 
   py::class_<wb::BalancerState>(m, "BalancerState",
                                 "Attitude quaternion q = (w, x, y, z) and body angular velocity ω_b [rad/s] "
@@ -382,9 +501,11 @@ void bind_biped_balancer(py::module_& m) {
       "simulate_balancer",
       [](const wb::Body& body, const wb::SuspensionTrajectory& traj, const wb::FootprintTrack& track,
          const wb::BalancerState& initial, py::handle times, const std::string& method, double rtol, double atol,
-         double max_step, long max_steps, double min_rcond) {
+         double max_step, long max_steps, double min_rcond, py::handle t0_obj) {
         constexpr const char* w = "simulate_balancer";
         const Eigen::VectorXd t = as_vector(times, w, "times");
+        require<DimensionError>(t.size() >= 1, arg_context(w, "times"), "is empty");
+        const double t0 = t0_obj.is_none() ? t[0] : cast_arg<double>(t0_obj, w, "t0", "a number [s] or None");
         wb::BalancerOptions o;
         o.method = ode_method(method, w);
         o.rtol = rtol;
@@ -393,14 +514,15 @@ void bind_biped_balancer(py::module_& m) {
         o.max_steps = max_steps;
         o.min_rcond = min_rcond;
         py::gil_scoped_release release;
-        return wb::simulate_balancer(body, traj, track, initial, t, o);
+        return wb::simulate_balancer(body, traj, track, initial, t0, t, o);
       },
       py::arg("body"), py::arg("trajectory"), py::arg("track"), py::arg("initial"), py::arg("times"), py::kw_only(),
       py::arg("method") = "adams", py::arg("rtol") = 1e-10, py::arg("atol") = 1e-12, py::arg("max_step") = 0.0,
-      py::arg("max_steps") = 1000000, py::arg("min_rcond") = 1e-10,
+      py::arg("max_steps") = 1000000, py::arg("min_rcond") = 1e-10, py::arg("t0") = py::none(),
       "Integrate the balancer ((1.4), weighted form) phase by phase on CVODE (biped.md §4).\n\n"
       "body: Body; trajectory: SuspensionTrajectory r0(t); track: FootprintTrack; initial: BalancerState at "
-      "times[0]; times: increasing output times [s]; method: 'adams' or 'bdf'; rtol, atol: tolerances; "
+      "t0; times: non-decreasing output times [s], times[0] >= t0; t0: the initial time [s] (None: times[0]; "
+      "the first output may come after it); method: 'adams' or 'bdf'; rtol, atol: tolerances; "
       "max_step [s] (0: unlimited); max_steps: over the whole run; min_rcond: conditioning floor of the "
       "angular-acceleration matrix (NumericalError below). Returns a BalancerMotion; releases the GIL.");
 
@@ -414,6 +536,118 @@ void bind_biped_balancer(py::module_& m) {
       py::arg("body"), py::arg("r0"), py::arg("r_support"), py::arg("L0"), py::arg("t"),
       "(3.1): L(t) = L(0) + t (r0 - r_ν) × P (ρ = 0, any inertia) [kg m²/s]: body: Body; r0: the fixed "
       "suspension point [m]; r_support: the support point r_ν [m]; L0: L(0) [kg m²/s]; t [s].");
+
+  py::class_<AccelerationResult>(m, "BalancerAcceleration",
+                                 "The balancer equations (1.1), (1.2) at one instant (balancer_acceleration): "
+                                 "ω̇, the total reaction R and its split over the loaded contacts.")
+      .def_property_readonly("omega_dot", [](const AccelerationResult& r) { return Eigen::Vector3d(r.acc.omega_dot); },
+                             "Angular acceleration ω̇ (3,) [rad/s²], fixed frame.")
+      .def_property_readonly("omega_dot_body",
+                             [](const AccelerationResult& r) { return Eigen::Vector3d(r.acc.omega_dot_body); },
+                             "Angular acceleration in body axes Qᵀ ω̇ (3,) [rad/s²] (the derivative of ω_b).")
+      .def_property_readonly("R", [](const AccelerationResult& r) { return Eigen::Vector3d(r.acc.R); },
+                             "Total reaction (1.1) (3,) [N].")
+      .def_property_readonly("R_contact",
+                             [](const AccelerationResult& r) {
+                               Eigen::MatrixXd out(r.count, 3);
+                               for (int j = 0; j < r.count; ++j)
+                                 out.row(j) = r.acc.R_contact[static_cast<std::size_t>(j)].transpose();
+                               return out;
+                             },
+                             "Reactions W_j R per loaded contact (k, 3) [N], in the order of `supports` ((1.3), (1.5)).")
+      .def_property_readonly("rcond", [](const AccelerationResult& r) { return r.acc.rcond; },
+                             "Reciprocal 1-norm condition number of the ω̇ matrix of biped.md §3.6.")
+      .def("__repr__", [](const AccelerationResult& r) {
+        return "BalancerAcceleration(omega_dot=" + repr_array(Eigen::Vector3d(r.acc.omega_dot)) +
+               ", R=" + repr_array(Eigen::Vector3d(r.acc.R)) + ", contacts=" + std::to_string(r.count) +
+               ", rcond=" + repr_num(r.acc.rcond) + ")";
+      });
+
+  m.def(
+      "balancer_acceleration",
+      [](const wb::Body& body, py::handle attitude, py::handle omega_body, py::handle trajectory, double t,
+         py::handle supports, py::handle weights, double min_rcond) {
+        constexpr const char* w = "balancer_acceleration";
+        const Eigen::Matrix3d Q = attitude_matrix(attitude, w);
+        const Eigen::Vector3d wb_ = as_vector3(omega_body, w, "omega_body");
+        require_finite(wb_, w, "omega_body");
+        require(std::isfinite(t), arg_context(w, "t"), "is not finite (", t, ")");
+        require(std::isfinite(min_rcond) && min_rcond >= 0, arg_context(w, "min_rcond"),
+                "must be finite and >= 0, got ", min_rcond);
+        wb::SuspensionState st;
+        if (py::isinstance<wb::SuspensionTrajectory>(trajectory)) {
+          st = trajectory.cast<const wb::SuspensionTrajectory&>()(t);
+        } else {
+          const Eigen::MatrixXd rva = as_matrix(trajectory, w, "trajectory", 3, 3);
+          require_finite(rva, w, "trajectory");
+          st.r = rva.row(0).transpose();
+          st.v = rva.row(1).transpose();
+          st.a = rva.row(2).transpose();
+        }
+        const py::array sa = as_numeric_array(supports, w, "supports");
+        Eigen::MatrixXd S;
+        if (sa.ndim() == 1)
+          S = as_vector3(supports, w, "supports").transpose();
+        else
+          S = as_matrix(supports, w, "supports", -1, 3);
+        require<DimensionError>(S.rows() == 1 || S.rows() == 2, arg_context(w, "supports"),
+                                "must hold 1 (single support) or 2 (double support: rear, front) points, got ",
+                                S.rows());
+        require_finite(S, w, "supports");
+        wb::ContactLoads loads;
+        loads.count = static_cast<int>(S.rows());
+        if (loads.count == 1) {
+          require(weights.is_none(), arg_context(w, "weights"),
+                  "must be None in single support (the support carries R, (1.3))");
+          loads.contact[0] = {S.row(0).transpose(), Eigen::Vector3d::Ones()};
+        } else {
+          require(!weights.is_none(), arg_context(w, "weights"),
+                  "is needed in double support: Λ (a number or 3 numbers) of the front contact (1.5)");
+          const py::array la = as_numeric_array(weights, w, "weights");
+          const Eigen::Vector3d lambda = la.ndim() == 0
+                                             ? Eigen::Vector3d::Constant(cast_arg<double>(weights, w, "weights", "a number"))
+                                             : as_vector3(weights, w, "weights");
+          require_finite(lambda, w, "weights");
+          loads.contact[0] = {S.row(0).transpose(), Eigen::Vector3d::Ones() - lambda};  // (1.5) R_π
+          loads.contact[1] = {S.row(1).transpose(), lambda};                            // (1.5) R_ν
+        }
+        AccelerationResult r;
+        r.acc = wb::balancer_acceleration(body, Q, wb_, st, loads, min_rcond, t);
+        r.count = loads.count;
+        return r;
+      },
+      py::arg("body"), py::arg("attitude"), py::arg("omega_body"), py::arg("trajectory"), py::arg("t"),
+      py::arg("supports"), py::arg("weights") = py::none(), py::kw_only(), py::arg("min_rcond") = 1e-10,
+      "The balancer equations at one instant (biped.md §3.6): (1.2) with (1.1) solved for ω̇, then R by "
+      "(1.1) and R_j = W_j R ((1.3), (1.5)); the right-hand side simulate_balancer integrates.\n\n"
+      "body: Body; attitude: unit quaternion (w, x, y, z) or rotation matrix Q (3, 3); omega_body: ω_b "
+      "[rad/s]; trajectory: SuspensionTrajectory (evaluated at t) or the rows (r0, r0', r0'') (3, 3) [m, "
+      "m/s, m/s²]; t [s]; supports: one support point (3,) or (1, 3), or two (2, 3) in the order (rear π, "
+      "front ν) [m]; weights: None in single support, Λ of the front contact (a number λ or (λ1, λ2, λ3)) in "
+      "double support, the rear one taking E - Λ; min_rcond: conditioning floor (NumericalError below). "
+      "Returns a BalancerAcceleration.");
+
+  m.def(
+      "body_rate_from_euler_rates",
+      [](py::handle angles, py::handle rates) {
+        constexpr const char* w = "body_rate_from_euler_rates";
+        const Eigen::Vector3d a = as_vector3(angles, w, "angles"), d = as_vector3(rates, w, "rates");
+        return Eigen::Vector3d(wb::body_rate_from_euler_rates({a[0], a[1], a[2]}, d[0], d[1], d[2]));
+      },
+      py::arg("angles"), py::arg("rates"),
+      "(4.6): the body components ω_b = (ω_x', ω_y', ω_z') [rad/s] of the angular velocity from the angles "
+      "(ψ, θ, φ) [rad] of §2 (Q = R_x(ψ) R_y(θ) R_z(φ), the order of BalancerMotion.euler) and their rates "
+      "(ψ', θ', φ') [rad/s].");
+  m.def(
+      "euler_rates_from_body_rate",
+      [](py::handle angles, py::handle omega_body) {
+        constexpr const char* w = "euler_rates_from_body_rate";
+        const Eigen::Vector3d a = as_vector3(angles, w, "angles");
+        return Eigen::Vector3d(wb::euler_rates_from_body_rate({a[0], a[1], a[2]}, as_vector3(omega_body, w, "omega_body")));
+      },
+      py::arg("angles"), py::arg("omega_body"),
+      "(4.6) solved for the rates: (ψ', θ', φ') [rad/s] from the angles (ψ, θ, φ) [rad] of §2 and the body "
+      "rate omega_body = ω_b [rad/s]. Raises NumericalError at the gimbal singularity |cos θ| <= 1e-12.");
 
   // ---- §5, §6 --------------------------------------------------------------------------------
   m.def(
@@ -471,7 +705,8 @@ void bind_biped_balancer(py::module_& m) {
       },
       py::arg("hip"), py::arg("foot"), py::arg("l0"), py::arg("l1"), py::arg("l2"), py::arg("ankle_direction"),
       py::arg("knee") = "forward", py::arg_v("reference", Eigen::Vector3d::UnitX(), "(1.0, 0.0, 0.0)"),
-      "3-link leg: the ankle at foot + l2 ĉ (ĉ = ankle_direction), then the 2-link IK (§6) with l0, l1; "
+      "3-link leg: the ankle at foot + l2 ĉ (ĉ = ankle_direction/|ankle_direction|, any finite non-zero "
+      "direction), then the 2-link IK (§6) with l0, l1; "
       "hip, foot [m]; knee and reference as two_link_ik. Returns a dict (hip, knee, ankle, foot).");
 
   m.def(

@@ -498,10 +498,8 @@ TEST_CASE("legs: bad input raises walker::InvalidArgument naming the argument an
   // the default reference +x is parallel to a horizontal leg along x
   REQUIRE_THROWS_WITH(two_link_ik(hip, hip + Eigen::Vector3d(0.7, 0, 0), 0.5, 0.5),
                       Catch::Contains("argument 'reference': is parallel to the hip-foot line"));
-  // ankle direction: non-unit, non-finite
-  for (const Eigen::Vector3d& cbad :
-       {Eigen::Vector3d(0, 0, 1 + 1e-11), Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(0, 0, 0),
-        Eigen::Vector3d(0, inf, 0), bad}) {
+  // ankle direction: zero, non-finite (a non-unit one is normalised)
+  for (const Eigen::Vector3d& cbad : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, inf, 0), bad}) {
     REQUIRE_THROWS_AS(three_link_ik(hip, foot, 0.5, 0.5, 0.1, cbad), InvalidArgument);
     REQUIRE_THROWS_WITH(three_link_ik(hip, foot, 0.5, 0.5, 0.1, cbad),
                         Catch::Contains("three_link_ik: argument 'ankle_direction'"));
@@ -509,6 +507,7 @@ TEST_CASE("legs: bad input raises walker::InvalidArgument naming the argument an
                         Catch::Contains("argument 'ankle_direction'"));
   }
   CHECK_NOTHROW(three_link_ik(hip, foot, 0.5, 0.5, 0.1, Eigen::Vector3d(0, 0, 1 + 1e-13)));
+  CHECK_NOTHROW(three_link_ik(hip, foot, 0.5, 0.5, 0.1, Eigen::Vector3d(0, 0, 0.5)));
   // 3 links: the ankle out of reach or at the hip names the arguments that place it
   REQUIRE_THROWS_WITH(three_link_ik(hip, Eigen::Vector3d(0, 0, -3), 0.5, 0.5, 0.1, c),
                       Catch::Contains("three_link_ik: arguments 'foot', 'l2', 'ankle_direction'") &&

@@ -151,3 +151,14 @@ def test_stability_map_takes_a_scalar_gain_like_a_one_element_list():
         hexapod.stability_map(machine, reach, depth, gains="40")
     with pytest.raises(walker.InvalidArgumentError, match="stability_map: argument 'reach'"):
         hexapod.stability_map(machine, ["a"], depth)
+
+
+def test_build_model_wrong_types_name_the_argument():
+    machine = hexapod.msu_hexapod()
+    ref = hexapod.build_model(machine, 0.16, 0.15)["model"]
+    same = hexapod.build_model(machine, np.float64(0.16), np.array(0.15))["model"]
+    np.testing.assert_array_equal(same.matrices(80.0)[2], ref.matrices(80.0)[2])
+    for args, name in (((machine, "0.16", 0.15), "reach"), ((machine, 0.16, None), "depth"),
+                       ((machine, [0.16, 0.17], 0.15), "reach"), (("msu", 0.16, 0.15), "machine")):
+        with pytest.raises(walker.InvalidArgumentError, match=f"build_model: argument '{name}'"):
+            hexapod.build_model(*args)

@@ -253,6 +253,14 @@ REGISTRY = {
         method=opt(st.sampled_from(["adams", "bdf", "rk4"])), rtol=opt(st.sampled_from([1e-8, 1e-10])),
         atol=opt(st.sampled_from([1e-10, 1e-12])), max_steps=opt(st.sampled_from([100000, 5])),
         min_rcond=opt(st.sampled_from([1e-12, 0.5]))), weight=0.3),
+    "walker.biped.balancer_acceleration": Entry(biped.balancer_acceleration, calls(
+        _body, _unit3.map(lambda v: np.concatenate([[1.0], 0.3 * v]) / np.linalg.norm(np.concatenate([[1.0], 0.3 * v]))),
+        _vec3, st.just(TRAJ), floats(0.0, 1.0), _vec3.map(lambda v: v * [1, 1, 0]), min_rcond=opt(st.sampled_from([1e-12, 1e-10])))),
+    "walker.biped.body_rate_from_euler_rates": Entry(biped.body_rate_from_euler_rates, calls(_vec3, _vec3)),
+    "walker.biped.euler_rates_from_body_rate": Entry(biped.euler_rates_from_body_rate, calls(_vec3.map(lambda v: v * [1, 0.5, 1]), _vec3)),
+    "walker.biped.LoadTransfer": Entry(lambda name, s: biped.LoadTransfer.table(np.linspace(0, 1, 5), np.array(
+        [biped.LoadTransfer.shape(name)(x) for x in np.linspace(0, 1, 5)]))(s), calls(
+        st.sampled_from(["linear", "smoothstep", "cosine"]), floats(0.0, 1.0), corruptible=(0,))),
     "walker.biped.standing_still_momentum": Entry(biped.standing_still_momentum, calls(
         _body, _vec3.map(lambda v: v + [0, 0, 1.0]), _vec3.map(lambda v: v * [1, 1, 0]), _vec3, floats(0.0, 2.0))),
     "walker.biped.gait_feasibility": Entry(biped.gait_feasibility, calls(
@@ -347,6 +355,7 @@ RESULT_TYPES = {
     "walker.biped.SuspensionTrajectory": "walker.biped.uniform_line",
     "walker.biped.Phase": "walker.biped.FootprintTrack",
     "walker.biped.BalancerMotion": "walker.biped.simulate_balancer",
+    "walker.biped.BalancerAcceleration": "walker.biped.balancer_acceleration",
     "walker.biped.ReducedTrajectory": "walker.biped.integrate_reduced",
     "walker.biped.HalfPeriodResidual": "walker.biped.half_period_residual",
     "walker.biped.PeriodicGait": "walker.biped.find_periodic_gait",

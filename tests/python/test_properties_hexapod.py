@@ -498,6 +498,7 @@ REGISTRY = {
     "walker.hexapod.IsotropicModel": Entry(_iso_ctor, iso_ctor_call(), weight=0.5),
     "walker.hexapod.IsotropicModel.methods": Entry(_iso_ops, calls(iso_model(), _k, floats(1.0, 100.0), corruptible=(1, 2)), weight=0.3),
     "walker.hexapod.frequency_response": Entry(hexapod.frequency_response, calls(models, _k, _omega), weight=0.4),
+    "walker.hexapod.coordinate_labels": Entry(hexapod.coordinate_labels, calls(models), weight=0.2),
     "walker.hexapod.mode_response": Entry(hexapod.mode_response, calls(iso_model(), _k, _omega), weight=0.4),
     "walker.hexapod.rigid_leg_amplitude": Entry(hexapod.rigid_leg_amplitude, calls(iso_model(), _k, _omega), weight=0.4),
     "walker.hexapod.modal_transfer_full": Entry(hexapod.modal_transfer_full, calls(iso_model(), _k, _omega), weight=0.4),
@@ -545,6 +546,7 @@ RESULT_TYPES = {
     "walker.hexapod.PhysicalLeg": "walker.hexapod.msu_hexapod",
     "walker.hexapod.PhysicalHexapod": "walker.hexapod.msu_hexapod",
     "walker.hexapod.StabilityMap": "walker.hexapod.stability_map",
+    "walker.hexapod.FrequencyResponse": "walker.hexapod.frequency_response",
 }
 
 test_property = property_test(REGISTRY)

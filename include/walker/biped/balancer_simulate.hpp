@@ -96,7 +96,9 @@ ContactLoads phase_loads(const walker::detail::lazy_t<FootprintTrack, Lazy>& tra
     loads.contact[0] = {track.footholds.col(phase.front), Vector3::Ones()};
     return loads;
   }
-  const double span = phase.t_end - phase.t_begin;
+  // s = (t − t_i)/τ_ds over the full double-support duration (a phase cut short by the end
+  // of a run keeps its Λ(t))
+  const double span = track.double_support;
   const Vector3 lambda = track.transfer.weights(span > 0 ? (t - phase.t_begin) / span : 1.0);
   loads.count = 2;
   loads.contact[0] = {track.footholds.col(phase.rear), Vector3::Ones() - lambda};  // (1.5) R_π
@@ -125,14 +127,16 @@ inline double unwrap(double value, double previous) {
 
 }  // namespace detail
 
-/// Integrate the balancer from (times(0), initial) over the requested times (non-decreasing,
-/// times(0) ≥ track.start). Timed tracks switch at their schedule; a track with a
-/// DistanceSwitch switches where CVODE locates (r0 − r_k)·u = d.
+/// Integrate the balancer from (t0, initial) and report it at the requested times
+/// (non-decreasing, times(0) ≥ t0 ≥ track.start; the first output may come after t0). Timed
+/// tracks switch at their schedule; a track with a DistanceSwitch switches where CVODE
+/// locates (r0 − r_k)·u = d.
 template <class Lazy = void>
 BalancerMotion simulate_balancer(const walker::detail::lazy_t<Body, Lazy>& body,
                                  const walker::detail::lazy_t<SuspensionTrajectory, Lazy>& trajectory,
                                  const walker::detail::lazy_t<FootprintTrack, Lazy>& track,
                                  const walker::detail::lazy_t<BalancerState, Lazy>& initial,
+                                 double t0,
                                  const Eigen::Ref<const Eigen::VectorXd>& times,
                                  const BalancerOptions& options = {}) {
   // Eigen's types spelled through Lazy (the same types): the body is analysed on use
@@ -150,9 +154,12 @@ BalancerMotion simulate_balancer(const walker::detail::lazy_t<Body, Lazy>& body,
   for (Eigen::Index j = 1; j < times.size(); ++j)
     require(times[j] >= times[j - 1], arg_context(where, "times"), "must be non-decreasing (times[",
             j, "] < times[", j - 1, "])");
-  const double t0 = times[0], t_end = times[times.size() - 1];
-  require(t0 >= track.start, arg_context(where, "times"), "starts at ", t0,
-          " before the footprint track (start = ", track.start, ")");
+  require(std::isfinite(t0), arg_context(where, "t0"), "is not finite (", t0, ")");
+  require(times[0] >= t0, arg_context(where, "times"), "starts at ", times[0],
+          " before the initial time t0 = ", t0);
+  const double t_end = times[times.size() - 1];
+  require(t0 >= track.start, arg_context(where, "t0"), "is ", t0,
+          ", before the footprint track (start = ", track.start, ")");
   require_finite(initial.q, where, "initial.q");
   require_finite(initial.omega_body, where, "initial.omega_body");
   const double qn = initial.q.norm();
@@ -318,6 +325,19 @@ BalancerMotion simulate_balancer(const walker::detail::lazy_t<Body, Lazy>& body,
   return out;
 }
 
+/// Integrate the balancer from (times(0), initial) over the requested times (non-decreasing,
+/// times(0) ≥ track.start): simulate_balancer with t0 = times(0).
+template <class Lazy = void>
+BalancerMotion simulate_balancer(const walker::detail::lazy_t<Body, Lazy>& body,
+                                 const walker::detail::lazy_t<SuspensionTrajectory, Lazy>& trajectory,
+                                 const walker::detail::lazy_t<FootprintTrack, Lazy>& track,
+                                 const walker::detail::lazy_t<BalancerState, Lazy>& initial,
+                                 const Eigen::Ref<const Eigen::VectorXd>& times,
+                                 const BalancerOptions& options = {}) {
+  require<DimensionError>(times.size() >= 1, arg_context("simulate_balancer", "times"), "is empty");
+  return simulate_balancer<Lazy>(body, trajectory, track, initial, times[0], times, options);
+}
+
 WALKER_INSTANCE(biped_balancer_simulate,
                 BalancerState BalancerState::from_euler<>(double, double, double,
                                                           const Eigen::Vector3d&))
@@ -332,6 +352,11 @@ WALKER_INSTANCE(biped_balancer_simulate,
                 BalancerMotion simulate_balancer<>(const Body&, const SuspensionTrajectory&,
                                                    const FootprintTrack&, const BalancerState&,
                                                    const Eigen::Ref<const Eigen::VectorXd>&,
+                                                   const BalancerOptions&))
+WALKER_INSTANCE(biped_balancer_simulate,
+                BalancerMotion simulate_balancer<>(const Body&, const SuspensionTrajectory&,
+                                                   const FootprintTrack&, const BalancerState&,
+                                                   double, const Eigen::Ref<const Eigen::VectorXd>&,
                                                    const BalancerOptions&))
 
 }  // namespace walker::biped

@@ -121,14 +121,37 @@ inline EulerAngles euler_from_rotation(const Eigen::Matrix3d& Q) {
   return a;
 }
 
-/// Body components of ω from the Euler rates (4.6).
+/// Body components of ω from the Euler rates (4.6) (the angles of §2, Q = R_x(ψ) R_y(θ) R_z(φ)).
 inline Eigen::Vector3d body_rate_from_euler_rates(const EulerAngles& a, double psi_dot,
                                                   double theta_dot, double phi_dot) {
+  constexpr const char* where = "body_rate_from_euler_rates";
+  require(std::isfinite(a.psi) && std::isfinite(a.theta) && std::isfinite(a.phi),
+          arg_context(where, "angles"), "is not finite (", a.psi, ", ", a.theta, ", ", a.phi, ")");
+  require(std::isfinite(psi_dot) && std::isfinite(theta_dot) && std::isfinite(phi_dot),
+          arg_context(where, "rates"), "is not finite (", psi_dot, ", ", theta_dot, ", ", phi_dot, ")");
   const double ct = std::cos(a.theta), st = std::sin(a.theta);
   const double cf = std::cos(a.phi), sf = std::sin(a.phi);
   return {psi_dot * ct * cf + theta_dot * sf,   // (4.6) ω_x'
           -psi_dot * ct * sf + theta_dot * cf,  // (4.6) ω_y'
           psi_dot * st + phi_dot};              // (4.6) ω_z'
+}
+
+/// The Euler rates (ψ̇, θ̇, φ̇) from the body components of ω, (4.6) solved:
+/// ψ̇ = (ω_x' cos φ − ω_y' sin φ)/cos θ, θ̇ = ω_x' sin φ + ω_y' cos φ, φ̇ = ω_z' − ψ̇ sin θ.
+/// NumericalError at the gimbal singularity |cos θ| ≤ 1e-12 (θ = ±π/2: ψ̇ and φ̇ are not
+/// determined by ω there).
+inline Eigen::Vector3d euler_rates_from_body_rate(const EulerAngles& a, const Eigen::Vector3d& omega_b) {
+  constexpr const char* where = "euler_rates_from_body_rate";
+  require(std::isfinite(a.psi) && std::isfinite(a.theta) && std::isfinite(a.phi),
+          arg_context(where, "angles"), "is not finite (", a.psi, ", ", a.theta, ", ", a.phi, ")");
+  require_finite(omega_b, where, "omega_body");
+  const double ct = std::cos(a.theta), st = std::sin(a.theta);
+  require<NumericalError>(std::abs(ct) > 1e-12, where, ": theta = ", a.theta,
+                          " is at the gimbal singularity of (4.6) (|cos theta| = ", std::abs(ct),
+                          " <= 1e-12): psi' and phi' are not determined by the body rate");
+  const double cf = std::cos(a.phi), sf = std::sin(a.phi);
+  const double psi_dot = (omega_b.x() * cf - omega_b.y() * sf) / ct;  // (4.6) solved
+  return {psi_dot, omega_b.x() * sf + omega_b.y() * cf, omega_b.z() - psi_dot * st};
 }
 
 WALKER_INSTANCE(biped_body, struct BasicBody<void>)

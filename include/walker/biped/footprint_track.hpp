@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,16 +32,75 @@ enum class TransferShape {
 
 /// The load-transfer weights Λ(t) = diag(λ_1, λ_2, λ_3) of (1.5) in fixed-frame components:
 /// R_ν = Λ R (front leg, next single support), R_π = (E − Λ) R (rear leg, about to lift).
+/// Λ is a function of the phase fraction s = (t − t_i)/τ_ds ∈ [0, 1], the same in every
+/// double-support phase: three built-in shapes, or any user law (`function`, `table`). A user
+/// law is validated once: λ_k(0) = 0 and λ_k(1) = 1 (the conditions of (1.5), to 1e-12) and
+/// finite values; (1.5) imposes nothing else (monotonicity, 0 ≤ λ_k ≤ 1 are not required).
 struct LoadTransfer {
+  using Function = std::function<Eigen::Vector3d(double s)>;
+
   std::array<TransferShape, 3> shapes{TransferShape::Linear, TransferShape::Linear,
                                       TransferShape::Linear};
+  Function custom{};          ///< a user law s ↦ (λ_1, λ_2, λ_3); empty: the shapes
+  std::string name{};         ///< description of the user law
+  bool custom_scalar = false; ///< the user law has λ_1 = λ_2 = λ_3
 
   static LoadTransfer scalar(TransferShape s) { return LoadTransfer{{s, s, s}}; }
   static LoadTransfer diagonal(TransferShape x, TransferShape y, TransferShape z) {
     return LoadTransfer{{x, y, z}};
   }
+  /// A user law s ↦ (λ_1, λ_2, λ_3), s ∈ [0, 1] (never called outside [0, 1]); `scalar`
+  /// declares λ_1 = λ_2 = λ_3. Validated at s = 0 and s = 1 ((1.5)); every later value is
+  /// checked for finiteness (NumericalError naming s).
+  static LoadTransfer function(Function f, bool scalar_law = false,
+                               std::string description = "user function") {
+    constexpr const char* where = "LoadTransfer.function";
+    require(static_cast<bool>(f), arg_context(where, "f"), "is empty");
+    LoadTransfer t;
+    t.custom = std::move(f);
+    t.name = std::move(description);
+    t.custom_scalar = scalar_law;
+    t.validate_ends(where, "f");
+    return t;
+  }
+  /// A sampled law: λ_k(s) piecewise linear through (s_j, values(k, j)); s strictly increasing
+  /// from 0 to 1 (both included), values finite with λ_k(0) = 0, λ_k(1) = 1 (1.5). `values` has
+  /// 1 row (scalar λ) or 3 rows (diagonal Λ) and one column per sample.
+  static LoadTransfer table(const Eigen::VectorXd& s, const Eigen::MatrixXd& values) {
+    constexpr const char* where = "LoadTransfer.table";
+    const Eigen::Index n = s.size();
+    require<DimensionError>(n >= 2, arg_context(where, "s"), "needs at least 2 samples, got ", n);
+    require<DimensionError>((values.rows() == 1 || values.rows() == 3) && values.cols() == n,
+                            arg_context(where, "values"), "must have 1 or 3 components per sample (",
+                            n, " samples), got ", values.rows(), " x ", values.cols());
+    require_finite(s, where, "s");
+    require_finite(values, where, "values");
+    require(s[0] == 0.0 && s[n - 1] == 1.0, arg_context(where, "s"),
+            "must run from 0 to 1 (the phase fraction (t - t_i)/tau_ds), got ", s[0], " .. ", s[n - 1]);
+    for (Eigen::Index j = 1; j < n; ++j)
+      require(s[j] > s[j - 1], arg_context(where, "s"), "must be strictly increasing (s[", j,
+              "] = ", s[j], " <= s[", j - 1, "] = ", s[j - 1], ")");
+    Eigen::Matrix3Xd v(3, n);
+    for (int k = 0; k < 3; ++k) v.row(k) = values.row(values.rows() == 1 ? 0 : k);
+    LoadTransfer t;
+    t.custom_scalar = values.rows() == 1;
+    t.name = "table of " + std::to_string(n) + " samples";
+    t.custom = [s, v](double x) -> Eigen::Vector3d {
+      const Eigen::Index m = s.size();
+      const Eigen::Index j = std::clamp<Eigen::Index>(
+          static_cast<Eigen::Index>(std::upper_bound(s.data(), s.data() + m, x) - s.data()) - 1, 0, m - 2);
+      const double w = (x - s[j]) / (s[j + 1] - s[j]);
+      return (1.0 - w) * v.col(j) + w * v.col(j + 1);
+    };
+    t.validate_ends(where, "values");
+    return t;
+  }
+
+  bool is_custom() const { return static_cast<bool>(custom); }
   /// One weight λ(t) for all components, i.e. the contact point r_λ of (1.6).
-  bool is_scalar() const { return shapes[0] == shapes[1] && shapes[1] == shapes[2]; }
+  bool is_scalar() const {
+    return is_custom() ? custom_scalar : shapes[0] == shapes[1] && shapes[1] == shapes[2];
+  }
 
   static double value(TransferShape shape, double s) {
     s = std::clamp(s, 0.0, 1.0);
@@ -50,9 +111,26 @@ struct LoadTransfer {
     }
     return s;
   }
-  /// (λ_1, λ_2, λ_3) at s ∈ [0, 1].
+  /// (λ_1, λ_2, λ_3) at s ∈ [0, 1] (clamped).
   Eigen::Vector3d weights(double s) const {
-    return {value(shapes[0], s), value(shapes[1], s), value(shapes[2], s)};
+    if (!is_custom()) return {value(shapes[0], s), value(shapes[1], s), value(shapes[2], s)};
+    s = std::clamp(s, 0.0, 1.0);
+    const Eigen::Vector3d w = custom(s);
+    if (!w.allFinite())
+      fail<NumericalError>("LoadTransfer (", name, "): non-finite weights at s = ", s);
+    return w;
+  }
+
+ private:
+  void validate_ends(const char* where, const char* arg) const {
+    const Eigen::Vector3d w0 = custom(0.0), w1 = custom(1.0);
+    require(w0.allFinite() && w1.allFinite(), arg_context(where, arg), "gives non-finite weights at s = 0 or 1");
+    require(w0.cwiseAbs().maxCoeff() <= 1e-12, arg_context(where, arg),
+            "must give Lambda(0) = 0 at the start of double support (1.5), got (", w0[0], ", ", w0[1],
+            ", ", w0[2], ")");
+    require((w1.array() - 1.0).abs().maxCoeff() <= 1e-12, arg_context(where, arg),
+            "must give Lambda(1) = E at the end of double support (1.5), got (", w1[0], ", ", w1[1],
+            ", ", w1[2], ")");
   }
 };
 

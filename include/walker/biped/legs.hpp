@@ -108,14 +108,13 @@ Eigen::Vector3d legs_unit(const detail::Vector3<Lazy>& v) {
   return (v / m).normalized();
 }
 
-/// ĉ validated (finite, unit to 1e-12) and renormalised.
+/// ĉ = c/|c|: any finite non-zero direction, normalised (without overflow).
 template <class Lazy = void>
 Eigen::Vector3d legs_ankle_direction(const char* where, const detail::Vector3<Lazy>& c) {
   require_finite(c, where, "ankle_direction");
-  const double n = c.norm();
-  require(std::abs(n - 1) <= 1e-12, arg_context(where, "ankle_direction"),
-          "must be a unit vector (|ankle_direction| = ", n, ", tolerance 1e-12)");
-  return c / n;
+  require(c.cwiseAbs().maxCoeff() > 0, arg_context(where, "ankle_direction"),
+          "is the zero vector (a direction is needed)");
+  return legs_unit<Lazy>(c);
 }
 
 /// Triangle with sides l0, l1, D (D > 0, within reach up to rounding): returns (a, h) of §6,
@@ -206,9 +205,10 @@ TwoLinkJoints two_link_ik(const detail::Vector3<Lazy>& hip, const Eigen::Vector3
                                knee, reference);
 }
 
-/// 3-link leg IK (§6): ankle = foot + l2 ĉ (ĉ = ankle_direction, unit to 1e-12, from the
-/// contact to the ankle), then the 2-link IK hip → ankle for the knee. Errors as two_link_ik,
-/// plus a non-finite or non-unit ankle_direction and a non-positive l2.
+/// 3-link leg IK (§6): ankle = foot + l2 ĉ (ĉ = ankle_direction/|ankle_direction|: any
+/// finite non-zero direction from the contact to the ankle, normalised), then the 2-link IK
+/// hip → ankle for the knee. Errors as two_link_ik, plus a non-finite or zero ankle_direction
+/// and a non-positive l2.
 template <class Lazy = void>
 ThreeLinkJoints three_link_ik(const detail::Vector3<Lazy>& hip, const Eigen::Vector3d& foot,
                               double l0, double l1, double l2,

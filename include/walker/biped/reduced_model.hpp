@@ -82,25 +82,35 @@ inline AxisAngles angles_from_axis(const Eigen::Vector3d& e) {
   return {std::atan2(e.x(), r), std::atan2(-e.y(), e.z())};
 }
 
-/// Right-hand side (θ', ψ', φ') of (4.7), general form with l_z (biped.md §9), y = (θ, ψ, φ).
-/// Throws NumericalError when |θ| ≥ π/2 (cos θ → 0: the Euler angles are singular).
-inline Eigen::Vector3d reduced_rhs(double tau, const Eigen::Vector3d& y, const ReducedParams& p) {
+/// Right-hand side (θ', ψ', φ') of the reduced equations in their general form (biped.md
+/// §9.2) for given full dimensionless momenta l = (l_x, l_y, l_z) at the instant (any l: the
+/// rates follow from L = Q I ω_b and (4.6) for every L, I = diag(A, A, C), ρ = 0); only n0, n1
+/// and K0 of p are used. Throws NumericalError when |θ| ≥ π/2.
+inline Eigen::Vector3d reduced_rhs_momentum(const Eigen::Vector3d& y, const Eigen::Vector3d& l,
+                                            const ReducedParams& p, double tau = 0) {
   constexpr const char* where = "reduced_rhs";
   constexpr double half_pi = 1.5707963267948966192313216916398;
-  require(std::isfinite(tau), arg_context(where, "tau"), "is not finite (", tau, ")");
   require(std::isfinite(y[0]) && std::isfinite(y[1]) && std::isfinite(y[2]),
           arg_context(where, "y"), "is not finite (", y[0], ", ", y[1], ", ", y[2], ")");
+  require_finite(l, where, "momentum");
   const double ct = std::cos(y[0]);
   require<NumericalError>(std::abs(y[0]) < half_pi && ct > 1e-14, where,
                           ": θ reached ±π/2 at τ = ", tau, " (θ = ", y[0],
                           "): the Euler angles of (4.7) are singular");
-  const Eigen::Vector3d l = momentum(tau, p);
   const double st = std::sin(y[0]), sp = std::sin(y[1]), cp = std::cos(y[1]);
   const double tt = st / ct;
   return {p.n0 * (l.y() * cp + l.z() * sp),                                   // (4.7)
           p.n1 * l.x() + p.n0 * (l.y() * sp - l.z() * cp) * tt,              // (4.7)
           p.n1 * (p.K0 - 1) * l.x() * st +
               p.n0 * (l.z() * cp - l.y() * sp) * (st * st + p.K0 * ct * ct) / ct};  // (4.7)
+}
+
+/// Right-hand side (θ', ψ', φ') of (4.7), general form with l_z (biped.md §9), y = (θ, ψ, φ),
+/// with the comfortable gait's momenta l = l⁰ + Δl(τ) (4.5).
+/// Throws NumericalError when |θ| ≥ π/2 (cos θ → 0: the Euler angles are singular).
+inline Eigen::Vector3d reduced_rhs(double tau, const Eigen::Vector3d& y, const ReducedParams& p) {
+  require(std::isfinite(tau), arg_context("reduced_rhs", "tau"), "is not finite (", tau, ")");
+  return reduced_rhs_momentum(y, momentum(tau, p), p, tau);
 }
 
 /// φ' of (4.7) in terms of the axis e (valid for any e off the poles e_x = ±1):

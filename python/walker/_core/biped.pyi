@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['BalancerMotion', 'BalancerState', 'Body', 'FootprintTrack', 'GaitParameters', 'GaitPhysical', 'HalfPeriodResidual', 'PeriodicGait', 'PeriodicOptions', 'Phase', 'ReducedParams', 'ReducedTrajectory', 'SuspensionTrajectory', 'TaylorOptions', 'angles_from_axis', 'axis_from_angles', 'axis_fundamental_matrix', 'axis_omega', 'bobbing_line', 'comfortable_gait_track', 'comfortable_line', 'delta_l', 'delta_l_derivative', 'delta_phi_approx', 'dimensionless_parameters', 'feasible_offset', 'find_periodic_gait', 'find_periodic_motion', 'floquet_multipliers', 'friction_margin', 'gait_feasibility', 'half_period_residual', 'integrate_reduced', 'is_feasible', 'leg_motion', 'ly0_first', 'ly0_first_resummed', 'momentum', 'monodromy_matrix', 'phi_approx', 'phi_rate', 'propagate_axis', 'psi_first', 'psi_second', 'psi_second_correction', 'push_quantity', 'reduced_rhs', 'sample', 'simulate_balancer', 'spline_trajectory', 'standing_still_momentum', 'theta_first', 'theta_second', 'theta_second_correction', 'three_link_ik', 'two_link_ik', 'uniform_line']
+__all__: list[str] = ['BalancerAcceleration', 'BalancerMotion', 'BalancerState', 'Body', 'FootprintTrack', 'GaitParameters', 'GaitPhysical', 'HalfPeriodResidual', 'LoadTransfer', 'PeriodicGait', 'PeriodicOptions', 'Phase', 'ReducedParams', 'ReducedTrajectory', 'SuspensionTrajectory', 'TaylorOptions', 'angles_from_axis', 'axis_from_angles', 'axis_fundamental_matrix', 'axis_omega', 'balancer_acceleration', 'bobbing_line', 'body_rate_from_euler_rates', 'comfortable_gait_track', 'comfortable_line', 'delta_l', 'delta_l_derivative', 'delta_phi_approx', 'dimensionless_parameters', 'euler_rates_from_body_rate', 'feasible_offset', 'find_periodic_gait', 'find_periodic_motion', 'floquet_multipliers', 'friction_margin', 'gait_feasibility', 'half_period_residual', 'integrate_reduced', 'is_feasible', 'leg_motion', 'ly0_first', 'ly0_first_resummed', 'momentum', 'monodromy_matrix', 'phi_approx', 'phi_rate', 'propagate_axis', 'psi_first', 'psi_second', 'psi_second_correction', 'push_quantity', 'reduced_rhs', 'sample', 'simulate_balancer', 'spline_trajectory', 'standing_still_momentum', 'theta_first', 'theta_second', 'theta_second_correction', 'three_link_ik', 'two_link_ik', 'uniform_line']
 class GaitPhysical:
     """
     Physical data of the comfortable gait (SI units): weight P = Mg [N] > 0, speed V of the
@@ -409,11 +409,56 @@ class Phase:
         """
         End of the phase [s].
         """
+class LoadTransfer:
+    """
+    The load-transfer weights Λ = diag(λ1, λ2, λ3) of double support (1.5) as a function of the phase fraction s = (t - t_i)/τ_ds in [0, 1] (the same law in every double-support phase): R_front = Λ R, R_rear = (E - Λ) R. Built-in shapes (LoadTransfer.shape, LoadTransfer.diagonal) or a user law (LoadTransfer.function, LoadTransfer.table), validated once: Λ(0) = 0 and Λ(1) = E to 1e-12 and finite values ((1.5) asks nothing else; monotonicity and 0 <= λ <= 1 are not imposed).
+    """
+    @staticmethod
+    def diagonal(x: str, y: str, z: str) -> LoadTransfer:
+        """
+        A built-in shape per fixed axis: x, y, z are the shape names of λ1, λ2, λ3 (as LoadTransfer.shape).
+        """
+    @staticmethod
+    def function(f: typing.Any) -> LoadTransfer:
+        """
+        Any law: f(s) for s in [0, 1] returns a number (scalar λ) or three numbers (λ1, λ2, λ3). f is called with the GIL held (the simulation takes it for each call); f(0) = 0 and f(1) = 1 are checked here, later non-finite values raise NumericalError.
+        """
+    @staticmethod
+    def shape(name: str) -> LoadTransfer:
+        """
+        One built-in shape for all three weights, name: 'linear' (λ = s), 'smoothstep' (3s² - 2s³) or 'cosine' ((1 - cos πs)/2).
+        """
+    @staticmethod
+    def table(s: typing.Any, values: typing.Any) -> LoadTransfer:
+        """
+        A sampled law, linearly interpolated between the samples: s (n,) strictly increasing from 0 to 1 (both included), values (n,) (scalar λ) or (n, 3) (λ1, λ2, λ3), finite, with values[0] = 0 and values[-1] = 1.
+        """
+    def __call__(self, s: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (λ1, λ2, λ3) at the phase fraction s (clamped to [0, 1]).
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def is_custom(self) -> bool:
+        """
+        A user law (function or table).
+        """
+    @property
+    def is_scalar(self) -> bool:
+        """
+        λ1 = λ2 = λ3 (the virtual support point (1.6)).
+        """
+    @property
+    def shapes(self) -> typing.Any:
+        """
+        The built-in shapes of (λ1, λ2, λ3), or None for a user law.
+        """
 class FootprintTrack:
     """
     The footprint track and phase schedule (biped.md §3, §4): footholds (K, 3), the leg (0/1) of each, the start and the K - 1 switch times (timed), or a state-dependent switch distance (switch when (r0 - r_k).direction = distance, located by CVODE's events); double-support phases of duration double_support with the load-transfer weights Λ(t) of (1.5).
     
-    footholds: (K, 3) [m]; legs: K integers 0/1 (None: alternating from 0); start [s]; switch_times: K - 1 increasing times [s] (timed track); double_support: duration [s]; transfer: 'linear', 'smoothstep', 'cosine' or three of them (diagonal Λ); switch_distance [m] with the unit switch_direction (state-dependent switching instead of switch_times).
+    footholds: (K, 3) [m]; legs: K integers 0/1 (None: alternating from 0); start [s]; switch_times: K - 1 increasing times [s] (timed track); double_support: duration [s]; transfer: 'linear', 'smoothstep', 'cosine' or three of them (diagonal Λ), a callable s -> λ or (λ1, λ2, λ3) of the phase fraction s = (t - t_i)/τ_ds, or a LoadTransfer (e.g. LoadTransfer.table); switch_distance [m] with the unit switch_direction (state-dependent switching instead of switch_times).
     """
     def __init__(self, footholds: typing.Any, legs: typing.Any = None, start: typing.SupportsFloat | typing.SupportsIndex = 0.0, switch_times: typing.Any = None, *, double_support: typing.SupportsFloat | typing.SupportsIndex = 0.0, transfer: typing.Any = None, switch_distance: typing.Any = None, switch_direction: typing.Any = (1.0, 0.0, 0.0)) -> None:
         ...
@@ -445,6 +490,11 @@ class FootprintTrack:
         The leg (0/1) of each foothold.
         """
     @property
+    def load_transfer(self) -> LoadTransfer:
+        """
+        The load-transfer law Λ(s) (LoadTransfer).
+        """
+    @property
     def start(self) -> float:
         """
         Start time [s].
@@ -460,9 +510,9 @@ class FootprintTrack:
         True when the switches are at given times.
         """
     @property
-    def transfer(self) -> tuple[str, str, str]:
+    def transfer(self) -> tuple:
         """
-        The load-transfer shapes of (λ1, λ2, λ3) (1.5).
+        The load-transfer shapes of (λ1, λ2, λ3) (1.5) (a user law: its description, three times).
         """
 class BalancerState:
     """
@@ -605,6 +655,37 @@ class BalancerMotion:
         """
         Suspension point velocity (n, 3) [m/s].
         """
+class BalancerAcceleration:
+    """
+    The balancer equations (1.1), (1.2) at one instant (balancer_acceleration): ω̇, the total reaction R and its split over the loaded contacts.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def R(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Total reaction (1.1) (3,) [N].
+        """
+    @property
+    def R_contact(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Reactions W_j R per loaded contact (k, 3) [N], in the order of `supports` ((1.3), (1.5)).
+        """
+    @property
+    def omega_dot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Angular acceleration ω̇ (3,) [rad/s²], fixed frame.
+        """
+    @property
+    def omega_dot_body(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Angular acceleration in body axes Qᵀ ω̇ (3,) [rad/s²] (the derivative of ω_b).
+        """
+    @property
+    def rcond(self) -> float:
+        """
+        Reciprocal 1-norm condition number of the ω̇ matrix of biped.md §3.6.
+        """
 def angles_from_axis(e: typing.Any) -> tuple[float, float]:
     """
     (θ, ψ) of an axis e (not necessarily unit): θ = atan2(e_x, |(e_y, e_z)|) ∈ [−π/2, π/2],
@@ -625,16 +706,26 @@ def axis_omega(tau: typing.SupportsFloat | typing.SupportsIndex, params: Reduced
     Ω(τ) = (n1 l_x, n0 l_y, n0 l_z) at time tau for the ReducedParams params: the symmetry
     axis obeys e' = Ω × e (biped.md §9).
     """
+def balancer_acceleration(body: Body, attitude: typing.Any, omega_body: typing.Any, trajectory: typing.Any, t: typing.SupportsFloat | typing.SupportsIndex, supports: typing.Any, weights: typing.Any = None, *, min_rcond: typing.SupportsFloat | typing.SupportsIndex = 1e-10) -> BalancerAcceleration:
+    """
+    The balancer equations at one instant (biped.md §3.6): (1.2) with (1.1) solved for ω̇, then R by (1.1) and R_j = W_j R ((1.3), (1.5)); the right-hand side simulate_balancer integrates.
+    
+    body: Body; attitude: unit quaternion (w, x, y, z) or rotation matrix Q (3, 3); omega_body: ω_b [rad/s]; trajectory: SuspensionTrajectory (evaluated at t) or the rows (r0, r0', r0'') (3, 3) [m, m/s, m/s²]; t [s]; supports: one support point (3,) or (1, 3), or two (2, 3) in the order (rear π, front ν) [m]; weights: None in single support, Λ of the front contact (a number λ or (λ1, λ2, λ3)) in double support, the rear one taking E - Λ; min_rcond: conditioning floor (NumericalError below). Returns a BalancerAcceleration.
+    """
 def bobbing_line(start: typing.Any, velocity: typing.Any, amplitude: typing.Any, omega: typing.SupportsFloat | typing.SupportsIndex, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> SuspensionTrajectory:
     """
     r0 = start + velocity t + amplitude sin(omega t + phase) (vertical bob: amplitude (0, 0, a));
     start, amplitude [m], velocity [m/s] (3-vectors), omega [rad/s], phase [rad].
     """
+def body_rate_from_euler_rates(angles: typing.Any, rates: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    (4.6): the body components ω_b = (ω_x', ω_y', ω_z') [rad/s] of the angular velocity from the angles (ψ, θ, φ) [rad] of §2 (Q = R_x(ψ) R_y(θ) R_z(φ), the order of BalancerMotion.euler) and their rates (ψ', θ', φ') [rad/s].
+    """
 def comfortable_gait_track(V: typing.SupportsFloat | typing.SupportsIndex, T: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex, *, x0: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps: typing.SupportsInt | typing.SupportsIndex = 8, Delta0: typing.Any = None, start: typing.SupportsFloat | typing.SupportsIndex = 0.0, double_support: typing.SupportsFloat | typing.SupportsIndex = 0.0, transfer: typing.Any = None) -> FootprintTrack:
     """
     The track of (4.2): step i at t_i = start + iT/2 on (x_ν⁰ + V t_i, (-1)^i y0, 0), x_ν⁰ = x0 - Δ0; Δ0 = -VT/4 (4.4) unless given.
     
-    V: speed [m/s]; T: gait period (two steps) [s]; y0: half track width [m]; x0 [m]; steps: number of footholds; Delta0: the offset Δ0 [m] (None: the feasible -VT/4); start [s]; double_support: duration [s]; transfer: load-transfer shape(s) as FootprintTrack.
+    V: speed [m/s]; T: gait period (two steps) [s]; y0: half track width [m]; x0 [m]; steps: number of footholds; Delta0: the offset Δ0 [m] (None: the feasible -VT/4); start [s]; double_support: duration [s]; transfer: load-transfer law as FootprintTrack.
     """
 def comfortable_line(x0: typing.SupportsFloat | typing.SupportsIndex, z0: typing.SupportsFloat | typing.SupportsIndex, V: typing.SupportsFloat | typing.SupportsIndex) -> SuspensionTrajectory:
     """
@@ -662,6 +753,10 @@ def dimensionless_parameters(gait: GaitPhysical) -> GaitParameters:
     n0 = P V T0³/A, n1 = P y0 T0²/A, K0 = A/C with T0 = T/4 (biped.md §1, (4.7)) from the
     physical data gait (a GaitPhysical); raises InvalidArgumentError naming the offending
     quantity. Returns a GaitParameters.
+    """
+def euler_rates_from_body_rate(angles: typing.Any, omega_body: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    (4.6) solved for the rates: (ψ', θ', φ') [rad/s] from the angles (ψ, θ, φ) [rad] of §2 and the body rate omega_body = ω_b [rad/s]. Raises NumericalError at the gimbal singularity |cos θ| <= 1e-12.
     """
 def feasible_offset(V: typing.SupportsFloat | typing.SupportsIndex, T: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -775,10 +870,13 @@ def push_quantity(R: typing.Any, r0: typing.Any, r_support: typing.Any, r0dot: t
     """
     (2.2): (R·τ̂)(e_ν·τ̂) for the reaction R [N], the suspension point r0 [m] moving with r0dot [m/s] and the support point r_support [m] (> 0: the leg pushes).
     """
-def reduced_rhs(tau: typing.SupportsFloat | typing.SupportsIndex, y: typing.Any, params: ReducedParams) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+def reduced_rhs(tau: typing.SupportsFloat | typing.SupportsIndex, y: typing.Any, params: ReducedParams, *, momentum: typing.Any = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
     (θ', ψ', φ') of the reduced equations (4.7), general form with l_z, at y = (θ, ψ, φ):
-    (tau: dimensionless time; params: ReducedParams)
+    (tau: dimensionless time; params: ReducedParams; momentum: None for the comfortable gait's
+    l = (lx0 + Δl_x(τ), ly0 + Δl_y(τ), lz) (4.5), or the full dimensionless momenta (l_x, l_y, l_z)
+    at this instant, any values (biped.md §9.2), which replace them: then only n0, n1, K0 of
+    params are used)
     θ' = n0 (l_y cos ψ + l_z sin ψ), ψ' = n1 l_x + n0 (l_y sin ψ − l_z cos ψ) tan θ,
     φ' = n1 (K0 − 1) l_x sin θ + n0 (l_z cos ψ − l_y sin ψ)(sin²θ + K0 cos²θ)/cos θ.
     Raises NumericalError when |θ| reaches π/2 (the Euler angles are singular there).
@@ -788,11 +886,11 @@ def sample(gait: PeriodicGait, taus: typing.Any) -> ReducedTrajectory:
     θ, ψ, φ of the periodic solution gait (a PeriodicGait) at taus (>= 0, non-decreasing): a
     ReducedTrajectory.
     """
-def simulate_balancer(body: Body, trajectory: SuspensionTrajectory, track: FootprintTrack, initial: BalancerState, times: typing.Any, *, method: str = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_steps: typing.SupportsInt | typing.SupportsIndex = 1000000, min_rcond: typing.SupportsFloat | typing.SupportsIndex = 1e-10) -> BalancerMotion:
+def simulate_balancer(body: Body, trajectory: SuspensionTrajectory, track: FootprintTrack, initial: BalancerState, times: typing.Any, *, method: str = 'adams', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_steps: typing.SupportsInt | typing.SupportsIndex = 1000000, min_rcond: typing.SupportsFloat | typing.SupportsIndex = 1e-10, t0: typing.Any = None) -> BalancerMotion:
     """
     Integrate the balancer ((1.4), weighted form) phase by phase on CVODE (biped.md §4).
     
-    body: Body; trajectory: SuspensionTrajectory r0(t); track: FootprintTrack; initial: BalancerState at times[0]; times: increasing output times [s]; method: 'adams' or 'bdf'; rtol, atol: tolerances; max_step [s] (0: unlimited); max_steps: over the whole run; min_rcond: conditioning floor of the angular-acceleration matrix (NumericalError below). Returns a BalancerMotion; releases the GIL.
+    body: Body; trajectory: SuspensionTrajectory r0(t); track: FootprintTrack; initial: BalancerState at t0; times: non-decreasing output times [s], times[0] >= t0; t0: the initial time [s] (None: times[0]; the first output may come after it); method: 'adams' or 'bdf'; rtol, atol: tolerances; max_step [s] (0: unlimited); max_steps: over the whole run; min_rcond: conditioning floor of the angular-acceleration matrix (NumericalError below). Returns a BalancerMotion; releases the GIL.
     """
 def spline_trajectory(times: typing.Any, points: typing.Any) -> SuspensionTrajectory:
     """
@@ -819,7 +917,7 @@ def theta_second_correction(tau: typing.Any, n0: typing.SupportsFloat | typing.S
     """
 def three_link_ik(hip: typing.Any, foot: typing.Any, l0: typing.SupportsFloat | typing.SupportsIndex, l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, ankle_direction: typing.Any, knee: str = 'forward', reference: typing.Any = (1.0, 0.0, 0.0)) -> dict:
     """
-    3-link leg: the ankle at foot + l2 ĉ (ĉ = ankle_direction), then the 2-link IK (§6) with l0, l1; hip, foot [m]; knee and reference as two_link_ik. Returns a dict (hip, knee, ankle, foot).
+    3-link leg: the ankle at foot + l2 ĉ (ĉ = ankle_direction/|ankle_direction|, any finite non-zero direction), then the 2-link IK (§6) with l0, l1; hip, foot [m]; knee and reference as two_link_ik. Returns a dict (hip, knee, ankle, foot).
     """
 def two_link_ik(hip: typing.Any, foot: typing.Any, l0: typing.SupportsFloat | typing.SupportsIndex, l1: typing.SupportsFloat | typing.SupportsIndex, knee: str = 'forward', reference: typing.Any = (1.0, 0.0, 0.0)) -> dict:
     """
