@@ -76,7 +76,7 @@ PIP=("$VENV/bin/python" -m pip --disable-pip-version-check -q)
 # benchmark tools.
 REQS="scikit-build-core>=0.10 pybind11>=2.12 numpy scipy matplotlib tqdm markdown"
 if [ "$PROFILE" = test ]; then
-  REQS="$REQS pytest pytest-xdist pyyaml threadpoolctl control pin distributed pybind11-stubgen hypothesis atheris sphinx myst-parser breathe"
+  REQS="$REQS pytest pytest-xdist pyyaml threadpoolctl control xarray pin distributed pybind11-stubgen hypothesis atheris sphinx myst-parser breathe"
 fi
 req_stamp="$VENV/.walker-reqs"   # what is installed, one requirement per line
 missing_reqs=()

@@ -15,7 +15,10 @@ The ``walker`` command (:mod:`walker.cli`): ``walker reproduce``, ``walker hexap
 
 Every exception walker raises derives from :class:`walker.Error`; bad arguments raise
 :class:`walker.InvalidArgumentError` (a :class:`ValueError`), numerical failures
-:class:`walker.NumericalError` (a :class:`RuntimeError`).
+:class:`walker.NumericalError` (a :class:`RuntimeError`). An argument of a type that does not
+convert (a string where a number is expected, any object where a model is expected) raises an
+:class:`walker.InvalidArgumentError` that is also a :class:`TypeError`, whose message names the
+function, the argument, the expected type and the type received.
 """
 from ._core import (  # noqa: F401
     DimensionError,
@@ -25,6 +28,9 @@ from ._core import (  # noqa: F401
     SolverError,
     __version__,
 )
+from ._args import install_all as _install_argument_translator  # noqa: E402
+
+_install_argument_translator()  # before the domain modules import from walker._core
 from . import biped, hexapod, linalg, locus, ode, poly  # noqa: F401,E402
 from . import models, plot  # noqa: F401,E402  (matplotlib is imported only when a figure is drawn)
 

@@ -61,7 +61,9 @@ The natural periodic solution (§10)
     (default) or by the paper's fixed-point iteration of (4.8) (:class:`PeriodicOptions`).
     The result (:class:`PeriodicGait`) carries l_y⁰, ψ0, the spin per step Δφ = φ(2) − φ0,
     the residual and the iteration count; :func:`sample` gives θ, ψ, φ along it.
-    :func:`monodromy_matrix` Φ(4) = (S Φ(2))² and :func:`floquet_multipliers`.
+    :func:`monodromy_matrix` Φ(4) = (S Φ(2))² and :func:`floquet_multipliers` (a (3,)
+    complex array); a gait carries both as :attr:`PeriodicGait.monodromy` and
+    :attr:`PeriodicGait.floquet_multipliers`, computed on first access and cached.
 
 The paper's analytic approximations (§11)
     First approximation (4.10) :func:`theta_first`, :func:`psi_first`; the mean momentum
@@ -215,3 +217,49 @@ __all__ = [
     "phi_approx",
     "delta_phi_approx",
 ]
+
+
+# ------------------------------------------------------------ PeriodicGait: Floquet data (§10)
+
+_floquet_cache: dict = {}  # id(gait) -> (monodromy, multipliers); entries leave with their gait
+
+
+def _floquet_data(gait: PeriodicGait):
+    key = id(gait)
+    data = _floquet_cache.get(key)
+    if data is None:
+        import weakref
+
+        import numpy as _np
+        monodromy = _np.array(monodromy_matrix(gait.params, taylor=gait.taylor), dtype=float)
+        multipliers = _np.array(floquet_multipliers(monodromy), dtype=complex)
+        monodromy.setflags(write=False)
+        multipliers.setflags(write=False)
+        data = (monodromy, multipliers)
+        # two threads may both compute it: the results are equal and one is kept
+        data = _floquet_cache.setdefault(key, data)
+        weakref.finalize(gait, _floquet_cache.pop, key, None)
+    return data
+
+
+def _monodromy(self: PeriodicGait):
+    """The monodromy matrix Φ(4) = (S Φ(2))², S = diag(1, −1, 1), of the axis form at this gait
+    (biped.md §10): a read-only (3, 3) float array, ``monodromy_matrix(gait.params,
+    taylor=gait.taylor)``, computed on first access and cached. At the natural l_y⁰ it is the
+    identity up to the integration error."""
+    return _floquet_data(self)[0]
+
+
+def _floquet_multipliers(self: PeriodicGait):
+    """The Floquet multipliers of this gait: the eigenvalues of :attr:`monodromy`, a read-only
+    (3,) complex array, ``floquet_multipliers(gait.monodromy)``, computed on first access and
+    cached."""
+    return _floquet_data(self)[1]
+
+
+PeriodicGait.monodromy = property(_monodromy, doc=_monodromy.__doc__)
+PeriodicGait.floquet_multipliers = property(_floquet_multipliers, doc=_floquet_multipliers.__doc__)
+
+# pybind11 writes every Eigen vector as '"[3, 1]"'; the array returned has shape (3,)
+floquet_multipliers.__doc__ = (floquet_multipliers.__doc__ or "").replace(
+    'numpy.complex128], "[3, 1]"]', 'numpy.complex128], "(3,)"]', 1)

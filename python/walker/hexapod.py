@@ -493,3 +493,57 @@ def build_model(machine: "PhysicalHexapod", reach: float, depth: float, stance_l
                                         f"of shape {a.shape}")
         vals.append(float(a))
     return _build_model(machine, vals[0], vals[1], stance_legs)
+
+
+# StabilityMap.to_xarray: (name in StabilityMap, units, long name)
+_MAP_VARIABLES = {
+    "stability_degree": ("1/s", "stability degree δ = −max Re z of the full system (1.6) (> 0: stable)"),
+    "fast_degree": ("1/s", "−max Re w of the fast problem (2.4)"),
+    "slow_degree": ("1/s", "−max Re z of the slow problem (2.10) (finite roots)"),
+    "fast_rho": ("1", "ρ of the fast Metelitsyn condition (2.7), matrix form (> 1: holds)"),
+    "fast_rho_scalar": ("1", "ρ_scalar of (2.7) (> 1: holds)"),
+    "slow_rho": ("1", "ρ of the slow Metelitsyn condition (2.12) with the length unit ℓ (> 1: holds)"),
+    "slow_rho_scalar": ("1", "ρ_scalar of (2.12) (> 1: holds)"),
+    "fast_exact": ("1", "1 where every eigenvector passes the exact per-eigenvector test of (2.7)"),
+    "slow_exact": ("1", "1 where every eigenvector passes the exact per-eigenvector test of (2.12)"),
+    "Ps_min_eig": ("kg", "λ_min sym(A_q + k A_F), rotations scaled by the length unit ℓ"),
+}
+_MAP_DISTANCES = {
+    "d_axis": "distance of the foot to the joint-1 axis (minimum over legs)",
+    "d_out": "l1 + l2 − s, distance to the stretched knee (minimum over legs)",
+    "d_in": "s − |l1 − l2|, distance to the folded knee (minimum over legs)",
+}
+
+
+def _map_to_xarray(self: "StabilityMap"):
+    """The map as an ``xarray.Dataset`` indexed like the call, ``[gain, reach, depth]``:
+    coordinates ``gain`` (k, dimensionless), ``reach`` and ``depth`` [m] (hexapod.md §6.2);
+    one variable per computed output (:attr:`outputs`: the stability degrees [1/s], the
+    Metelitsyn ratios, the exact tests, λ_min) with ``units`` and ``long_name`` attributes,
+    ``workspace`` (bool, [reach, depth]) and the distances ``d_axis``, ``d_out``, ``d_in`` in
+    metres ([reach, depth]; the map's own arrays are in units of l2). NaN outside the workspace.
+    Needs ``pip install walker-dynamics[xarray]``."""
+    xr = _import_extra("xarray", "xarray", "StabilityMap.to_xarray")
+    coords = {
+        "gain": ("gain", np.asarray(self.gains, dtype=float), {"units": "1", "long_name": "force-feedback gain k"}),
+        "reach": ("reach", np.asarray(self.reach, dtype=float), {"units": "m", "long_name": "foot reach ρ"}),
+        "depth": ("depth", np.asarray(self.depth, dtype=float), {"units": "m", "long_name": "foot depth h"}),
+    }
+    data = {}
+    for name in self.outputs:
+        units, long_name = _MAP_VARIABLES[name]
+        arr = np.asarray(getattr(self, name), dtype=float)          # (gains, depth, reach)
+        data[name] = (("gain", "reach", "depth"), np.transpose(arr, (0, 2, 1)),
+                      {"units": units, "long_name": long_name})
+    data["workspace"] = (("reach", "depth"), np.asarray(self.workspace).astype(bool).T,
+                         {"long_name": "stance built (inside the workspace)"})
+    for name, long_name in _MAP_DISTANCES.items():
+        metres = np.asarray(getattr(self, name), dtype=float).T * float(self.l2)
+        data[name] = (("reach", "depth"), metres, {"units": "m", "long_name": long_name})
+    return xr.Dataset(data, coords=coords,
+                      attrs={"title": "walker stability map (hexapod.md §6.5)",
+                             "length_unit_m": float(self.length_unit),
+                             "failed_points": int(self.failed_points)})
+
+
+StabilityMap.to_xarray = _map_to_xarray

@@ -563,6 +563,7 @@ class StabilityMap:
     Ps_min_eig: npt.NDArray[np.float64]
     outputs: Tuple[str, ...]
     failed_points: int
+    def to_xarray(self) -> Any: ...
 
 def stability_map(machine: PhysicalHexapod, reach: npt.ArrayLike, depth: npt.ArrayLike, *,
                   gains: npt.ArrayLike = ..., stance_legs: Optional[Sequence[int]] = ...,

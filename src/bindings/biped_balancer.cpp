@@ -111,7 +111,7 @@ Eigen::Matrix3d attitude_matrix(py::handle obj, const char* where) {
   }
   require<DimensionError>(a.ndim() == 2, arg_context(where, "attitude"),
                           "must be a quaternion (4,) or a rotation matrix (3, 3)");
-  const Eigen::Matrix3d Q = as_matrix(obj, where, "attitude", 3, 3);
+  Eigen::Matrix3d Q = as_matrix(obj, where, "attitude", 3, 3);
   require_finite(Q, where, "attitude");
   const double err = (Q.transpose() * Q - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   require(err <= 1e-10 && Q.determinant() > 0, arg_context(where, "attitude"),

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,49 @@ py::array_t<double> to_array(const Eigen::Ref<const Eigen::VectorXd>& y) {
   return a;
 }
 
+/// y with one column per output time, (n, len(t)) as scipy.integrate.solve_ivp (the C++
+/// results hold one row per output time).
+Eigen::MatrixXd by_columns(const Eigen::MatrixXd& y) { return y.transpose(); }
+
+constexpr const char* kReachedEnd =
+    "The solver successfully reached the end of the integration interval.";
+constexpr const char* kTerminated = "A termination event occurred.";
+
+/// solve_ivp's t_events: one 1-D array per event function (None without event functions).
+py::object t_events(const wo::Solution& s) {
+  if (s.num_event_functions == 0) return py::none();
+  py::list out;
+  for (int i = 0; i < s.num_event_functions; ++i) {
+    std::vector<double> ts;
+    for (const wo::Event& e : s.events)
+      if (std::find(e.functions.begin(), e.functions.end(), i) != e.functions.end())
+        ts.push_back(e.t);
+    py::array_t<double> a(static_cast<py::ssize_t>(ts.size()));
+    std::copy(ts.begin(), ts.end(), a.mutable_data());
+    out.append(a);
+  }
+  return out;
+}
+
+/// solve_ivp's y_events: one (events of function i, n) array per event function.
+py::object y_events(const wo::Solution& s) {
+  if (s.num_event_functions == 0) return py::none();
+  const auto n = static_cast<py::ssize_t>(s.y_final.size());
+  py::list out;
+  for (int i = 0; i < s.num_event_functions; ++i) {
+    std::vector<const wo::Event*> hits;
+    for (const wo::Event& e : s.events)
+      if (std::find(e.functions.begin(), e.functions.end(), i) != e.functions.end())
+        hits.push_back(&e);
+    py::array_t<double> a({static_cast<py::ssize_t>(hits.size()), n});
+    auto r = a.mutable_unchecked<2>();
+    for (py::ssize_t k = 0; k < static_cast<py::ssize_t>(hits.size()); ++k)
+      for (py::ssize_t j = 0; j < n; ++j) r(k, j) = hits[static_cast<std::size_t>(k)]->y[j];
+    out.append(a);
+  }
+  return out;
+}
+
 }  // namespace
 
 wo::Method ode_method(const std::string& s, const char* where) {
@@ -53,14 +97,26 @@ void bind_ode(py::module_& m) {
   m.attr("sundials_version") = wo::sundials_version();
 
   py::class_<wo::Trajectory>(m, "Trajectory",
-                             "The result of solve_linear: y[j, :] is the state at t[j].")
+                             "The result of solve_linear, laid out as scipy.integrate.solve_ivp's:\n"
+                             "y[:, j] is the state at t[j].")
       .def_readonly("t", &wo::Trajectory::t, "The output times (the `times` argument).")
-      .def_readonly("y", &wo::Trajectory::y, "States, (len(t), n): y[j, :] = y(t[j]).")
+      .def_property_readonly(
+          "y", [](const wo::Trajectory& t) { return by_columns(t.y); },
+          "States, (n, len(t)) as solve_ivp: y[:, j] = y(t[j]).")
+      .def_property_readonly(
+          "status", [](const wo::Trajectory&) { return 0; },
+          "0: the last output time was reached (solve_ivp's code; failures raise).")
+      .def_property_readonly(
+          "message", [](const wo::Trajectory&) { return std::string(kReachedEnd); },
+          "solve_ivp's sentence for status 0.")
+      .def_property_readonly(
+          "success", [](const wo::Trajectory&) { return true; },
+          "Always True: a failed solve raises SolverError instead.")
       .def_readonly("steps", &wo::Trajectory::steps, "CVODE steps taken.")
       .def_readonly("rhs_evals", &wo::Trajectory::rhs_evals, "Right-hand side evaluations.")
       .def_readonly("jac_evals", &wo::Trajectory::jac_evals, "Jacobian evaluations.")
       .def("__repr__", [](const wo::Trajectory& t) {
-        return "Trajectory(t=" + repr_array(t.t) + ", y=" + repr_array(t.y) +
+        return "Trajectory(t=" + repr_array(t.t) + ", y=" + repr_array(by_columns(t.y)) +
                ", steps=" + std::to_string(t.steps) + ", rhs_evals=" + std::to_string(t.rhs_evals) +
                ", jac_evals=" + std::to_string(t.jac_evals) + ")";
       });
@@ -106,9 +162,36 @@ void bind_ode(py::module_& m) {
       });
 
   py::class_<wo::Solution>(m, "Solution",
-                           "y[j, :] is the state at t[j] (the output times reached).")
+                           "The result of solve, laid out as scipy.integrate.solve_ivp's: y[:, j] is\n"
+                           "the state at t[j] (the output times reached); t_events / y_events per\n"
+                           "event function; status, message, success.")
       .def_readonly("t", &wo::Solution::t, "The output times reached (a prefix of `times` if stopped).")
-      .def_readonly("y", &wo::Solution::y, "States, (len(t), n): y[j, :] = y(t[j]).")
+      .def_property_readonly(
+          "y", [](const wo::Solution& s) { return by_columns(s.y); },
+          "States, (n, len(t)) as solve_ivp: y[:, j] = y(t[j]).")
+      .def_property_readonly(
+          "status", [](const wo::Solution& s) { return s.stopped_by_event ? 1 : 0; },
+          "solve_ivp's codes: 0 the last output time was reached, 1 a termination event\n"
+          "(on_event returned 'stop') ended the run; failures raise SolverError instead of -1.")
+      .def_property_readonly(
+          "message",
+          [](const wo::Solution& s) {
+            return std::string(s.stopped_by_event ? kTerminated : kReachedEnd);
+          },
+          "solve_ivp's sentence for the status.")
+      .def_property_readonly(
+          "success", [](const wo::Solution&) { return true; },
+          "Always True (status >= 0): a failed solve raises SolverError instead.")
+      .def_property_readonly(
+          "t_events", &t_events,
+          "One 1-D array per event function (index i of the `events` values), the times of its\n"
+          "located events in time order, the stopping one included; None without `events`.")
+      .def_property_readonly(
+          "y_events", &y_events,
+          "One (len(t_events[i]), n) array per event function: the states at those times\n"
+          "(before any on_event change); None without `events`.")
+      .def_readonly("num_event_functions", &wo::Solution::num_event_functions,
+                    "n_events of the solve (0 without events): len(t_events).")
       .def_readonly("events", &wo::Solution::events, "The located events (Event objects), in time order.")
       .def_readonly("stopped_by_event", &wo::Solution::stopped_by_event, "True when on_event returned 'stop'.")
       .def_readonly("t_final", &wo::Solution::t_final, "Where the integration ended.")
@@ -118,7 +201,8 @@ void bind_ode(py::module_& m) {
       .def_readonly("event_min_time", &wo::Solution::event_min_time, "Where event_min_abs was seen (else empty).")
       .def_readonly("stats", &wo::Solution::stats, "CVODE counters (Statistics) of the whole solve.")
       .def("__repr__", [](const wo::Solution& s) {
-        return "Solution(t=" + repr_array(s.t) + ", y=" + repr_array(s.y) +
+        return "Solution(t=" + repr_array(s.t) + ", y=" + repr_array(by_columns(s.y)) +
+               ", status=" + std::to_string(s.stopped_by_event ? 1 : 0) +
                ", events=" + std::to_string(s.events.size()) +
                ", stopped_by_event=" + repr_bool(s.stopped_by_event) +
                ", t_final=" + repr_num(s.t_final) + ", steps=" + std::to_string(s.stats.steps) + ")";
@@ -138,7 +222,8 @@ void bind_ode(py::module_& m) {
       py::arg("atol") = 1e-10, py::arg("max_steps") = 100000,
       py::call_guard<py::gil_scoped_release>(),
       "Integrate y' = A y from y(times[0]) = y0 with CVODE (BDF, exact Jacobian) and return\n"
-      "the states at every entry of the strictly increasing `times` as a Trajectory.\n\n"
+      "the states at every entry of the strictly increasing `times` as a Trajectory\n"
+      "(y is (n, len(times)), as scipy.integrate.solve_ivp).\n\n"
       "A: n x n constant matrix; y0: initial state (length n); rtol, atol: CVODE's relative\n"
       "and absolute tolerances; max_steps: steps allowed for the whole solve (SolverError\n"
       "beyond). Releases the GIL.");
@@ -246,7 +331,8 @@ void bind_ode(py::module_& m) {
       py::arg("on_event") = py::none(), py::arg("event_samples") = 0,
       py::arg("breakpoints") = py::none(), py::arg("stability_limit_detection") = false,
       "Integrate y' = f(t, y) with CVODE and return the states at `times` (CVODE's\n"
-      "interpolant). SLOW: f, jac and events are Python callables called once per\n"
+      "interpolant) as a Solution laid out as scipy.integrate.solve_ivp's result (y is\n"
+      "(n, len(t)); status, message, t_events, y_events). SLOW: f, jac and events are Python callables called once per\n"
       "evaluation; models defined in C++ (walker.hexapod.simulate) do not call Python.\n\n"
       "times: increasing output times; y0: initial state (length n) at t0 (None: times[0]);\n"
       "rtol / atol: relative / absolute tolerances; max_step, initial_step (0: CVODE's\n"

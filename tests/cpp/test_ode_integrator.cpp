@@ -84,6 +84,7 @@ TEST_CASE("integrator: linear systems against the matrix exponential (closed for
         CHECK(s.stats.last_order >= 1);
         CHECK(s.t_final == 2.0);
         CHECK((s.y_final - s.y.row(10).transpose()).norm() == 0.0);
+        CHECK(s.num_event_functions == 0);  // no set_events()
       }
   }
 }
@@ -196,6 +197,7 @@ TEST_CASE("integrator events: several crossings inside one step are reported in 
   });
   const auto s = I.solve(0.0, Vec::Zero(1), Vec::LinSpaced(2, 0.0, 1.0));
   REQUIRE(s.events.size() == 4);
+  CHECK(s.num_event_functions == 4);  // set_events' m, whichever functions fired
   const std::vector<int> order{1, 3, 2, 0};
   for (std::size_t k = 0; k < 4; ++k) {
     CHECK(s.events[k].functions == std::vector<int>{order[k]});
@@ -218,6 +220,7 @@ TEST_CASE("integrator events: a double crossing inside one step is invisible to 
   plain.max_step = 0;  // y' = 0: CVODE takes steps far longer than the pair's 0.02 s
   const auto blind = still(2, g, plain).solve(0.0, Vec::Zero(1), times);
   CHECK(blind.events.empty());  // the documented limitation of a sign test
+  CHECK(blind.num_event_functions == 2);
   IntegratorOptions mon;
   mon.event_samples = 400;
   const auto s = still(2, g, mon).solve(0.0, Vec::Zero(1), times);

@@ -72,7 +72,9 @@ def _mentioned(param: str, text: str) -> bool:
 def problems_of_callable(qualname: str, obj, extra_text: str = "") -> list[str]:
     """Missing summary / unmentioned parameters of a function or method."""
     out = []
-    is_python = inspect.isfunction(obj) or inspect.ismethod(obj)
+    # walker wraps the extension's callables (walker._args): their docstring is pybind11's
+    is_python = (inspect.isfunction(obj) or inspect.ismethod(obj)) \
+        and not getattr(obj, "__walker_translated__", False)
     if is_python:
         body = inspect.getdoc(obj) or ""
         params = [[p for p, v in inspect.signature(obj).parameters.items()
@@ -102,7 +104,7 @@ def problems_of_class(qualname: str, cls) -> list[str]:
             out.append(f"{qualname}: dataclass fields not described: {missing}")
         return out
     init = vars(cls).get("__init__")
-    if init is not None and not inspect.isfunction(init):
+    if init is not None and (not inspect.isfunction(init) or getattr(init, "__walker_translated__", False)):
         params, body = split_pybind_doc("__init__", init.__doc__)
         text = cdoc + "\n" + body
         for sig in params:

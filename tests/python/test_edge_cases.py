@@ -272,7 +272,7 @@ def test_too_much_accuracy_message_names_rtol_and_atol() -> None:
 def test_rtol_below_machine_epsilon_with_usable_atol_is_the_absolute_test(rtol) -> None:
     t = np.linspace(0.0, 10.0, 11)
     s = ode.solve_linear(A_OSC, [1.0, 0.0], t, rtol=rtol, atol=1e-11)
-    assert np.max(np.abs(np.asarray(s.y)[:, 0] - np.cos(t))) <= 1e-8
+    assert np.max(np.abs(np.asarray(s.y)[0] - np.cos(t))) <= 1e-8
     assert s.steps < 100000
 
 

@@ -162,3 +162,24 @@ def test_build_model_wrong_types_name_the_argument():
                        ((machine, [0.16, 0.17], 0.15), "reach"), (("msu", 0.16, 0.15), "machine")):
         with pytest.raises(walker.InvalidArgumentError, match=f"build_model: argument '{name}'"):
             hexapod.build_model(*args)
+
+
+def test_stability_map_to_xarray_is_indexed_like_the_call_in_metres_and_equals_the_model_path():
+    xr = pytest.importorskip("xarray")
+    machine = hexapod.msu_hexapod()
+    reach, depth = np.array([0.12, 0.16, 0.2]), np.array([0.1, 0.14])
+    m = hexapod.stability_map(machine, reach, depth, gains=[40.0, 160.0], threads=1)
+    ds = m.to_xarray()
+    assert isinstance(ds, xr.Dataset)
+    assert ds["stability_degree"].dims == ("gain", "reach", "depth")
+    assert ds["workspace"].dims == ("reach", "depth") and ds["d_axis"].attrs["units"] == "m"
+    assert ds["reach"].attrs["units"] == "m" and ds["stability_degree"].attrs["units"] == "1/s"
+    np.testing.assert_array_equal(ds["stability_degree"].values, np.transpose(m.stability_degree, (0, 2, 1)))
+    # one point through the model path: build_model + stability_degree (independent of the map's workspace)
+    point = dict(gain=160.0, reach=0.16, depth=0.14)
+    built = hexapod.build_model(machine, 0.16, 0.14)
+    ref = hexapod.stability_degree(built["model"], 160.0)
+    assert abs(float(ds["stability_degree"].sel(point)) - ref) <= 1e-9 * max(1.0, abs(ref))
+    for name in ("d_axis", "d_out", "d_in"):                # metres, as build_model gives them
+        assert abs(float(ds[name].sel(reach=0.16, depth=0.14)) - built[name]) <= 1e-12
+    assert ds.attrs["failed_points"] == m.failed_points

@@ -28,13 +28,14 @@ def test_solve_linear_system_matches_scipy_expm(method: str, with_jac: bool) -> 
     sol = ode.solve(lambda _t, y: A @ y, t, y0, jac=(lambda _t, _y: A) if with_jac else None,
                     method=method, rtol=1e-10, atol=1e-12)
     exact = np.array([scipy.linalg.expm(A * s) @ y0 for s in t])
-    assert sol.y.shape == (21, 6) and np.array_equal(sol.t, t)
-    assert np.max(np.abs(sol.y - exact)) < 1e-7 * max(1.0, np.max(np.abs(exact)))
+    assert sol.y.shape == (6, 21) and np.array_equal(sol.t, t)  # (n, len(t)) as solve_ivp
+    assert np.max(np.abs(sol.y.T - exact)) < 1e-7 * max(1.0, np.max(np.abs(exact)))
     st = sol.stats
     assert st.steps > 0 and st.rhs_evals >= st.steps and st.last_order >= 1
     if with_jac and method == "bdf":
         assert st.jac_evals >= 1
-    assert sol.t_final == 2.0 and np.array_equal(sol.y_final, sol.y[-1])
+    assert sol.t_final == 2.0 and np.array_equal(sol.y_final, sol.y[:, -1])
+    assert sol.status == 0 and sol.t_events is None and sol.y_events is None
 
 
 def test_robertson_matches_scipy_radau_reference() -> None:
@@ -55,9 +56,10 @@ def test_robertson_matches_scipy_radau_reference() -> None:
     ref = scipy.integrate.solve_ivp(f, (0.0, 400.0), [1.0, 0.0, 0.0], method="Radau",
                                     t_eval=t, rtol=1e-11, atol=[1e-16, 1e-20, 1e-14], jac=jac)
     assert ref.success
-    err = np.abs(sol.y - ref.y.T)
-    assert np.all(err <= 1e-4 * np.abs(ref.y.T) + 10 * atol)
-    assert np.allclose(sol.y.sum(axis=1), 1.0, atol=1e-6)  # mass (invariant)
+    assert sol.y.shape == ref.y.shape
+    err = np.abs(sol.y - ref.y)
+    assert np.all(err <= 1e-4 * np.abs(ref.y) + 10 * atol[:, None])
+    assert np.allclose(sol.y.sum(axis=0), 1.0, atol=1e-6)  # mass (invariant)
     assert sol.stats.steps < 500
 
 
@@ -89,7 +91,8 @@ def test_stop_event_truncates_output_and_double_crossing_needs_the_monitor() -> 
                     events=lambda _t, y: [y[0]], n_events=1, on_event=lambda _ev: "stop")
     t1 = np.sqrt(2 / 9.81)
     assert sol.stopped_by_event and sol.t_final == pytest.approx(t1, rel=1e-7)
-    assert sol.t.shape == (5,) and sol.y.shape == (5, 2)
+    assert sol.t.shape == (5,) and sol.y.shape == (2, 5) and sol.status == 1
+    np.testing.assert_allclose(sol.t_events[0], [t1], rtol=1e-7)
     # g = (t-1)^2 - 1e-4 has two roots inside one long step of y' = 0
     g = lambda t, _y: [(t - 1.0) ** 2 - 1e-4]  # noqa: E731
     blind = ode.solve(lambda _t, _y: [0.0], [0.0, 3.0], [0.0], events=g, n_events=1)
@@ -105,7 +108,7 @@ def test_breakpoint_step_force_matches_closed_form() -> None:
     sol = ode.solve(lambda s, y: [-y[0] + (1.0 if s >= 1.0 else 0.0)], t, [0.0],
                     breakpoints=[1.0])
     exact = np.where(t >= 1.0, 1.0 - np.exp(-(t - 1.0)), 0.0)
-    np.testing.assert_allclose(sol.y[:, 0], exact, atol=1e-7)
+    np.testing.assert_allclose(sol.y[0], exact, atol=1e-7)
     assert sol.stats.restarts == 1
 
 

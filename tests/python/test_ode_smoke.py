@@ -18,9 +18,10 @@ def test_solve_linear_damped_oscillator_matches_closed_form() -> None:
     wd = w * np.sqrt(1 - zeta**2)
     x = np.exp(-zeta * w * t) * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t))
     v = -np.exp(-zeta * w * t) * (w**2 / wd) * np.sin(wd * t)
-    assert traj.y.shape == (41, 2) and np.array_equal(traj.t, t)
-    assert np.max(np.abs(traj.y[:, 0] - x)) < 1e-7
-    assert np.max(np.abs(traj.y[:, 1] - v)) < 1e-6
+    assert traj.y.shape == (2, 41) and np.array_equal(traj.t, t)  # (n, len(t)) as solve_ivp
+    assert np.max(np.abs(traj.y[0] - x)) < 1e-7
+    assert np.max(np.abs(traj.y[1] - v)) < 1e-6
+    assert traj.status == 0 and traj.success and "end of the integration interval" in traj.message
     assert traj.steps > 10 and traj.jac_evals >= 1 and traj.rhs_evals > traj.steps
     assert "Trajectory" in repr(traj)
 
@@ -28,7 +29,7 @@ def test_solve_linear_damped_oscillator_matches_closed_form() -> None:
 def test_solve_linear_stiff_decay_matches_exp() -> None:
     A = np.diag([-1.0, -50.0])
     traj = ode.solve_linear(A, [1.0, 1.0], [0.0, 2.0])
-    assert abs(traj.y[1, 0] - np.exp(-2.0)) <= 1e-6 * np.exp(-2.0)
+    assert abs(traj.y[0, 1] - np.exp(-2.0)) <= 1e-6 * np.exp(-2.0)
     assert abs(traj.y[1, 1]) < 1e-8
 
 

@@ -626,6 +626,6 @@ def test_regression_stability_degree_asymptote_tiny_k_raises_not_inf():
 @pytest.mark.parametrize("count", [np.array(-0.5), 1.5, np.float64(2.0)])
 def test_regression_dominant_roots_non_integer_count_refused(count):
     # was: array(-0.5) silently became count 0 (an empty result; pysan's property run)
-    with pytest.raises(TypeError, match="incompatible function arguments"):
+    with pytest.raises(walker.InvalidArgumentError, match="dominant_roots: argument 'count' must be an integer"):
         hexapod.dominant_roots([-1.0, -2.0], count)
     assert len(hexapod.dominant_roots([-1.0, -2.0], np.int64(1))) == 1

@@ -203,7 +203,7 @@ def check_solve(out, call: Call) -> None:
         return
     kind, A, y0, t, kw = call.args
     A, y0, t = (np.asarray(x, dtype=float) for x in (A, y0, t))
-    assert out.y.shape == (len(out.t), len(y0))
+    assert out.y.shape == (len(y0), len(out.t))  # (n, len(t)) as scipy's solve_ivp
     if out.stopped_by_event or kw.get("n_events"):
         return  # events stop/restart: checked by t_final only
     assert len(out.t) == len(t)
@@ -211,7 +211,7 @@ def check_solve(out, call: Call) -> None:
     t0 = t[0] if t0 is None else float(t0)
     rtol = kw.get("rtol", 1e-8)
     atol = kw.get("atol", 1e-10)
-    for tj, yj in zip(out.t, out.y):
+    for tj, yj in zip(out.t, out.y.T):
         ref = scipy.linalg.expm(A * (tj - t0)) @ y0
         scale = np.max(np.abs(ref)) + np.max(np.abs(y0)) + 1.0
         assert np.all(np.abs(yj - ref) <= 1e4 * (rtol * scale + atol) * np.exp(np.linalg.norm(A, 2) * (tj - t0))), (tj, yj, ref)
@@ -221,9 +221,9 @@ def check_solve_linear(out, call: Call) -> None:
     A, y0, t = (np.asarray(x, dtype=float) for x in call.args[:3])
     rtol = call.kwargs.get("rtol", 1e-8)
     atol = call.kwargs.get("atol", 1e-10)
-    assert out.y.shape == (len(t), len(y0))
+    assert out.y.shape == (len(y0), len(t))  # (n, len(t)) as scipy's solve_ivp
     np.testing.assert_array_equal(out.t, t)
-    for tj, yj in zip(out.t, out.y):
+    for tj, yj in zip(out.t, out.y.T):
         ref = scipy.linalg.expm(A * (tj - t[0])) @ y0
         scale = np.max(np.abs(ref)) + np.max(np.abs(y0)) + 1.0
         assert np.all(np.abs(yj - ref) <= 1e4 * (rtol * scale + atol) * np.exp(np.linalg.norm(A, 2) * (tj - t[0]))), (tj, yj, ref)

@@ -90,12 +90,12 @@ def test_linalg_reprs() -> None:
 def test_ode_reprs() -> None:
     times = np.linspace(0.0, 1.0, 5)
     tr = ode.solve_linear(np.array([[0.0, 1.0], [-1.0, 0.0]]), np.array([1.0, 0.0]), times)
-    check(tr, tr.steps, tr.rhs_evals, times[0], times[1], shapes=[(5,), (5, 2)])
+    check(tr, tr.steps, tr.rhs_evals, times[0], times[1], shapes=[(5,), (2, 5)])
     # y' = -1 from y = 1: the event y = 0 at t = 1 stops the integration
     sol = ode.solve(lambda t, y: np.array([-1.0]), np.linspace(0.0, 2.0, 3), np.array([1.0]),
                     events=lambda t, y: y, n_events=1, on_event=lambda e: "stop")
     text = check(sol, sol.t_final, sol.stats.steps)
-    assert "stopped_by_event=True" in text and "events=1" in text
+    assert "stopped_by_event=True" in text and "events=1" in text and "status=1" in text
     check(sol.events[0], sol.events[0].t)
     st = sol.stats
     check(st, st.steps, st.rhs_evals, st.last_order, st.last_step)

@@ -115,7 +115,7 @@ struct LoadTransfer {
   Eigen::Vector3d weights(double s) const {
     if (!is_custom()) return {value(shapes[0], s), value(shapes[1], s), value(shapes[2], s)};
     s = std::clamp(s, 0.0, 1.0);
-    const Eigen::Vector3d w = custom(s);
+    Eigen::Vector3d w = custom(s);
     if (!w.allFinite())
       fail<NumericalError>("LoadTransfer (", name, "): non-finite weights at s = ", s);
     return w;
@@ -176,7 +176,7 @@ struct BasicFootprintTrack {
         start(t_start),
         switch_times(std::move(switches)),
         double_support(tau_ds),
-        transfer(weights),
+        transfer(std::move(weights)),
         distance_switch(std::move(by_distance)) {
     validate();
   }

@@ -135,6 +135,7 @@ struct Solution {
   Eigen::VectorXd event_min_abs;  ///< smallest |g_i| seen (monitor on), else empty
   Eigen::VectorXd event_min_time; ///< where it was seen
   Statistics stats;
+  int num_event_functions = 0;    ///< m of set_events() (0: no events); Event::functions index 0..m-1
 };
 
 /// ydot = f(t, y).
@@ -692,6 +693,7 @@ Solution BasicIntegrator<Lazy>::solve(double t0, const Eigen::Ref<const Eigen::V
   out.t_final = t;
   out.y_final = run.state();
   out.stats = run.statistics();
+  out.num_event_functions = m_;
   return out;
 }
 

@@ -278,6 +278,13 @@ class PeriodicGait:
         Δφ = φ(2) − φ0.
         """
     @property
+    def floquet_multipliers(self):
+        """
+        The Floquet multipliers of this gait: the eigenvalues of :attr:`monodromy`, a read-only
+            (3,) complex array, ``floquet_multipliers(gait.monodromy)``, computed on first access and
+            cached.
+        """
+    @property
     def iterations(self) -> int:
         """
         Newton updates or fixed-point sweeps.
@@ -291,6 +298,14 @@ class PeriodicGait:
     def method(self) -> str:
         """
         The method used: 'newton' or 'fixed_point'.
+        """
+    @property
+    def monodromy(self):
+        """
+        The monodromy matrix Φ(4) = (S Φ(2))², S = diag(1, −1, 1), of the axis form at this gait
+            (biped.md §10): a read-only (3, 3) float array, ``monodromy_matrix(gait.params,
+            taylor=gait.taylor)``, computed on first access and cached. At the natural l_y⁰ it is the
+            identity up to the integration error.
         """
     @property
     def params(self) -> ReducedParams:
@@ -779,7 +794,7 @@ def find_periodic_motion(body: Body, trajectory: SuspensionTrajectory, track: Fo
     
     body, trajectory, track as simulate_balancer; t0: start time [s]; period [s]; guess: starting BalancerState; tolerance: on the residual; max_iterations; rtol: integration tolerance (atol = rtol/100). Returns a dict (initial, residual, iterations, rank, singular_values).
     """
-def floquet_multipliers(monodromy: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[3, 1]"]:
+def floquet_multipliers(monodromy: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "(3,)"]:
     """
     The Floquet multipliers: eigenvalues of the 3x3 monodromy matrix (a rotation: 1, e^±iα).
     """

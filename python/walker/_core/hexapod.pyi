@@ -977,6 +977,16 @@ class StabilityMap:
     """
     def __repr__(self) -> str:
         ...
+    def to_xarray(self):
+        """
+        The map as an ``xarray.Dataset`` indexed like the call, ``[gain, reach, depth]``:
+            coordinates ``gain`` (k, dimensionless), ``reach`` and ``depth`` [m] (hexapod.md §6.2);
+            one variable per computed output (:attr:`outputs`: the stability degrees [1/s], the
+            Metelitsyn ratios, the exact tests, λ_min) with ``units`` and ``long_name`` attributes,
+            ``workspace`` (bool, [reach, depth]) and the distances ``d_axis``, ``d_out``, ``d_in`` in
+            metres ([reach, depth]; the map's own arrays are in units of l2). NaN outside the workspace.
+            Needs ``pip install walker-dynamics[xarray]``.
+        """
     @property
     def Ps_min_eig(self) -> numpy.typing.NDArray[numpy.float64]:
         """

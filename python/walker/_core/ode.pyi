@@ -8,7 +8,8 @@ import typing
 __all__: list[str] = ['Event', 'Solution', 'Statistics', 'Trajectory', 'solve', 'solve_linear', 'sundials_version']
 class Trajectory:
     """
-    The result of solve_linear: y[j, :] is the state at t[j].
+    The result of solve_linear, laid out as scipy.integrate.solve_ivp's:
+    y[:, j] is the state at t[j].
     """
     def __repr__(self) -> str:
         ...
@@ -18,14 +19,29 @@ class Trajectory:
         Jacobian evaluations.
         """
     @property
+    def message(self) -> str:
+        """
+        solve_ivp's sentence for status 0.
+        """
+    @property
     def rhs_evals(self) -> int:
         """
         Right-hand side evaluations.
         """
     @property
+    def status(self) -> int:
+        """
+        0: the last output time was reached (solve_ivp's code; failures raise).
+        """
+    @property
     def steps(self) -> int:
         """
         CVODE steps taken.
+        """
+    @property
+    def success(self) -> bool:
+        """
+        Always True: a failed solve raises SolverError instead.
         """
     @property
     def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -35,7 +51,7 @@ class Trajectory:
     @property
     def y(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        States, (len(t), n): y[j, :] = y(t[j]).
+        States, (n, len(t)) as solve_ivp: y[:, j] = y(t[j]).
         """
 class Statistics:
     """
@@ -131,7 +147,9 @@ class Event:
         """
 class Solution:
     """
-    y[j, :] is the state at t[j] (the output times reached).
+    The result of solve, laid out as scipy.integrate.solve_ivp's: y[:, j] is
+    the state at t[j] (the output times reached); t_events / y_events per
+    event function; status, message, success.
     """
     def __repr__(self) -> str:
         ...
@@ -151,9 +169,25 @@ class Solution:
         The located events (Event objects), in time order.
         """
     @property
+    def message(self) -> str:
+        """
+        solve_ivp's sentence for the status.
+        """
+    @property
+    def num_event_functions(self) -> int:
+        """
+        n_events of the solve (0 without events): len(t_events).
+        """
+    @property
     def stats(self) -> Statistics:
         """
         CVODE counters (Statistics) of the whole solve.
+        """
+    @property
+    def status(self) -> int:
+        """
+        solve_ivp's codes: 0 the last output time was reached, 1 a termination event
+        (on_event returned 'stop') ended the run; failures raise SolverError instead of -1.
         """
     @property
     def stopped_by_event(self) -> bool:
@@ -161,9 +195,20 @@ class Solution:
         True when on_event returned 'stop'.
         """
     @property
+    def success(self) -> bool:
+        """
+        Always True (status >= 0): a failed solve raises SolverError instead.
+        """
+    @property
     def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         The output times reached (a prefix of `times` if stopped).
+        """
+    @property
+    def t_events(self) -> typing.Any:
+        """
+        One 1-D array per event function (index i of the `events` values), the times of its
+        located events in time order, the stopping one included; None without `events`.
         """
     @property
     def t_final(self) -> float:
@@ -173,7 +218,13 @@ class Solution:
     @property
     def y(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        States, (len(t), n): y[j, :] = y(t[j]).
+        States, (n, len(t)) as solve_ivp: y[:, j] = y(t[j]).
+        """
+    @property
+    def y_events(self) -> typing.Any:
+        """
+        One (len(t_events[i]), n) array per event function: the states at those times
+        (before any on_event change); None without `events`.
         """
     @property
     def y_final(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -183,7 +234,8 @@ class Solution:
 def solve(f: typing.Any, times: typing.Any, y0: typing.Any, *, t0: typing.Any = None, jac: typing.Any = None, method: str = 'bdf', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-08, atol: typing.Any = 1e-10, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.0, initial_step: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_order: typing.SupportsInt | typing.SupportsIndex = 0, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000, events: typing.Any = None, n_events: typing.SupportsInt | typing.SupportsIndex = 0, directions: typing.Any = None, on_event: typing.Any = None, event_samples: typing.SupportsInt | typing.SupportsIndex = 0, breakpoints: typing.Any = None, stability_limit_detection: bool = False) -> Solution:
     """
     Integrate y' = f(t, y) with CVODE and return the states at `times` (CVODE's
-    interpolant). SLOW: f, jac and events are Python callables called once per
+    interpolant) as a Solution laid out as scipy.integrate.solve_ivp's result (y is
+    (n, len(t)); status, message, t_events, y_events). SLOW: f, jac and events are Python callables called once per
     evaluation; models defined in C++ (walker.hexapod.simulate) do not call Python.
     
     times: increasing output times; y0: initial state (length n) at t0 (None: times[0]);
@@ -202,7 +254,8 @@ def solve(f: typing.Any, times: typing.Any, y0: typing.Any, *, t0: typing.Any = 
 def solve_linear(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], y0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], *, rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-08, atol: typing.SupportsFloat | typing.SupportsIndex = 1e-10, max_steps: typing.SupportsInt | typing.SupportsIndex = 100000) -> Trajectory:
     """
     Integrate y' = A y from y(times[0]) = y0 with CVODE (BDF, exact Jacobian) and return
-    the states at every entry of the strictly increasing `times` as a Trajectory.
+    the states at every entry of the strictly increasing `times` as a Trajectory
+    (y is (n, len(times)), as scipy.integrate.solve_ivp).
     
     A: n x n constant matrix; y0: initial state (length n); rtol, atol: CVODE's relative
     and absolute tolerances; max_steps: steps allowed for the whole solve (SolverError
