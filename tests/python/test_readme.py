@@ -68,7 +68,12 @@ def test_readme_install_commands_use_the_distribution_name() -> None:
     name = re.search(r'^name = "([^"]+)"', pyproject, flags=re.M).group(1)
     assert name != "walker"
     text = README.read_text(encoding="utf-8")
-    installs = re.findall(r"pip install (?:-[-\w]+ )*\"?([\w.\-\[\]]+)", text)
+    installs = re.findall(r"pip install (?:-[-\w]+ )*\"?([\w.\-\[\],]+)", text)
     assert installs, "the README shows pip install commands"
+    extras = set(re.findall(r"^(\w+) = \[", pyproject.split("[project.optional-dependencies]")[1].split("\n[")[0],
+                            flags=re.M))
     for target in installs:
-        assert target == "." or target.split("[")[0] == name, target
+        base, _, rest = target.partition("[")
+        assert base in (".", name), target
+        for extra in filter(None, rest.rstrip("]").split(",")):
+            assert extra in extras, f"{target}: no extra '{extra}' in pyproject.toml ({sorted(extras)})"
