@@ -92,13 +92,18 @@ def check_characteristic_roots(cr, call: Call) -> None:
 
 
 def check_stability_degree(sd, call: Call) -> None:
+    # k: a scalar, or an array of any shape (the result has its shape, element by element)
     model, k = call.args[:2]
-    assert sd == hexapod.characteristic_roots(model, k).stability_degree
+    ks = np.asarray(k, dtype=float)
+    assert np.shape(sd) == ks.shape
+    for idx, kk in np.ndenumerate(ks):
+        assert np.asarray(sd)[idx] == hexapod.characteristic_roots(model, float(kk)).stability_degree
 
 
 def check_is_stable(out, call: Call) -> None:
     model, k = call.args[:2]
-    assert out == (hexapod.stability_degree(model, k) > 0)
+    assert np.array_equal(np.asarray(out), np.asarray(hexapod.stability_degree(model, k)) > 0)
+    assert np.shape(out) == np.shape(np.asarray(k, dtype=float))
 
 
 def _model_ops(data, k, form, relayout):
